@@ -1,0 +1,117 @@
+//! Outward rounding: the few primitives every rigorous operation is built from.
+//!
+//! The basic operations `+ - * / sqrt` are correctly rounded to nearest in
+//! IEEE 754, so the exact real result lies within one ulp of the computed one:
+//! stepping one float down (up) gives a valid lower (upper) bound.
+//!
+//! The transcendental functions come from the platform's libm (glibc on Linux),
+//! which documents errors below one ulp for `exp ln sin cos tan asin acos atan
+//! atan2 pow` on binary64; we step [`LIBM_ULPS`] floats outward to stay sound
+//! with a margin. This is the one assumption about the platform the project
+//! makes; it is written down in `STABILITY.md`.
+
+/// How many floats a libm result is widened outward on each side.
+pub const LIBM_ULPS: u32 = 2;
+
+/// A lower bound of the exact value `x` approximates with round-to-nearest error.
+#[inline]
+pub fn down(x: f64) -> f64 {
+    x.next_down()
+}
+
+/// An upper bound of the exact value `x` approximates with round-to-nearest error.
+#[inline]
+pub fn up(x: f64) -> f64 {
+    x.next_up()
+}
+
+/// A lower bound of a libm result (widened by [`LIBM_ULPS`]).
+#[inline]
+pub fn libm_down(x: f64) -> f64 {
+    x.next_down().next_down()
+}
+
+/// An upper bound of a libm result (widened by [`LIBM_ULPS`]).
+#[inline]
+pub fn libm_up(x: f64) -> f64 {
+    x.next_up().next_up()
+}
+
+/// Lower bound of `a + b`.
+#[inline]
+pub fn add_down(a: f64, b: f64) -> f64 {
+    down(a + b)
+}
+/// Upper bound of `a + b`.
+#[inline]
+pub fn add_up(a: f64, b: f64) -> f64 {
+    up(a + b)
+}
+/// Lower bound of `a - b`.
+#[inline]
+pub fn sub_down(a: f64, b: f64) -> f64 {
+    down(a - b)
+}
+/// Upper bound of `a - b`.
+#[inline]
+pub fn sub_up(a: f64, b: f64) -> f64 {
+    up(a - b)
+}
+/// Lower bound of `a * b`.
+#[inline]
+pub fn mul_down(a: f64, b: f64) -> f64 {
+    down(a * b)
+}
+/// Upper bound of `a * b`.
+#[inline]
+pub fn mul_up(a: f64, b: f64) -> f64 {
+    up(a * b)
+}
+/// Lower bound of `a / b`.
+#[inline]
+pub fn div_down(a: f64, b: f64) -> f64 {
+    down(a / b)
+}
+/// Upper bound of `a / b`.
+#[inline]
+pub fn div_up(a: f64, b: f64) -> f64 {
+    up(a / b)
+}
+
+/// Half an ulp of relative error for round-to-nearest binary64 (`2^-53`).
+pub const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
+
+/// The smallest positive subnormal: the absolute error floor of one rounding
+/// (underflow can lose up to this much even when the relative bound fails).
+pub const MIN_SUBNORMAL: f64 = 4.9406564584124654e-324;
+
+/// An upper bound on the rounding error of one round-to-nearest operation whose
+/// computed result is `r`: `|r| * 2^-53` plus the underflow floor, rounded up.
+#[inline]
+pub fn rounding_error(r: f64) -> f64 {
+    up(r.abs() * UNIT_ROUNDOFF + MIN_SUBNORMAL)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_bracket_the_exact_sum() {
+        // 0.1 + 0.2 is not representable; the true value lies between the steps.
+        let r = 0.1 + 0.2;
+        assert!(add_down(0.1, 0.2) < r && r < add_up(0.1, 0.2));
+    }
+
+    #[test]
+    fn overflow_keeps_a_valid_lower_bound() {
+        assert_eq!(add_down(f64::MAX, f64::MAX), f64::MAX);
+        assert_eq!(add_up(f64::MAX, f64::MAX), f64::INFINITY);
+    }
+
+    #[test]
+    fn rounding_error_is_positive_even_at_zero() {
+        assert!(rounding_error(0.0) > 0.0);
+        assert!(rounding_error(1.0) >= UNIT_ROUNDOFF);
+    }
+}

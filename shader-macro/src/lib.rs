@@ -1,0 +1,1 @@
+//! The `shader!` proc macro (being written).
