@@ -1,1 +1,552 @@
-//! (being written)
+//! [`Deriv`]: RenderMan's divided-difference triple (paper section 3.3).
+//!
+//! A shader expression that feeds `Du`, `Dv`, `calculatenormal` or `area` is
+//! evaluated three times at once: at the shading point `(u, v)`, at
+//! `(u + du, v)` and at `(u, v + dv)`. The triple `(f, fu, fv)` carries the
+//! three values, every operation applies to each of them, and the derivatives
+//! are the divided differences `Du(f) = (fu - f)/du`, `Dv(f) = (fv - f)/dv`.
+//!
+//! Over a range type `S` each component is a sound enclosure of the expression
+//! at its own point, so the divided differences computed from them (with `S`'s
+//! sound operations) enclose the true divided differences over the region.
+//!
+//! ```
+//! use affine_core::{Deriv, Scalar};
+//! // f(u) = u^2 at u = 3 with du = 0.5: the triple is (9, 12.25, 9).
+//! let u = Deriv::new(3.0f64, 3.5, 3.0);
+//! let f = u.sqr();
+//! assert_eq!(f.du(&0.5), (12.25 - 9.0) / 0.5);
+//! assert_eq!(f.dv(&0.5), 0.0);
+//! ```
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use crate::counter::{count, Op};
+use crate::{Interval, Scalar, Truth};
+
+/// What the derivative built-ins (`Du`, `Dv`, `calculatenormal`, `area`,
+/// RenderMan's `Deriv`) need from a derivative carrier; implemented by
+/// [`Deriv`] (divided differences) and [`Grad`](crate::Grad) (exact partials),
+/// so the same generic code serves both.
+pub trait Differential<S: Scalar>: Scalar {
+    /// A value with zero derivatives (a uniform or a derivative-free varying value).
+    fn constant(x: S) -> Self;
+    /// The value at the shading point `(u, v)`.
+    fn value(&self) -> S;
+    /// The derivative in `u` for a parameter step `du`: the divided difference
+    /// `(f(u + du) - f(u))/du` for [`Deriv`], the exact partial for
+    /// [`Grad`](crate::Grad) (which ignores `du`).
+    fn du(&self, du: &S) -> S;
+    /// The derivative in `v` for a parameter step `dv` (see [`Differential::du`]).
+    fn dv(&self, dv: &S) -> S;
+}
+
+/// The divided-difference triple: a value at `(u, v)`, `(u + du, v)` and `(u, v + dv)`.
+///
+/// Every operator and [`Scalar`] method applies to the three components
+/// independently (each is the same expression evaluated at its own point);
+/// `bounds` and `center` are those of the main value `f`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deriv<S> {
+    /// The value at the shading point `(u, v)`.
+    pub f: S,
+    /// The value at `(u + du, v)`.
+    pub fu: S,
+    /// The value at `(u, v + dv)`.
+    pub fv: S,
+}
+
+impl<S> Deriv<S> {
+    /// The triple `(f at (u,v), f at (u+du,v), f at (u,v+dv))`.
+    #[inline]
+    pub fn new(f: S, fu: S, fv: S) -> Self {
+        Deriv { f, fu, fv }
+    }
+
+    /// Apply `g` to each of the three evaluations (the way to lift any
+    /// function of `S` to the triple).
+    #[inline]
+    pub fn map<T>(&self, mut g: impl FnMut(&S) -> T) -> Deriv<T> {
+        Deriv {
+            f: g(&self.f),
+            fu: g(&self.fu),
+            fv: g(&self.fv),
+        }
+    }
+}
+
+impl<S: Scalar> Deriv<S> {
+    /// A value that is the same at all three points (zero derivatives).
+    #[inline]
+    pub fn constant(x: S) -> Self {
+        Deriv {
+            f: x.clone(),
+            fu: x.clone(),
+            fv: x,
+        }
+    }
+
+    /// The value at the shading point.
+    #[inline]
+    pub fn value(&self) -> S {
+        self.f.clone()
+    }
+
+    /// RenderMan's `Du`: `(fu - f)/du`.
+    #[inline]
+    pub fn du(&self, du: &S) -> S {
+        count(Op::Deriv);
+        (self.fu.clone() - self.f.clone()) / du.clone()
+    }
+
+    /// RenderMan's `Dv`: `(fv - f)/dv`.
+    #[inline]
+    pub fn dv(&self, dv: &S) -> S {
+        count(Op::Deriv);
+        (self.fv.clone() - self.f.clone()) / dv.clone()
+    }
+}
+
+impl<S: Scalar> Differential<S> for Deriv<S> {
+    #[inline]
+    fn constant(x: S) -> Self {
+        Deriv::constant(x)
+    }
+    #[inline]
+    fn value(&self) -> S {
+        Deriv::value(self)
+    }
+    #[inline]
+    fn du(&self, du: &S) -> S {
+        Deriv::du(self, du)
+    }
+    #[inline]
+    fn dv(&self, dv: &S) -> S {
+        Deriv::dv(self, dv)
+    }
+}
+
+macro_rules! deriv_binop {
+    ($tr:ident, $m:ident, $op:tt) => {
+        impl<S: Scalar> $tr for Deriv<S> {
+            type Output = Deriv<S>;
+            #[inline]
+            fn $m(self, o: Deriv<S>) -> Deriv<S> {
+                count(Op::Deriv);
+                Deriv { f: self.f $op o.f, fu: self.fu $op o.fu, fv: self.fv $op o.fv }
+            }
+        }
+    };
+}
+deriv_binop!(Add, add, +);
+deriv_binop!(Sub, sub, -);
+deriv_binop!(Mul, mul, *);
+deriv_binop!(Div, div, /);
+
+impl<S: Scalar> Neg for Deriv<S> {
+    type Output = Deriv<S>;
+    #[inline]
+    fn neg(self) -> Deriv<S> {
+        count(Op::Deriv);
+        Deriv {
+            f: -self.f,
+            fu: -self.fu,
+            fv: -self.fv,
+        }
+    }
+}
+
+macro_rules! deriv_f32_op {
+    ($tr:ident, $m:ident, $via:ident) => {
+        /// Arithmetic with a uniform constant (the same as the
+        /// [`Scalar`] method of the matching name).
+        impl<S: Scalar> $tr<f32> for Deriv<S> {
+            type Output = Deriv<S>;
+            #[inline]
+            fn $m(self, c: f32) -> Deriv<S> {
+                Scalar::$via(&self, c)
+            }
+        }
+    };
+}
+deriv_f32_op!(Add, add, add_f32);
+deriv_f32_op!(Sub, sub, sub_f32);
+deriv_f32_op!(Mul, mul, mul_f32);
+deriv_f32_op!(Div, div, div_f32);
+
+/// Methods of one `&self` argument, applied to each component.
+macro_rules! unary {
+    ($($name:ident),* $(,)?) => {
+        $(
+            #[inline]
+            fn $name(&self) -> Self {
+                count(Op::Deriv);
+                Deriv { f: self.f.$name(), fu: self.fu.$name(), fv: self.fv.$name() }
+            }
+        )*
+    };
+}
+
+/// Methods of `&self` and one uniform `f32`, applied to each component.
+macro_rules! with_f32 {
+    ($($name:ident),* $(,)?) => {
+        $(
+            #[inline]
+            fn $name(&self, c: f32) -> Self {
+                count(Op::Deriv);
+                Deriv { f: self.f.$name(c), fu: self.fu.$name(c), fv: self.fv.$name(c) }
+            }
+        )*
+    };
+}
+
+/// Methods of `&self` and one more triple, applied pairwise.
+macro_rules! binary {
+    ($($name:ident),* $(,)?) => {
+        $(
+            #[inline]
+            fn $name(&self, o: &Self) -> Self {
+                count(Op::Deriv);
+                Deriv { f: self.f.$name(&o.f), fu: self.fu.$name(&o.fu), fv: self.fv.$name(&o.fv) }
+            }
+        )*
+    };
+}
+
+impl<S: Scalar> Scalar for Deriv<S> {
+    #[inline]
+    fn cst(x: f32) -> Self {
+        Deriv::constant(S::cst(x))
+    }
+
+    /// The bounds of the main value `f`.
+    #[inline]
+    fn bounds(&self) -> Interval {
+        self.f.bounds()
+    }
+
+    /// The centre of the main value `f`.
+    #[inline]
+    fn center(&self) -> f64 {
+        self.f.center()
+    }
+
+    with_f32!(add_f32, sub_f32, rsub_f32, mul_f32, div_f32, rdiv_f32, log, powf, modulo);
+
+    unary!(
+        sqr,
+        recip,
+        sqrt,
+        inversesqrt,
+        exp,
+        ln,
+        sin,
+        cos,
+        tan,
+        asin,
+        acos,
+        atan,
+        abs,
+        sign,
+        floor,
+        ceil,
+        round,
+        fract,
+    );
+
+    binary!(pow, atan2, min, max);
+
+    #[inline]
+    fn clamp(&self, lo: f32, hi: f32) -> Self {
+        count(Op::Deriv);
+        Deriv {
+            f: self.f.clamp(lo, hi),
+            fu: self.fu.clamp(lo, hi),
+            fv: self.fv.clamp(lo, hi),
+        }
+    }
+
+    #[inline]
+    fn step(edge: &Self, x: &Self) -> Self {
+        count(Op::Deriv);
+        Deriv {
+            f: S::step(&edge.f, &x.f),
+            fu: S::step(&edge.fu, &x.fu),
+            fv: S::step(&edge.fv, &x.fv),
+        }
+    }
+
+    #[inline]
+    fn smoothstep(e0: &Self, e1: &Self, x: &Self) -> Self {
+        count(Op::Deriv);
+        Deriv {
+            f: S::smoothstep(&e0.f, &e1.f, &x.f),
+            fu: S::smoothstep(&e0.fu, &e1.fu, &x.fu),
+            fv: S::smoothstep(&e0.fv, &e1.fv, &x.fv),
+        }
+    }
+
+    #[inline]
+    fn mix(a: &Self, b: &Self, t: &Self) -> Self {
+        count(Op::Deriv);
+        Deriv {
+            f: S::mix(&a.f, &b.f, &t.f),
+            fu: S::mix(&a.fu, &b.fu, &t.fu),
+            fv: S::mix(&a.fv, &b.fv, &t.fv),
+        }
+    }
+
+    /// Certain only when the three masks agree: `True` if all three are
+    /// certainly 1, `False` if all are certainly 0, `Unknown` otherwise
+    /// (then both branches run, as the paper prescribes, so each component
+    /// can follow its own branch in [`Scalar::select`]).
+    #[inline]
+    fn decide(&self) -> Truth {
+        match (self.f.decide(), self.fu.decide(), self.fv.decide()) {
+            (Truth::True, Truth::True, Truth::True) => Truth::True,
+            (Truth::False, Truth::False, Truth::False) => Truth::False,
+            _ => Truth::Unknown,
+        }
+    }
+
+    /// Component-wise `S::select(mask.c, then.c, otherwise.c)`.
+    ///
+    /// Sound because the three components are independent evaluations of the
+    /// same program at three points: at `(u + du, v)` the conditional's value
+    /// is decided by the mask at that point, `mask.fu`, alone, and likewise
+    /// for the other two. A triple whose masks disagree therefore takes the
+    /// `then` value in one component and the `otherwise` value in another,
+    /// which is exactly what evaluating the shader three times would do.
+    #[inline]
+    fn select(mask: &Self, then: &Self, otherwise: &Self) -> Self {
+        count(Op::Deriv);
+        Deriv {
+            f: S::select(&mask.f, &then.f, &otherwise.f),
+            fu: S::select(&mask.fu, &then.fu, &otherwise.fu),
+            fv: S::select(&mask.fv, &then.fv, &otherwise.fv),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Check that an operation on triples equals the operation on each point.
+    fn check_unary(
+        name: &str,
+        op: impl Fn(&Deriv<f64>) -> Deriv<f64>,
+        pt: impl Fn(f64) -> f64,
+        us: &[f64],
+    ) {
+        for &u in us {
+            for du in [1e-3, 0.25, -0.1] {
+                let x = Deriv::new(u, u + du, u - 0.5 * du);
+                let r = op(&x);
+                let want = [pt(u), pt(u + du), pt(u - 0.5 * du)];
+                for (g, w) in [r.f, r.fu, r.fv].into_iter().zip(want) {
+                    assert!(
+                        g.to_bits() == w.to_bits() || (g - w).abs() <= 1e-15 * w.abs(),
+                        "{name}({u}): {g} vs {w}"
+                    );
+                }
+                // du is exactly the divided difference of the point function.
+                let d = r.du(&du);
+                let exact = (pt(u + du) - pt(u)) / du;
+                assert!(
+                    d.to_bits() == exact.to_bits() || (d.is_nan() && exact.is_nan()),
+                    "{name} du at {u}"
+                );
+                let dv = r.dv(&(-0.5 * du));
+                let exact_v = (pt(u - 0.5 * du) - pt(u)) / (-0.5 * du);
+                assert!(
+                    dv.to_bits() == exact_v.to_bits() || (dv.is_nan() && exact_v.is_nan()),
+                    "{name} dv at {u}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn deriv_unary_ops_are_pointwise() {
+        let pos = [0.3, 0.7, 1.5, 4.0];
+        let any = [-2.5, -0.3, 0.2, 0.9, 3.1];
+        let unit = [-0.8, -0.2, 0.1, 0.6];
+        check_unary("sqr", |x| x.sqr(), |x| x * x, &any);
+        check_unary("recip", |x| x.recip(), |x| 1.0 / x, &pos);
+        check_unary("sqrt", |x| x.sqrt(), f64::sqrt, &pos);
+        check_unary("inversesqrt", |x| x.inversesqrt(), |x| 1.0 / x.sqrt(), &pos);
+        check_unary("exp", |x| x.exp(), f64::exp, &any);
+        check_unary("ln", |x| x.ln(), f64::ln, &pos);
+        check_unary("log", |x| x.log(2.0), |x| x.ln() / 2f64.ln(), &pos);
+        check_unary("powf", |x| x.powf(2.5), |x| x.powf(2.5), &pos);
+        check_unary("sin", |x| x.sin(), f64::sin, &any);
+        check_unary("cos", |x| x.cos(), f64::cos, &any);
+        check_unary("tan", |x| x.tan(), f64::tan, &unit);
+        check_unary("asin", |x| x.asin(), f64::asin, &unit);
+        check_unary("acos", |x| x.acos(), f64::acos, &unit);
+        check_unary("atan", |x| x.atan(), f64::atan, &any);
+        check_unary("abs", |x| x.abs(), f64::abs, &any);
+        check_unary("sign", |x| x.sign(), |x| Scalar::sign(&x), &any);
+        check_unary("floor", |x| x.floor(), f64::floor, &any);
+        check_unary("ceil", |x| x.ceil(), f64::ceil, &any);
+        check_unary("round", |x| x.round(), f64::round, &any);
+        check_unary("fract", |x| x.fract(), |x| x - x.floor(), &any);
+        check_unary(
+            "modulo",
+            |x| x.modulo(0.75),
+            |x| Scalar::modulo(&x, 0.75),
+            &any,
+        );
+        check_unary(
+            "clamp",
+            |x| x.clamp(-0.5, 1.0),
+            |x| x.clamp(-0.5, 1.0),
+            &any,
+        );
+        check_unary("add_f32", |x| x.add_f32(2.0), |x| x + 2.0, &any);
+        check_unary("sub_f32", |x| x.sub_f32(2.0), |x| x - 2.0, &any);
+        check_unary("rsub_f32", |x| x.rsub_f32(2.0), |x| 2.0 - x, &any);
+        check_unary("mul_f32", |x| x.mul_f32(3.0), |x| x * 3.0, &any);
+        check_unary("div_f32", |x| x.div_f32(4.0), |x| x / 4.0, &any);
+        check_unary("rdiv_f32", |x| x.rdiv_f32(4.0), |x| 4.0 / x, &pos);
+        check_unary(
+            "op_f32",
+            |x| (*x * 2.0 + 1.0 - 0.5) / 4.0,
+            |x| (x * 2.0 + 1.0 - 0.5) / 4.0,
+            &any,
+        );
+        check_unary("neg", |x| -*x, |x| -x, &any);
+        // Chains: f(u) = sin(u^2) * exp(-u) / (1 + u^2) etc.
+        check_unary(
+            "chain",
+            |x| x.sqr().sin() * (-*x).exp() / x.sqr().add_f32(1.0),
+            |x| (x * x).sin() * (-x).exp() / (x * x + 1.0),
+            &any,
+        );
+        check_unary(
+            "chain2",
+            |x| x.sqrt().ln().atan() + x.powf(1.5).cos(),
+            |x| x.sqrt().ln().atan() + x.powf(1.5).cos(),
+            &pos,
+        );
+    }
+
+    #[test]
+    fn deriv_binary_ops_are_pointwise() {
+        let a = Deriv::new(1.5f64, 1.75, 1.25);
+        let b = Deriv::new(0.5f64, -0.25, 2.0);
+        let t = Deriv::new(0.25f64, 0.5, 0.75);
+        let pairs: [(&str, Deriv<f64>, [f64; 3]); 10] = [
+            ("add", a + b, [2.0, 1.5, 3.25]),
+            ("sub", a - b, [1.0, 2.0, -0.75]),
+            ("mul", a * b, [0.75, -0.4375, 2.5]),
+            ("div", a / b, [3.0, -7.0, 0.625]),
+            (
+                "pow",
+                a.pow(&b),
+                [1.5f64.powf(0.5), 1.75f64.powf(-0.25), 1.25f64.powf(2.0)],
+            ),
+            (
+                "atan2",
+                a.atan2(&b),
+                [1.5f64.atan2(0.5), 1.75f64.atan2(-0.25), 1.25f64.atan2(2.0)],
+            ),
+            ("min", a.min(&b), [0.5, -0.25, 1.25]),
+            ("max", a.max(&b), [1.5, 1.75, 2.0]),
+            (
+                "mix",
+                Deriv::mix(&a, &b, &t),
+                [1.25, 1.75 + 0.5 * (-2.0), 1.25 + 0.75 * 0.75],
+            ),
+            (
+                "smoothstep",
+                Deriv::smoothstep(&b, &Deriv::constant(2.0), &a),
+                [
+                    f64::smoothstep(&0.5, &2.0, &1.5),
+                    f64::smoothstep(&-0.25, &2.0, &1.75),
+                    f64::smoothstep(&2.0, &2.0, &1.25),
+                ],
+            ),
+        ];
+        for (name, r, want) in pairs {
+            for (g, w) in [r.f, r.fu, r.fv].into_iter().zip(want) {
+                assert!(
+                    (g - w).abs() <= 1e-15 * w.abs().max(1.0),
+                    "{name}: {g} vs {w}"
+                );
+            }
+        }
+        let s = Deriv::step(&b, &a);
+        assert_eq!((s.f, s.fu, s.fv), (1.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn deriv_du_dv_are_divided_differences() {
+        // f(u, v) = u^2 v + sin(u v) at (0.7, 1.3), du = 0.01, dv = 0.02.
+        let (u0, v0, du, dv) = (0.7f64, 1.3f64, 0.01f64, 0.02f64);
+        let f = |u: f64, v: f64| u * u * v + (u * v).sin();
+        let u = Deriv::new(u0, u0 + du, u0);
+        let v = Deriv::new(v0, v0, v0 + dv);
+        let r = u.sqr() * v + (u * v).sin();
+        assert_eq!(r.value(), f(u0, v0));
+        assert_eq!(r.du(&du), (f(u0 + du, v0) - f(u0, v0)) / du);
+        assert_eq!(r.dv(&dv), (f(u0, v0 + dv) - f(u0, v0)) / dv);
+        // Through the Differential trait too.
+        assert_eq!(Differential::du(&r, &du), r.du(&du));
+        assert_eq!(
+            <Deriv<f64> as Differential<f64>>::constant(2.0).du(&du),
+            0.0
+        );
+        // Divided differences approach the analytic partials as the step shrinks.
+        let h = 1e-7;
+        let u = Deriv::new(u0, u0 + h, u0);
+        let v = Deriv::new(v0, v0, v0 + h);
+        let r = u.sqr() * v + (u * v).sin();
+        let dfdu = 2.0 * u0 * v0 + v0 * (u0 * v0).cos();
+        let dfdv = u0 * u0 + u0 * (u0 * v0).cos();
+        assert!((r.du(&h) - dfdu).abs() < 1e-5);
+        assert!((r.dv(&h) - dfdv).abs() < 1e-5);
+    }
+
+    #[test]
+    fn deriv_decide_and_select() {
+        let all1 = Deriv::new(1.0f64, 1.0, 1.0);
+        let all0 = Deriv::new(0.0f64, 0.0, 0.0);
+        let mixed = Deriv::new(1.0f64, 0.0, 1.0);
+        assert_eq!(all1.decide(), Truth::True);
+        assert_eq!(all0.decide(), Truth::False);
+        assert_eq!(mixed.decide(), Truth::Unknown);
+        assert_eq!(Deriv::new(0.5f64, 1.0, 1.0).decide(), Truth::Unknown);
+        let a = Deriv::new(10.0f64, 11.0, 12.0);
+        let b = Deriv::new(20.0f64, 21.0, 22.0);
+        let s = Deriv::select(&mixed, &a, &b);
+        assert_eq!((s.f, s.fu, s.fv), (10.0, 21.0, 12.0));
+        // A mask built from step follows each point: |x| via select on a triple
+        // straddling 0 is the pointwise |x|.
+        let x = Deriv::new(0.1f64, -0.2, 0.3);
+        let m = Deriv::step(&Deriv::cst(0.0), &x);
+        let abs = Deriv::select(&m, &x, &-x);
+        assert_eq!((abs.f, abs.fu, abs.fv), (0.1, 0.2, 0.3));
+    }
+
+    #[test]
+    fn deriv_bounds_center_constant() {
+        let d = Deriv::new(2.0f64, 3.0, 4.0);
+        assert_eq!(d.bounds(), 2.0f64.bounds());
+        assert_eq!(d.center(), 2.0);
+        let c = <Deriv<f32> as Scalar>::cst(1.5);
+        assert_eq!((c.f, c.fu, c.fv), (1.5, 1.5, 1.5));
+        assert_eq!(c.du(&0.1), 0.0);
+        let m = d.map(|x| x * 2.0);
+        assert_eq!((m.f, m.fu, m.fv), (4.0, 6.0, 8.0));
+    }
+
+    #[cfg(feature = "op-counter")]
+    #[test]
+    fn deriv_ops_are_counted() {
+        let x = Deriv::new(1.0f64, 2.0, 3.0);
+        let (_, n) = crate::counter::measure(|| (x * x).sin() + x);
+        assert_eq!(n.deriv_ops, 3);
+    }
+}

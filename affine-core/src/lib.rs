@@ -33,3 +33,7 @@ mod vec3;
 
 pub use scalar::{Scalar, Truth};
 pub use interval::{Decoration, Interval, IntervalError};
+pub use deriv::{Deriv, Differential};
+pub use grad::Grad;
+pub use vec3::Vec3;
+pub use color::Color;

@@ -9,6 +9,19 @@
 
 use core::fmt;
 
+mod arith;
+mod blend;
+mod bound;
+mod elementary;
+mod nonsmooth;
+mod scalar_impl;
+mod set;
+#[cfg(test)]
+mod testutil;
+mod trig;
+
+pub use set::Overlap;
+
 /// Whether every input of the computation that produced a value was inside the
 /// domains of the operations applied to it (IEEE 1788's decoration, reduced to
 /// the one question shaders need answered).

@@ -1,0 +1,387 @@
+//! Sparse sorted term storage: merges, the rounding-error accumulator, the
+//! term cap and condensation, and the assembly of a finished form.
+//!
+//! Terms live in a `SmallVec<[(Symbol, f64); 16]>`: forms of up to 16 terms
+//! never touch the heap. A merge of two forms whose lengths add up to at most
+//! 16 writes straight into the result; a longer merge goes through a 33-term
+//! inline scratch buffer and is condensed back under the cap, so with the
+//! default cap no operation allocates.
+
+use core::sync::atomic::{AtomicUsize, Ordering};
+
+use smallvec::{Array, SmallVec};
+
+use super::eft::add_hi;
+use super::symbols::{fresh_symbol, Symbol};
+use super::Affine;
+use crate::interval::Decoration;
+use crate::round::{up, MIN_SUBNORMAL, UNIT_ROUNDOFF};
+
+/// One noise term: `(symbol, coefficient)`.
+pub(crate) type Term = (Symbol, f64);
+
+/// Terms stored inline without allocation.
+pub(crate) const INLINE: usize = 16;
+
+/// The storage of a form's terms.
+pub(crate) type Terms = SmallVec<[Term; INLINE]>;
+
+/// Scratch storage for merges of two full forms (plus one new term).
+pub(crate) type Wide = SmallVec<[Term; 2 * INLINE + 1]>;
+
+/// The default term cap: the inline capacity, so the default never spills.
+pub const DEFAULT_MAX_TERMS: usize = INLINE;
+
+static MAX_TERMS: AtomicUsize = AtomicUsize::new(DEFAULT_MAX_TERMS);
+
+/// Sets the process-wide cap on the number of noise terms of a form.
+///
+/// When an operation's result would have more than `n` terms, its smallest
+/// terms (by magnitude) are condensed, with its new error, into one fresh
+/// symbol whose coefficient is the sum of their magnitudes rounded up. This
+/// keeps the cost of every operation bounded at some loss of correlation.
+/// `n = 0` (or `usize::MAX`) means no cap. Caps above 16 let forms spill to
+/// the heap. Forms already made keep their length until their next operation.
+///
+/// ```
+/// use affine_core::affine::{max_terms, set_max_terms, DEFAULT_MAX_TERMS};
+/// assert_eq!(max_terms(), DEFAULT_MAX_TERMS);
+/// set_max_terms(24);
+/// assert_eq!(max_terms(), 24);
+/// set_max_terms(DEFAULT_MAX_TERMS);
+/// ```
+pub fn set_max_terms(n: usize) {
+    MAX_TERMS.store(if n == 0 { usize::MAX } else { n }, Ordering::Relaxed);
+}
+
+/// The current cap on the number of noise terms (`usize::MAX` when unbounded).
+#[inline]
+pub fn max_terms() -> usize {
+    MAX_TERMS.load(Ordering::Relaxed)
+}
+
+/// Accumulates an upper bound on a sum of non-negative error magnitudes.
+///
+/// `rn` is summed in round-to-nearest: for `n` non-negative terms the computed
+/// sum is at least `S / (1 + gamma_n)`, `gamma_n = n u / (1 - n u)`, so
+/// multiplying by `1 + 2^-20` and stepping up bounds `S` for every
+/// `n < 2^31` terms. `hi` collects bounds that are already rounded up.
+/// A NaN or infinite contribution makes the total non-finite, which the
+/// form assembly turns into the entire form.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct ErrAcc {
+    rn: f64,
+    hi: f64,
+}
+
+/// `1 + 2^-20`: covers the round-to-nearest summation error of `rn`.
+const SUM_SLACK: f64 = 1.0 + 1.0 / 1048576.0;
+
+impl ErrAcc {
+    /// An error known exactly (a TwoSum remainder): adds `|e|`.
+    #[inline(always)]
+    pub(crate) fn exact(&mut self, e: f64) {
+        self.rn += e.abs();
+    }
+
+    /// The result `r` of one round-to-nearest operation: its error is at most
+    /// `u |r|` (relative to the computed value) plus half the smallest
+    /// subnormal (underflow); `MIN_SUBNORMAL` also covers the scaling below.
+    #[inline(always)]
+    pub(crate) fn rounded(&mut self, r: f64) {
+        self.rn += r.abs() * UNIT_ROUNDOFF + MIN_SUBNORMAL;
+    }
+
+    /// A bound `b >= 0` already rounded up (an approximation error).
+    #[inline]
+    pub(crate) fn bound(&mut self, b: f64) {
+        self.hi = add_hi(self.hi, b);
+    }
+
+    /// The accumulated bound (0 when nothing was added).
+    #[inline]
+    pub(crate) fn total(&self) -> f64 {
+        if self.rn == 0.0 {
+            self.hi
+        } else {
+            add_hi(up(self.rn * SUM_SLACK), self.hi)
+        }
+    }
+}
+
+/// Whether `c` is `+-2^k` with a normal result for any normal operand: scaling
+/// by it is exact as long as the product stays normal.
+#[inline]
+pub(crate) fn is_pow2(c: f64) -> bool {
+    c.is_normal() && c.to_bits() & ((1u64 << 52) - 1) == 0
+}
+
+/// The product `c * x` for a power-of-two `c`: exact unless it leaves the
+/// normal range, in which case its rounding is recorded.
+#[inline(always)]
+pub(crate) fn scale_pow2(c: f64, x: f64, acc: &mut ErrAcc) -> f64 {
+    let p = c * x;
+    if !(p.abs() >= f64::MIN_POSITIVE && p.abs() < f64::INFINITY) {
+        acc.rounded(p);
+    }
+    p
+}
+
+/// Merges two sorted term lists into `out`: `fx` maps a coefficient found only
+/// in `x`, `fy` one only in `y`, `fxy` a shared one; each records its rounding
+/// in `acc`. Zero results are dropped.
+#[inline(always)]
+pub(crate) fn merge_into<A: Array<Item = Term>>(
+    x: &[Term],
+    y: &[Term],
+    out: &mut SmallVec<A>,
+    acc: &mut ErrAcc,
+    mut fx: impl FnMut(f64, &mut ErrAcc) -> f64,
+    mut fy: impl FnMut(f64, &mut ErrAcc) -> f64,
+    mut fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
+) {
+    out.reserve(x.len() + y.len());
+    let (mut i, mut j) = (0, 0);
+    while i < x.len() && j < y.len() {
+        let (sx, cx) = x[i];
+        let (sy, cy) = y[j];
+        if sx < sy {
+            push_nz(out, sx, fx(cx, acc));
+            i += 1;
+        } else if sy < sx {
+            push_nz(out, sy, fy(cy, acc));
+            j += 1;
+        } else {
+            push_nz(out, sx, fxy(cx, cy, acc));
+            i += 1;
+            j += 1;
+        }
+    }
+    for &(s, c) in &x[i..] {
+        push_nz(out, s, fx(c, acc));
+    }
+    for &(s, c) in &y[j..] {
+        push_nz(out, s, fy(c, acc));
+    }
+}
+
+/// Maps one sorted term list into `out`, dropping zero results.
+#[inline(always)]
+pub(crate) fn map_into<A: Array<Item = Term>>(
+    x: &[Term],
+    out: &mut SmallVec<A>,
+    acc: &mut ErrAcc,
+    mut f: impl FnMut(f64, &mut ErrAcc) -> f64,
+) {
+    out.reserve(x.len());
+    for &(s, c) in x {
+        push_nz(out, s, f(c, acc));
+    }
+}
+
+#[inline(always)]
+fn push_nz<A: Array<Item = Term>>(out: &mut SmallVec<A>, s: Symbol, c: f64) {
+    if c != 0.0 {
+        out.push((s, c));
+    }
+}
+
+/// Inserts `(s, c)` keeping the list sorted (a fresh symbol usually goes last).
+#[inline]
+fn insert_sorted<A: Array<Item = Term>>(terms: &mut SmallVec<A>, s: Symbol, c: f64) {
+    match terms.last() {
+        Some(&(last, _)) if last > s => {
+            let pos = terms.partition_point(|t| t.0 < s);
+            terms.insert(pos, (s, c));
+        }
+        _ => terms.push((s, c)),
+    }
+}
+
+/// Removes all but the `keep` largest terms (by magnitude, ties broken by
+/// position) and returns an upper bound on the sum of the removed magnitudes.
+/// The kept terms stay sorted. No allocation for up to 33 terms.
+pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usize) -> f64 {
+    let m = terms.len();
+    if m <= keep {
+        return 0.0;
+    }
+    let k = m - keep; // how many to remove: the k smallest
+    let mut mags: SmallVec<[f64; 2 * INLINE + 1]> = terms.iter().map(|t| t.1.abs()).collect();
+    let (_, &mut t, _) = mags.select_nth_unstable_by(k - 1, f64::total_cmp);
+    let less = terms.iter().filter(|x| x.1.abs() < t).count();
+    let mut ties = k - less; // how many of the magnitude-t terms go
+    let mut removed = 0.0;
+    terms.retain(|x| {
+        let a = x.1.abs();
+        let go = a < t || (a == t && ties > 0);
+        if a == t && go {
+            ties -= 1;
+        }
+        if go {
+            removed = add_hi(removed, a);
+        }
+        !go
+    });
+    removed
+}
+
+/// Assembles a form: `x0 + terms + err*e_new` with the cap enforced.
+///
+/// `err` is an upper bound on everything the terms do not represent exactly
+/// (rounding and approximation errors). If `x0` or `err` is not finite the
+/// result is the entire form.
+#[inline]
+pub(crate) fn finish(x0: f64, mut terms: Terms, err: f64, dec: Decoration) -> Affine {
+    if !(x0.is_finite() && err.is_finite()) {
+        return Affine::entire_with(dec);
+    }
+    cap_and_insert(&mut terms, err, max_terms());
+    Affine { x0, terms, entire: false, dec }
+}
+
+/// [`finish`] from the wide scratch buffer (long merges).
+pub(crate) fn finish_wide(x0: f64, mut terms: Wide, err: f64, dec: Decoration) -> Affine {
+    if !(x0.is_finite() && err.is_finite()) {
+        return Affine::entire_with(dec);
+    }
+    cap_and_insert(&mut terms, err, max_terms());
+    Affine { x0, terms: Terms::from_slice(&terms), entire: false, dec }
+}
+
+/// Appends the error term (if `err > 0`) and enforces the cap `cap >= 1`:
+/// if the result would be longer, keeps the `cap - 1` largest terms and puts
+/// the rest, with `err`, into one fresh symbol.
+#[inline]
+pub(crate) fn cap_and_insert<A: Array<Item = Term>>(terms: &mut SmallVec<A>, err: f64, cap: usize) {
+    let extra = usize::from(err > 0.0);
+    if terms.len() + extra <= cap {
+        if extra == 1 {
+            insert_sorted(terms, fresh_symbol(), err);
+        }
+        return;
+    }
+    let removed = condense(terms, cap.max(1) - 1);
+    insert_sorted(terms, fresh_symbol(), add_hi(removed, err));
+}
+
+/// Merges `x` and `y` and finishes the form, using the inline result directly
+/// when the merge fits and the wide scratch buffer otherwise. The centre and
+/// its rounding come from `center`, which runs after the merge (so it can use
+/// what the coefficient closures gathered).
+#[allow(clippy::too_many_arguments)] // reason: the three coefficient maps and the centre are the kernel's whole interface
+#[inline(always)]
+pub(crate) fn merge_finish(
+    x: &[Term],
+    y: &[Term],
+    dec: Decoration,
+    mut acc: ErrAcc,
+    fx: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fy: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
+    center: impl FnOnce(&mut ErrAcc) -> f64,
+) -> Affine {
+    if x.len() + y.len() <= INLINE {
+        let mut out = Terms::new();
+        merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
+        let x0 = center(&mut acc);
+        finish(x0, out, acc.total(), dec)
+    } else {
+        let mut out = Wide::new();
+        merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
+        let x0 = center(&mut acc);
+        finish_wide(x0, out, acc.total(), dec)
+    }
+}
+
+/// Maps `x`'s terms and finishes the form (the one-operand [`merge_finish`]).
+#[inline(always)]
+pub(crate) fn map_finish(
+    x: &[Term],
+    dec: Decoration,
+    mut acc: ErrAcc,
+    f: impl FnMut(f64, &mut ErrAcc) -> f64,
+    center: impl FnOnce(&mut ErrAcc) -> f64,
+) -> Affine {
+    let mut out = Terms::new();
+    map_into(x, &mut out, &mut acc, f);
+    let x0 = center(&mut acc);
+    finish(x0, out, acc.total(), dec)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn syms(n: usize) -> Vec<Symbol> {
+        (0..n).map(|_| fresh_symbol()).collect()
+    }
+
+    #[test]
+    fn condense_keeps_the_largest_in_order() {
+        let s = syms(6);
+        let mut t: Terms = [(s[0], 1.0), (s[1], -5.0), (s[2], 0.5), (s[3], 3.0), (s[4], -0.25), (s[5], 2.0)]
+            .into_iter()
+            .collect();
+        let removed = condense(&mut t, 3);
+        assert_eq!(t.as_slice(), &[(s[1], -5.0), (s[3], 3.0), (s[5], 2.0)]);
+        assert_eq!(removed, 1.75);
+    }
+
+    #[test]
+    fn condense_breaks_ties_by_count() {
+        let s = syms(4);
+        let mut t: Terms = s.iter().map(|&x| (x, 1.0)).collect();
+        let removed = condense(&mut t, 1);
+        assert_eq!(t.len(), 1);
+        assert_eq!(removed, 3.0);
+    }
+
+    #[test]
+    fn cap_and_insert_respects_the_cap() {
+        for cap in 1..6 {
+            let s = syms(8);
+            let mut t: Terms = s.iter().enumerate().map(|(i, &x)| (x, 1.0 + i as f64)).collect();
+            let total: f64 = t.iter().map(|x| x.1).sum();
+            cap_and_insert(&mut t, 0.125, cap);
+            assert_eq!(t.len(), cap);
+            // The radius never shrinks: condensation only moves magnitude around.
+            let after: f64 = t.iter().map(|x| x.1.abs()).sum();
+            assert!(after >= total + 0.125);
+            assert!(t.windows(2).all(|w| w[0].0 < w[1].0));
+        }
+    }
+
+    #[test]
+    fn err_acc_bounds_its_sum() {
+        let mut a = ErrAcc::default();
+        assert_eq!(a.total(), 0.0);
+        a.exact(-1e-17);
+        a.rounded(1.0);
+        a.bound(1e-20);
+        assert!(a.total() >= 1e-17 + UNIT_ROUNDOFF + 1e-20);
+        let mut b = ErrAcc::default();
+        b.rounded(f64::INFINITY);
+        assert!(!b.total().is_finite());
+        let mut c = ErrAcc::default();
+        c.exact(f64::NAN);
+        assert!(!c.total().is_finite());
+    }
+
+    #[test]
+    fn merge_drops_zeros_and_keeps_order() {
+        let s = syms(4);
+        let x: Terms = [(s[0], 1.0), (s[2], 2.0)].into_iter().collect();
+        let y: Terms = [(s[1], 3.0), (s[2], -2.0), (s[3], 4.0)].into_iter().collect();
+        let mut out = Terms::new();
+        let mut acc = ErrAcc::default();
+        merge_into(&x, &y, &mut out, &mut acc, |a, _| a, |b, _| b, |a, b, _| a + b);
+        assert_eq!(out.as_slice(), &[(s[0], 1.0), (s[1], 3.0), (s[3], 4.0)]);
+    }
+
+    #[test]
+    fn powers_of_two() {
+        assert!(is_pow2(2.0) && is_pow2(-0.5) && is_pow2(1.0));
+        assert!(!is_pow2(3.0) && !is_pow2(0.0) && !is_pow2(f64::INFINITY) && !is_pow2(5e-324));
+    }
+}

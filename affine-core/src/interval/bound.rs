@@ -1,0 +1,135 @@
+//! Rounding helpers shared by the interval families: outward bounds of one
+//! correctly rounded result that keep exact zeros exact, the bounds of pi,
+//! and the lift of a uniform constant.
+//!
+//! Every basic operation is rounded to nearest, so the exact result lies
+//! within one float of the computed `r`: `down(r)` / `up(r)` bound it. A zero
+//! result needs care, because stepping it would turn `[0, 1] * [0, 1]` into
+//! `[-5e-324, 1]` and make a later `sqrt` report a domain error:
+//! - a sum or difference that rounds to zero is exactly zero (sums of floats
+//!   are multiples of the smallest subnormal, which is representable);
+//! - a product or quotient that rounds to zero either is exactly zero (an
+//!   operand is zero, or a divisor is infinite, which stands for the limit)
+//!   or underflowed, and then the sign of the rounded zero is the sign of the
+//!   exact result (IEEE 754 keeps the sign of an underflowed result), so one
+//!   side of zero is still exact and only the other needs the smallest
+//!   subnormal.
+
+use super::{Decoration, Interval};
+use crate::round::{down, up, MIN_SUBNORMAL};
+
+/// The largest double below pi (`core::f64::consts::PI` rounds down).
+pub(super) const PI_LO: f64 = core::f64::consts::PI;
+/// The smallest double above pi.
+pub(super) const PI_HI: f64 = f64::from_bits(0x4009_21FB_5444_2D19);
+/// A lower bound of pi/2 (halving is exact).
+pub(super) const HALF_PI_LO: f64 = PI_LO / 2.0;
+/// An upper bound of pi/2.
+pub(super) const HALF_PI_HI: f64 = PI_HI / 2.0;
+
+/// The entire line, decorated: the result of an input entirely outside the domain.
+pub(super) const ENTIRE_OD: Interval =
+    Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY, dec: Decoration::OutsideDomain };
+
+/// A lower bound of the exact value of one rounded `*`, `/` or sum whose
+/// rounded result is `r` (not NaN). `exact0`: the exact value is known to be
+/// zero when `r` is (an operand was zero, or the operation was a sum).
+#[inline]
+pub(super) fn lo_of(r: f64, exact0: bool) -> f64 {
+    if r != 0.0 {
+        down(r)
+    } else if exact0 || r.is_sign_positive() {
+        0.0
+    } else {
+        -MIN_SUBNORMAL
+    }
+}
+
+/// An upper bound of the exact value of one rounded `*`, `/` or sum whose
+/// rounded result is `r` (not NaN); see [`lo_of`].
+#[inline]
+pub(super) fn hi_of(r: f64, exact0: bool) -> f64 {
+    if r != 0.0 {
+        up(r)
+    } else if exact0 || r.is_sign_negative() {
+        0.0
+    } else {
+        MIN_SUBNORMAL
+    }
+}
+
+/// Lower bound of the exact `n / d` (`d` not zero, not both infinite).
+/// A zero quotient is exact when `n` is zero or `d` infinite (the limit).
+#[inline]
+pub(super) fn quot_lo(n: f64, d: f64) -> f64 {
+    lo_of(n / d, n == 0.0 || d.is_infinite())
+}
+
+/// Upper bound of the exact `n / d`; see [`quot_lo`].
+#[inline]
+pub(super) fn quot_hi(n: f64, d: f64) -> f64 {
+    hi_of(n / d, n == 0.0 || d.is_infinite())
+}
+
+/// A uniform constant as an interval. A finite `c` is the point `[c, c]`. A
+/// non-finite one is not a real number: `+inf` (what an overflow produces)
+/// stands for the reals above `f64::MAX`, giving `[MAX, +inf]`, `-inf` gives
+/// `[-inf, -MAX]`, and NaN gives the entire line decorated `OutsideDomain`.
+#[inline]
+pub(super) fn lift(c: f64) -> Interval {
+    if c.is_finite() {
+        Interval { lo: c, hi: c, dec: Decoration::Defined }
+    } else {
+        lift_nonfinite(c)
+    }
+}
+
+#[cold]
+fn lift_nonfinite(c: f64) -> Interval {
+    if c == f64::INFINITY {
+        Interval::raw(f64::MAX, f64::INFINITY, Decoration::Defined)
+    } else if c == f64::NEG_INFINITY {
+        Interval::raw(f64::NEG_INFINITY, -f64::MAX, Decoration::Defined)
+    } else {
+        ENTIRE_OD
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pi_bounds_bracket_pi() {
+        // pi = 3.14159265358979323846...; PI_LO = 3.141592653589793115..., PI_HI = ...3560...
+        assert!(PI_LO < PI_HI && PI_LO.next_up() == PI_HI);
+        assert_eq!(format!("{:.20}", PI_LO), "3.14159265358979311600");
+        assert_eq!(format!("{:.20}", PI_HI), "3.14159265358979356009");
+        assert_eq!(HALF_PI_LO * 2.0, PI_LO);
+    }
+
+    #[test]
+    fn zero_results_keep_their_exact_side() {
+        // 1e-200 * 1e-200 underflows to +0: the exact product is positive.
+        let r = 1e-200 * 1e-200;
+        assert_eq!(lo_of(r, false), 0.0);
+        assert!(hi_of(r, false) > 0.0);
+        let r = -1e-200 * 1e-200;
+        assert!(lo_of(r, false) < 0.0);
+        assert_eq!(hi_of(r, false), 0.0);
+        // An exact zero stays exact on both sides.
+        assert_eq!((lo_of(0.0, true), hi_of(-0.0, true)), (0.0, 0.0));
+        assert_eq!((quot_lo(5.0, f64::INFINITY), quot_hi(-5.0, f64::INFINITY)), (0.0, 0.0));
+        assert!(quot_hi(1e-300, 1e300) > 0.0);
+    }
+
+    #[test]
+    fn lifted_constants() {
+        assert_eq!(lift(2.0), Interval::point(2.0));
+        assert_eq!(lift(f64::INFINITY).lo(), f64::MAX);
+        assert_eq!(lift(f64::NEG_INFINITY).hi(), -f64::MAX);
+        let n = lift(f64::NAN);
+        assert!(n.lo() == f64::NEG_INFINITY && n.hi() == f64::INFINITY);
+        assert_eq!(n.decoration(), Decoration::OutsideDomain);
+    }
+}

@@ -1,0 +1,445 @@
+//! Powers, roots, exponentials and logarithms: `sqr recip sqrt inversesqrt
+//! exp ln log pow powf`.
+//!
+//! Each function is monotone on the pieces of its domain, so each bound is
+//! the function at one endpoint: `sqrt` is rounded to nearest and stepped
+//! once, libm results (`exp ln pow`) are widened by `LIBM_ULPS` on each side.
+//! A few points where IEEE 754 and libm are exact stay exact (`exp(0) = 1`,
+//! `ln(1) = 0`, `0^e`, `1^e`, `x^0`), so that e.g. `ln([1, 2])` starts at 0
+//! and a later `sqrt` sees no negative input.
+//!
+//! Domains follow IEEE 1788 (set-based): the part of the input outside the
+//! domain is dropped and the result decorated
+//! [`OutsideDomain`](crate::Decoration::OutsideDomain); an input entirely
+//! outside gives the entire line with that decoration.
+
+use super::arith::{div, div_by_zero};
+use super::bound::{hi_of, lo_of, quot_hi, quot_lo, ENTIRE_OD};
+use super::{Decoration, Interval};
+use crate::counter::{count, Op};
+use crate::round::{libm_down, libm_up};
+
+const INF: f64 = f64::INFINITY;
+const OD: Decoration = Decoration::OutsideDomain;
+
+/// `x^2`: `[a^2, b^2]` for `a >= 0`, `[b^2, a^2]` for `b <= 0`, and
+/// `[0, max(a^2, b^2)]` across 0 (the dependency `x * x` forgets).
+#[inline]
+pub(super) fn sqr(x: Interval) -> Interval {
+    let (a, b) = (x.lo, x.hi);
+    if a >= 0.0 {
+        Interval::raw(lo_of(a * a, a == 0.0), hi_of(b * b, b == 0.0), x.dec)
+    } else if b <= 0.0 {
+        Interval::raw(lo_of(b * b, b == 0.0), hi_of(a * a, a == 0.0), x.dec)
+    } else {
+        let m = (-a).max(b);
+        Interval::raw(0.0, hi_of(m * m, false), x.dec)
+    }
+}
+
+/// `1 / x`: decreasing on each side of 0, so `[1/b, 1/a]` when 0 is not in
+/// `x`; otherwise the half-lines of [`div_by_zero`], decorated.
+#[inline]
+pub(super) fn recip(x: Interval) -> Interval {
+    if x.lo > 0.0 || x.hi < 0.0 {
+        Interval::raw(quot_lo(1.0, x.hi), quot_hi(1.0, x.lo), x.dec)
+    } else {
+        div_by_zero(Interval::point(1.0), x)
+    }
+}
+
+/// `sqrt` on `[0, inf)`: increasing; IEEE 754 rounds it correctly, and
+/// `sqrt` of a positive float is never zero, so only `sqrt(0)` is exact-zero.
+#[inline]
+pub(super) fn sqrt(x: Interval) -> Interval {
+    if x.hi < 0.0 {
+        return ENTIRE_OD;
+    }
+    let (a, dec) = if x.lo < 0.0 { (0.0, OD) } else { (x.lo, x.dec) };
+    Interval::raw(lo_of(a.sqrt(), true), hi_of(x.hi.sqrt(), true), dec)
+}
+
+/// `1 / sqrt(x)` on `(0, inf)`: decreasing, `[1/sqrt(b), 1/sqrt(a)]`, each
+/// through a rounded square root bounded first (two roundings).
+#[inline]
+pub(super) fn inversesqrt(x: Interval) -> Interval {
+    if x.hi <= 0.0 {
+        return ENTIRE_OD;
+    }
+    // 1/sqrt(b) >= 1/up(sqrt(b)); sqrt(inf) = inf gives the limit 0.
+    let lo = quot_lo(1.0, hi_of(x.hi.sqrt(), true));
+    if x.lo <= 0.0 {
+        Interval::raw(lo, INF, OD)
+    } else {
+        // sqrt(a) of a positive a is at least 2.2e-162, so down() stays positive.
+        Interval::raw(lo, quot_hi(1.0, lo_of(x.lo.sqrt(), true)), x.dec)
+    }
+}
+
+#[inline]
+fn exp_lo(v: f64) -> f64 {
+    if v == 0.0 {
+        1.0
+    } else {
+        // exp > 0: an underflow to 0 keeps the bound 0.
+        libm_down(v.exp()).max(0.0)
+    }
+}
+
+#[inline]
+fn exp_hi(v: f64) -> f64 {
+    if v == 0.0 {
+        1.0
+    } else {
+        libm_up(v.exp())
+    }
+}
+
+/// `exp`: increasing, `[exp(a), exp(b)]`, `exp(-inf) = 0`.
+#[inline]
+pub(super) fn exp(x: Interval) -> Interval {
+    Interval::raw(exp_lo(x.lo), exp_hi(x.hi), x.dec)
+}
+
+#[inline]
+pub(super) fn ln_lo(v: f64) -> f64 {
+    if v == 1.0 {
+        0.0
+    } else {
+        libm_down(v.ln())
+    }
+}
+
+#[inline]
+pub(super) fn ln_hi(v: f64) -> f64 {
+    if v == 1.0 {
+        0.0
+    } else {
+        libm_up(v.ln())
+    }
+}
+
+/// `ln` on `(0, inf)`: increasing, `[ln a, ln b]`; a range reaching 0 or
+/// below gives `[-inf, ln b]`, decorated.
+#[inline]
+pub(super) fn ln(x: Interval) -> Interval {
+    if x.hi <= 0.0 {
+        return ENTIRE_OD;
+    }
+    let hi = ln_hi(x.hi);
+    if x.lo <= 0.0 {
+        Interval::raw(f64::NEG_INFINITY, hi, OD)
+    } else {
+        Interval::raw(ln_lo(x.lo), hi, x.dec)
+    }
+}
+
+/// `log_base(x) = ln(x) / ln(base)`. A base that is not a positive finite
+/// number other than 1 has no logarithm: the entire line, decorated.
+pub(super) fn log(x: Interval, base: f64) -> Interval {
+    if !(base > 0.0 && base.is_finite()) || base == 1.0 {
+        return ENTIRE_OD;
+    }
+    // |ln(base)| >= 5.9e-8 for a base != 1 in f32 or f64 near 1 (>= 1.1e-16),
+    // far more than the two-ulp widening: the enclosure of ln(base) has one sign.
+    let lb = Interval::raw(ln_lo(base), ln_hi(base), Decoration::Defined);
+    div(ln(x), lb)
+}
+
+/// Bounds of the exact `b^e` from libm's `pow`, for `b >= 0`, or `b < 0`
+/// with an integer `e`.
+///
+/// Exact cases (C99 Annex F): `x^0 = 1`, `1^y = 1`, `x^1 = x`, and a base
+/// of 0 or infinity gives exactly 0, 1 or infinity, which are also the
+/// limits the interval bounds need (`0^-1 = inf`, `inf^-1 = 0`). Otherwise
+/// the result is widened by `LIBM_ULPS`; its sign is exact (positive for
+/// `b > 0`, `(-1)^e` for `b < 0`), so it never crosses zero.
+#[inline]
+fn pow_bounds(b: f64, e: f64) -> (f64, f64) {
+    let r = b.powf(e);
+    if e == 0.0 || e == 1.0 || b == 1.0 || b == 0.0 || b.is_infinite() {
+        return (r, r);
+    }
+    let (lo, hi) = (libm_down(r), libm_up(r));
+    if r.is_sign_positive() {
+        (lo.max(0.0), hi)
+    } else {
+        (lo, hi.min(0.0))
+    }
+}
+
+/// `x^e` for a uniform `e` (see [`Interval::powf`]).
+pub(super) fn powf(x: Interval, e: f64) -> Interval {
+    if !e.is_finite() {
+        return ENTIRE_OD;
+    }
+    // Special exponents with their own, tighter or exactly matching, enclosures.
+    if e == 0.0 {
+        return Interval::raw(1.0, 1.0, x.dec);
+    } else if e == 1.0 {
+        return x;
+    } else if e == 2.0 {
+        return sqr(x);
+    } else if e == 0.5 {
+        return sqrt(x);
+    } else if e == -1.0 {
+        return recip(x);
+    } else if e == -0.5 {
+        return inversesqrt(x);
+    }
+    if e == e.trunc() {
+        powi(x, e)
+    } else {
+        powr(x, e)
+    }
+}
+
+/// `x^n` for an integer `n` (an f64 holding one; every f64 of magnitude at
+/// least 2^53 is an even integer, and `%` is exact, so the parity is right).
+///
+/// `n > 0` odd: increasing. `n > 0` even: decreasing for `x <= 0`,
+/// increasing for `x >= 0`, 0 at 0. `n < 0`: the reciprocal of `x^|n|`,
+/// domain `x != 0`; it blows up at 0: to `+inf` from the right, and from the
+/// left to `-inf` (odd) or `+inf` (even).
+fn powi(x: Interval, n: f64) -> Interval {
+    let odd = n % 2.0 != 0.0;
+    let (a, b) = (x.lo, x.hi);
+    if n > 0.0 {
+        if odd || a >= 0.0 {
+            Interval::raw(pow_bounds(a, n).0, pow_bounds(b, n).1, x.dec)
+        } else if b <= 0.0 {
+            Interval::raw(pow_bounds(b, n).0, pow_bounds(a, n).1, x.dec)
+        } else {
+            Interval::raw(0.0, pow_bounds((-a).max(b), n).1, x.dec)
+        }
+    } else if a > 0.0 || (b < 0.0 && odd) {
+        // Decreasing on each side of 0.
+        Interval::raw(pow_bounds(b, n).0, pow_bounds(a, n).1, x.dec)
+    } else if b < 0.0 {
+        // Even, negative side: increasing.
+        Interval::raw(pow_bounds(a, n).0, pow_bounds(b, n).1, x.dec)
+    } else if a == 0.0 && b == 0.0 {
+        ENTIRE_OD
+    } else if a == 0.0 {
+        Interval::raw(pow_bounds(b, n).0, INF, OD)
+    } else if b == 0.0 {
+        if odd {
+            Interval::raw(f64::NEG_INFINITY, pow_bounds(a, n).1, OD)
+        } else {
+            Interval::raw(pow_bounds(a, n).0, INF, OD)
+        }
+    } else if odd {
+        ENTIRE_OD
+    } else {
+        Interval::raw(pow_bounds((-a).max(b), n).0, INF, OD)
+    }
+}
+
+/// `x^e` for a non-integer `e`: domain `x >= 0` for `e > 0` (increasing),
+/// `x > 0` for `e < 0` (decreasing).
+fn powr(x: Interval, e: f64) -> Interval {
+    if e > 0.0 {
+        if x.hi < 0.0 {
+            return ENTIRE_OD;
+        }
+        let (a, dec) = if x.lo < 0.0 { (0.0, OD) } else { (x.lo, x.dec) };
+        Interval::raw(pow_bounds(a, e).0, pow_bounds(x.hi, e).1, dec)
+    } else {
+        if x.hi <= 0.0 {
+            return ENTIRE_OD;
+        }
+        let lo = pow_bounds(x.hi, e).0;
+        if x.lo <= 0.0 {
+            Interval::raw(lo, INF, OD)
+        } else {
+            Interval::raw(lo, pow_bounds(x.lo, e).1, x.dec)
+        }
+    }
+}
+
+/// `x^y` for a varying exponent (see [`Interval::pow`]).
+///
+/// On `x > 0`, `x^y = exp(y ln x)` and `y ln x` is bilinear in `(y, ln x)`,
+/// so the extremes over the box are at its four corners; at `x = 0` the
+/// corners take the limits `0^y` for `y > 0`, `+inf` for `y < 0` and
+/// `0^0 = 1` (the limit of `x^0`), which is IEEE 1788's `0 * inf = 0` in the
+/// product `y ln x`. libm's `pow` gives all of these exactly.
+pub(super) fn pow(x: Interval, y: Interval) -> Interval {
+    let dec = x.dec.combine(y.dec);
+    if y.lo == y.hi {
+        // A point exponent (always finite): the uniform rules, which also
+        // accept negative bases for integer exponents, as `f32::powf` does.
+        let r = powf(x, y.lo);
+        return r.with_decoration(r.dec.combine(dec));
+    }
+    if x.hi < 0.0 {
+        return ENTIRE_OD;
+    }
+    let mut dec = if x.lo < 0.0 { OD } else { dec };
+    // +0.0, not -0.0: pow(-0.0, odd negative) would be -inf.
+    let a = if x.lo <= 0.0 { 0.0 } else { x.lo };
+    let b = x.hi;
+    if b == 0.0 {
+        // Only x = 0 is left, in the domain for y > 0 only, where 0^y = 0.
+        if y.hi <= 0.0 {
+            return ENTIRE_OD;
+        }
+        let dec = if y.lo <= 0.0 { OD } else { dec };
+        return Interval::raw(0.0, 0.0, dec);
+    }
+    if a == 0.0 && y.lo <= 0.0 {
+        dec = OD;
+    }
+    let c = [pow_bounds(a, y.lo), pow_bounds(a, y.hi), pow_bounds(b, y.lo), pow_bounds(b, y.hi)];
+    let lo = c[0].0.min(c[1].0).min(c[2].0.min(c[3].0));
+    let hi = c[0].1.max(c[1].1).max(c[2].1.max(c[3].1));
+    Interval::raw(lo, hi, dec)
+}
+
+impl Interval {
+    /// `x * x` as the tight square: across 0 the lower bound is 0.
+    ///
+    /// ```
+    /// use affine_core::Interval;
+    /// let x = Interval::new(-1.0, 2.0);
+    /// assert_eq!(x.sqr().lo(), 0.0); // x * x would give -2
+    /// assert!(x.sqr().contains(4.0) && x.sqr().hi() <= 4.0 + 1e-15);
+    /// ```
+    #[inline]
+    pub fn sqr(self) -> Interval {
+        count(Op::Interval);
+        sqr(self)
+    }
+
+    /// `1 / x`. A range holding 0 gives the half-line(s) over the rest
+    /// (`1/[0, 2] = [0.5, inf]`, `1/[-1, 1]` the entire line), decorated
+    /// `OutsideDomain`.
+    ///
+    /// ```
+    /// use affine_core::{Decoration, Interval};
+    /// let r = Interval::new(2.0, 4.0).recip();
+    /// assert!(r.contains(0.25) && r.contains(0.5) && r.width() < 0.26);
+    /// let h = Interval::new(0.0, 2.0).recip();
+    /// assert!(h.contains(0.5) && h.hi() == f64::INFINITY);
+    /// assert_eq!(h.decoration(), Decoration::OutsideDomain);
+    /// ```
+    #[inline]
+    pub fn recip(self) -> Interval {
+        count(Op::Interval);
+        recip(self)
+    }
+
+    /// Square root; domain `[0, inf)`.
+    ///
+    /// ```
+    /// use affine_core::{Decoration, Interval};
+    /// let r = Interval::new(4.0, 9.0).sqrt();
+    /// assert!(r.contains(2.0) && r.contains(3.0));
+    /// let c = Interval::new(-1.0, 4.0).sqrt(); // the negative part is dropped
+    /// assert_eq!((c.lo(), c.decoration()), (0.0, Decoration::OutsideDomain));
+    /// assert!(Interval::new(-2.0, -1.0).sqrt().hi().is_infinite());
+    /// ```
+    #[inline]
+    pub fn sqrt(self) -> Interval {
+        count(Op::Interval);
+        sqrt(self)
+    }
+
+    /// `1 / sqrt(x)`; domain `(0, inf)`.
+    ///
+    /// ```
+    /// use affine_core::Interval;
+    /// let r = Interval::new(0.25, 4.0).inversesqrt();
+    /// assert!(r.contains(0.5) && r.contains(2.0) && r.width() < 1.5 + 1e-12);
+    /// assert_eq!(Interval::new(0.0, 4.0).inversesqrt().hi(), f64::INFINITY);
+    /// ```
+    #[inline]
+    pub fn inversesqrt(self) -> Interval {
+        count(Op::Interval);
+        inversesqrt(self)
+    }
+
+    /// Natural exponential; overflows to `[.., inf]`, `exp(-inf) = 0`.
+    ///
+    /// ```
+    /// use affine_core::Interval;
+    /// let r = Interval::new(0.0, 1.0).exp();
+    /// assert_eq!(r.lo(), 1.0);
+    /// assert!(r.contains(std::f64::consts::E) && r.hi() < 2.7182818284591);
+    /// ```
+    #[inline]
+    pub fn exp(self) -> Interval {
+        count(Op::Interval);
+        exp(self)
+    }
+
+    /// Natural logarithm; domain `(0, inf)`, so a range reaching 0 gives `-inf`.
+    ///
+    /// ```
+    /// use affine_core::{Decoration, Interval};
+    /// let r = Interval::new(1.0, std::f64::consts::E).ln();
+    /// assert_eq!(r.lo(), 0.0);
+    /// assert!(r.contains(1.0) && r.hi() < 1.0 + 1e-15);
+    /// let z = Interval::new(0.0, 1.0).ln();
+    /// assert_eq!((z.lo(), z.decoration()), (f64::NEG_INFINITY, Decoration::OutsideDomain));
+    /// ```
+    #[inline]
+    pub fn ln(self) -> Interval {
+        count(Op::Interval);
+        ln(self)
+    }
+
+    /// Logarithm to a uniform `base` (`ln x / ln base`). A base that is not a
+    /// positive finite number other than 1 gives the entire line, decorated.
+    ///
+    /// ```
+    /// use affine_core::{Decoration, Interval};
+    /// let r = Interval::new(8.0, 1024.0).log(2.0f32);
+    /// assert!(r.contains(3.0) && r.contains(10.0) && r.width() < 7.0 + 1e-12);
+    /// assert_eq!(Interval::new(1.0, 2.0).log(1.0).decoration(), Decoration::OutsideDomain);
+    /// ```
+    #[inline]
+    pub fn log(self, base: impl Into<f64>) -> Interval {
+        count(Op::Interval);
+        log(self, base.into())
+    }
+
+    /// `x^y` for a varying exponent (IEEE 1788 `pow`): domain `x > 0`, plus
+    /// `x = 0` with `y > 0`. A point exponent follows [`Interval::powf`]
+    /// instead, which accepts negative bases for integer exponents.
+    ///
+    /// ```
+    /// use affine_core::{Decoration, Interval};
+    /// let r = Interval::new(2.0, 3.0).pow(Interval::new(1.0, 2.0));
+    /// assert!(r.contains(2.0) && r.contains(9.0) && r.width() < 7.0 + 1e-12);
+    /// // [0, 2]^[-1, 1]: 0^y is undefined for y <= 0, and x^-1 blows up near 0.
+    /// let z = Interval::new(0.0, 2.0).pow(Interval::new(-1.0, 1.0));
+    /// assert_eq!((z.lo(), z.hi(), z.decoration()), (0.0, f64::INFINITY, Decoration::OutsideDomain));
+    /// ```
+    #[inline]
+    pub fn pow(self, y: Interval) -> Interval {
+        count(Op::Interval);
+        pow(self, y)
+    }
+
+    /// `x^e` for a uniform exponent `e`. Integer exponents accept every base
+    /// (`x^0 = 1`, even powers are non-negative, odd powers keep the sign;
+    /// negative ones exclude `x = 0`). Other exponents need `x >= 0` (`x > 0`
+    /// when `e < 0`). A non-finite `e` gives the entire line, decorated.
+    ///
+    /// ```
+    /// use affine_core::Interval;
+    /// let c = Interval::new(-2.0, 1.0).powf(3.0);
+    /// assert!(c.contains(-8.0) && c.contains(1.0) && c.width() < 9.0 + 1e-12);
+    /// let e = Interval::new(-2.0, 1.0).powf(4.0f32);
+    /// assert_eq!(e.lo(), 0.0);
+    /// assert!(e.contains(16.0));
+    /// let r = Interval::new(-1.0, 4.0).powf(1.5); // the negative part is dropped
+    /// assert!(r.lo() == 0.0 && r.contains(8.0));
+    /// ```
+    #[inline]
+    pub fn powf(self, e: impl Into<f64>) -> Interval {
+        count(Op::Interval);
+        powf(self, e.into())
+    }
+}

@@ -1,0 +1,121 @@
+//! Shared test machinery: operations as data, input ranges, and range/point cases.
+#![allow(dead_code)] // each test binary uses its own part of the shared machinery
+
+pub mod cases;
+pub mod ops;
+pub mod ranges;
+
+use cases::Case;
+use ops::{Bin, Tern, Un};
+
+/// One containment failure, for the report.
+#[derive(Debug)]
+pub struct Failure {
+    pub what: String,
+}
+
+/// The relative positions sampled in each input range: the endpoints, a regular
+/// grid of 64 steps, and the two points next to each end.
+pub fn positions(n: usize) -> Vec<f64> {
+    let mut v: Vec<f64> = (0..=n).map(|k| k as f64 / n as f64).collect();
+    v.extend([1e-9, 1.0 - 1e-9, 0.5]);
+    v
+}
+
+/// Check one unary operation on one range: endpoints, critical points and 64+ points inside.
+pub fn check_unary<S: Case>(op: Un, lo: f64, hi: f64, failures: &mut Vec<Failure>) {
+    let x = S::input(lo, hi);
+    let r = op.apply(&x);
+    let mut ts = positions(64);
+    // critical points of the main range, as relative positions
+    if hi > lo {
+        for c in op.critical_points(lo, hi) {
+            ts.push((c - lo) / (hi - lo));
+        }
+    }
+    let mut saw_nan = false;
+    for t in ts {
+        let p = op.apply(&S::point(lo, hi, t));
+        if p.center().is_nan() {
+            saw_nan = true;
+        }
+        if let Err(e) = r.check(&p, true) {
+            failures.push(Failure {
+                what: format!("{}: {op:?} on [{lo:e}, {hi:e}] at t={t}: {e}", S::NAME),
+            });
+            return;
+        }
+    }
+    if saw_nan && r.decoration() == affine_core::Decoration::Defined {
+        failures.push(Failure {
+            what: format!(
+                "{}: {op:?} on [{lo:e}, {hi:e}]: a point left the domain but the result is not decorated",
+                S::NAME
+            ),
+        });
+    }
+}
+
+/// Check one binary operation on a pair of independent ranges over a 17 x 17 grid.
+pub fn check_binary<S: Case>(
+    op: Bin,
+    (xlo, xhi): (f64, f64),
+    (ylo, yhi): (f64, f64),
+    failures: &mut Vec<Failure>,
+) {
+    let x = S::input(xlo, xhi);
+    let y = S::input(ylo, yhi);
+    let r = op.apply(&x, &y);
+    let ts = positions(16);
+    for &tx in &ts {
+        for &ty in &ts {
+            let p = op.apply(&S::point(xlo, xhi, tx), &S::point(ylo, yhi, ty));
+            if let Err(e) = r.check(&p, true) {
+                failures.push(Failure {
+                    what: format!(
+                        "{}: {op:?} on x=[{xlo:e}, {xhi:e}] y=[{ylo:e}, {yhi:e}] at ({tx}, {ty}): {e}",
+                        S::NAME
+                    ),
+                });
+                return;
+            }
+        }
+    }
+}
+
+/// Check one ternary operation on three independent ranges over a 9^3 grid.
+pub fn check_ternary<S: Case>(op: Tern, r3: [(f64, f64); 3], failures: &mut Vec<Failure>) {
+    let [(alo, ahi), (blo, bhi), (clo, chi)] = r3;
+    let (a, b, c) = (S::input(alo, ahi), S::input(blo, bhi), S::input(clo, chi));
+    let r = op.apply(&a, &b, &c);
+    let ts = positions(8);
+    for &ta in &ts {
+        for &tb in &ts {
+            for &tc in &ts {
+                let p = op.apply(
+                    &S::point(alo, ahi, ta),
+                    &S::point(blo, bhi, tb),
+                    &S::point(clo, chi, tc),
+                );
+                if let Err(e) = r.check(&p, true) {
+                    failures.push(Failure {
+                        what: format!("{}: {op:?} on {r3:?} at ({ta}, {tb}, {tc}): {e}", S::NAME),
+                    });
+                    return;
+                }
+            }
+        }
+    }
+}
+
+/// Panic with every failure listed, if there is any.
+pub fn report(failures: Vec<Failure>, checked: usize) {
+    if !failures.is_empty() {
+        let shown: Vec<_> = failures.iter().take(40).map(|f| f.what.as_str()).collect();
+        panic!(
+            "{} of {checked} checks failed:\n{}",
+            failures.len(),
+            shown.join("\n")
+        );
+    }
+}

@@ -1,0 +1,230 @@
+//! Every `Scalar` operation as data, so one table drives the tests of every type.
+//!
+//! `Un`, `Bin` and `Tern` name the operations; `apply` runs one on any `Scalar`,
+//! so the same operation runs on the f64 oracle and on the type under test.
+
+use affine_core::Scalar;
+
+/// A one-argument operation (uniform parameters included).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Un {
+    Neg,
+    AddF(f32),
+    SubF(f32),
+    RsubF(f32),
+    MulF(f32),
+    DivF(f32),
+    RdivF(f32),
+    Sqr,
+    Recip,
+    Sqrt,
+    InverseSqrt,
+    Exp,
+    Ln,
+    Log(f32),
+    Powf(f32),
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Abs,
+    Sign,
+    Floor,
+    Ceil,
+    Round,
+    Fract,
+    Modulo(f32),
+    Clamp(f32, f32),
+}
+
+/// A two-argument operation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bin {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    Atan2,
+    Min,
+    Max,
+    Step,
+}
+
+/// A three-argument operation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Tern {
+    Smoothstep,
+    Mix,
+    /// `select(step(a, 0.5), b, c)`: a conditional on a mask derived from the first argument.
+    SelectOnStep,
+}
+
+/// Every one-argument operation, with the uniform parameters the tests use.
+pub const UNARY: &[Un] = &[
+    Un::Neg,
+    Un::AddF(1.5),
+    Un::SubF(-0.25),
+    Un::RsubF(2.0),
+    Un::MulF(-3.0),
+    Un::MulF(1e-3),
+    Un::DivF(7.0),
+    Un::RdivF(1.0),
+    Un::Sqr,
+    Un::Recip,
+    Un::Sqrt,
+    Un::InverseSqrt,
+    Un::Exp,
+    Un::Ln,
+    Un::Log(10.0),
+    Un::Log(0.5),
+    Un::Powf(2.0),
+    Un::Powf(3.0),
+    Un::Powf(-1.0),
+    Un::Powf(-2.0),
+    Un::Powf(0.5),
+    Un::Powf(10.0),
+    Un::Powf(2.5),
+    Un::Powf(0.0),
+    Un::Sin,
+    Un::Cos,
+    Un::Tan,
+    Un::Asin,
+    Un::Acos,
+    Un::Atan,
+    Un::Abs,
+    Un::Sign,
+    Un::Floor,
+    Un::Ceil,
+    Un::Round,
+    Un::Fract,
+    Un::Modulo(1.0),
+    Un::Modulo(0.25),
+    Un::Modulo(-2.0),
+    Un::Clamp(0.0, 1.0),
+    Un::Clamp(-0.5, 0.25),
+];
+
+/// Every two-argument operation.
+pub const BINARY: &[Bin] = &[
+    Bin::Add,
+    Bin::Sub,
+    Bin::Mul,
+    Bin::Div,
+    Bin::Pow,
+    Bin::Atan2,
+    Bin::Min,
+    Bin::Max,
+    Bin::Step,
+];
+
+/// Every three-argument operation.
+pub const TERNARY: &[Tern] = &[Tern::Smoothstep, Tern::Mix, Tern::SelectOnStep];
+
+impl Un {
+    /// Run this operation on any scalar.
+    pub fn apply<T: Scalar>(self, x: &T) -> T {
+        match self {
+            Un::Neg => -x.clone(),
+            Un::AddF(c) => x.add_f32(c),
+            Un::SubF(c) => x.sub_f32(c),
+            Un::RsubF(c) => x.rsub_f32(c),
+            Un::MulF(c) => x.mul_f32(c),
+            Un::DivF(c) => x.div_f32(c),
+            Un::RdivF(c) => x.rdiv_f32(c),
+            Un::Sqr => x.sqr(),
+            Un::Recip => x.recip(),
+            Un::Sqrt => x.sqrt(),
+            Un::InverseSqrt => x.inversesqrt(),
+            Un::Exp => x.exp(),
+            Un::Ln => x.ln(),
+            Un::Log(b) => x.log(b),
+            Un::Powf(e) => x.powf(e),
+            Un::Sin => x.sin(),
+            Un::Cos => x.cos(),
+            Un::Tan => x.tan(),
+            Un::Asin => x.asin(),
+            Un::Acos => x.acos(),
+            Un::Atan => x.atan(),
+            Un::Abs => x.abs(),
+            Un::Sign => x.sign(),
+            Un::Floor => x.floor(),
+            Un::Ceil => x.ceil(),
+            Un::Round => x.round(),
+            Un::Fract => x.fract(),
+            Un::Modulo(m) => x.modulo(m),
+            Un::Clamp(lo, hi) => x.clamp(lo, hi),
+        }
+    }
+
+    /// The points where this operation jumps, bends or peaks, inside `[lo, hi]`
+    /// (sampled in addition to the regular grid).
+    pub fn critical_points(self, lo: f64, hi: f64) -> Vec<f64> {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        let mut pts = vec![0.0, -0.0, 1.0, -1.0];
+        match self {
+            Un::Sin | Un::Cos | Un::Tan => {
+                let (a, b) = ((lo / FRAC_PI_2).floor(), (hi / FRAC_PI_2).ceil());
+                if (b - a).abs() < 64.0 {
+                    let mut k = a;
+                    while k <= b {
+                        pts.push(k * FRAC_PI_2);
+                        k += 1.0;
+                    }
+                }
+                pts.push(PI);
+            }
+            Un::Floor | Un::Ceil | Un::Round | Un::Fract | Un::Modulo(_) => {
+                let (a, b) = (lo.floor(), hi.ceil());
+                if (b - a).abs() < 64.0 {
+                    let mut k = a;
+                    while k <= b {
+                        pts.extend([k, k - 0.5, k + 0.5, k.next_down(), k.next_up()]);
+                        k += 0.25;
+                    }
+                }
+            }
+            Un::Clamp(a, b) => pts.extend([a as f64, b as f64]),
+            _ => {}
+        }
+        pts.retain(|p| *p >= lo && *p <= hi);
+        pts
+    }
+}
+
+impl Bin {
+    /// Run this operation on any scalar.
+    pub fn apply<T: Scalar>(self, x: &T, y: &T) -> T {
+        match self {
+            Bin::Add => x.clone() + y.clone(),
+            Bin::Sub => x.clone() - y.clone(),
+            Bin::Mul => x.clone() * y.clone(),
+            Bin::Div => x.clone() / y.clone(),
+            Bin::Pow => x.pow(y),
+            Bin::Atan2 => x.atan2(y),
+            Bin::Min => x.min(y),
+            Bin::Max => x.max(y),
+            Bin::Step => T::step(x, y),
+        }
+    }
+}
+
+impl Tern {
+    /// Run this operation on any scalar.
+    pub fn apply<T: Scalar>(self, a: &T, b: &T, c: &T) -> T {
+        match self {
+            Tern::Smoothstep => T::smoothstep(a, b, c),
+            Tern::Mix => T::mix(a, b, c),
+            Tern::SelectOnStep => {
+                let mask = T::step(a, &T::cst(0.5));
+                match mask.decide() {
+                    affine_core::Truth::True => b.clone(),
+                    affine_core::Truth::False => c.clone(),
+                    affine_core::Truth::Unknown => T::select(&mask, b, c),
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,269 @@
+//! The catalogue of built-in functions: names, signatures and the globals they read implicitly.
+//!
+//! Signatures follow RenderMan: floats promote to colours and points where a colour or a
+//! point is expected, integers promote to floats. `mix` works on every value type.
+
+use crate::ast::{Global, Ty};
+
+macro_rules! builtins {
+    ($($variant:ident => $name:literal,)*) => {
+        /// A built-in function of the shading language.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        #[allow(missing_docs)]
+        pub enum Builtin { $($variant,)* }
+
+        impl Builtin {
+            /// Every built-in.
+            pub const ALL: &'static [Builtin] = &[$(Builtin::$variant,)*];
+            /// The name in shader bodies.
+            pub fn name(self) -> &'static str {
+                match self { $(Builtin::$variant => $name,)* }
+            }
+        }
+    };
+}
+
+builtins! {
+    Abs => "abs", Sign => "sign", Floor => "floor", Ceil => "ceil", Round => "round",
+    Fract => "fract", Sqrt => "sqrt", Inversesqrt => "inversesqrt", Exp => "exp", Log => "log",
+    Sin => "sin", Cos => "cos", Tan => "tan", Asin => "asin", Acos => "acos", Atan => "atan",
+    Radians => "radians", Degrees => "degrees",
+    Min => "min", Max => "max", Pow => "pow", Modulo => "modulo", Step => "step",
+    Clamp => "clamp", Smoothstep => "smoothstep", Mix => "mix",
+    Dot => "dot", Cross => "cross", Length => "length", Distance => "distance",
+    Normalize => "normalize", Faceforward => "faceforward", Reflect => "reflect", Refract => "refract",
+    Color => "color", Point => "point", Vector => "vector", Normal => "normal",
+    Ambient => "ambient", Diffuse => "diffuse", Specular => "specular", Phong => "phong",
+    Du => "Du", Dv => "Dv", Deriv => "Deriv", Calculatenormal => "calculatenormal", Area => "area",
+}
+
+/// A checked call: the type each argument is converted to, and the result type.
+pub struct Signature {
+    /// The argument types after promotion.
+    pub args: Vec<Ty>,
+    /// The result type.
+    pub ret: Ty,
+}
+
+impl Builtin {
+    /// The built-in called `name`.
+    pub fn from_name(name: &str) -> Option<Builtin> {
+        Builtin::ALL.iter().copied().find(|b| b.name() == name)
+    }
+
+    /// Whether this is one of the derivative operators (the seeds of the derivative cone).
+    pub fn is_derivative(self) -> bool {
+        matches!(
+            self,
+            Builtin::Du | Builtin::Dv | Builtin::Deriv | Builtin::Calculatenormal | Builtin::Area
+        )
+    }
+
+    /// Whether this reads the lights (and so the shaded point `P`).
+    pub fn is_lighting(self) -> bool {
+        matches!(self, Builtin::Diffuse | Builtin::Specular | Builtin::Phong)
+    }
+
+    /// The globals read implicitly, beside the arguments.
+    pub fn implicit_reads(self, argc: usize) -> &'static [Global] {
+        match self {
+            Builtin::Diffuse | Builtin::Specular | Builtin::Phong => &[Global::P],
+            Builtin::Faceforward if argc == 2 => &[Global::Ng],
+            Builtin::Du | Builtin::Calculatenormal | Builtin::Area => &[Global::Du, Global::Dv],
+            Builtin::Dv | Builtin::Deriv => &[Global::Du, Global::Dv],
+            _ => &[],
+        }
+    }
+
+    /// Which arguments must be uniform (the runtime takes them as `f32`).
+    pub fn uniform_args(self) -> &'static [usize] {
+        match self {
+            Builtin::Specular | Builtin::Phong => &[2],
+            _ => &[],
+        }
+    }
+
+    /// Check the argument types; on error, a lowercase message.
+    pub fn signature(self, args: &[Ty]) -> Result<Signature, String> {
+        use Ty::*;
+        let n = args.len();
+        let arity = |ok: &[usize]| -> Result<(), String> {
+            if ok.contains(&n) {
+                Ok(())
+            } else {
+                let want = ok.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(" or ");
+                let s = if ok == [1] { "" } else { "s" };
+                Err(format!("`{}` takes {want} argument{s}, found {n}", self.name()))
+            }
+        };
+        let fixed = |want: &[Ty], ret: Ty| -> Result<Signature, String> {
+            for (i, (&have, &w)) in args.iter().zip(want).enumerate() {
+                if !promotes(have, w) {
+                    return Err(format!(
+                        "argument {} of `{}` must be a {}, found a {}",
+                        i + 1,
+                        self.name(),
+                        w.name(),
+                        have.name()
+                    ));
+                }
+            }
+            Ok(Signature { args: want.to_vec(), ret })
+        };
+        match self {
+            Builtin::Abs | Builtin::Sign | Builtin::Floor | Builtin::Ceil | Builtin::Round
+            | Builtin::Fract | Builtin::Sqrt | Builtin::Inversesqrt | Builtin::Exp | Builtin::Sin
+            | Builtin::Cos | Builtin::Tan | Builtin::Asin | Builtin::Acos | Builtin::Radians
+            | Builtin::Degrees => {
+                arity(&[1])?;
+                fixed(&[Float], Float)
+            }
+            Builtin::Log | Builtin::Atan => {
+                arity(&[1, 2])?;
+                fixed(&[Float, Float][..n], Float)
+            }
+            Builtin::Min | Builtin::Max | Builtin::Pow | Builtin::Modulo | Builtin::Step => {
+                arity(&[2])?;
+                fixed(&[Float, Float], Float)
+            }
+            Builtin::Clamp | Builtin::Smoothstep => {
+                arity(&[3])?;
+                fixed(&[Float, Float, Float], Float)
+            }
+            Builtin::Mix => {
+                arity(&[3])?;
+                let t = join(args[0], args[1]).ok_or_else(|| {
+                    format!(
+                        "`mix` needs two values of one type, found a {} and a {}",
+                        args[0].name(),
+                        args[1].name()
+                    )
+                })?;
+                fixed(&[t, t, Float], t)
+            }
+            Builtin::Dot | Builtin::Distance => {
+                arity(&[2])?;
+                fixed(&[Vec3, Vec3], Float)
+            }
+            Builtin::Cross | Builtin::Reflect => {
+                arity(&[2])?;
+                fixed(&[Vec3, Vec3], Vec3)
+            }
+            Builtin::Length | Builtin::Area => {
+                arity(&[1])?;
+                fixed(&[Vec3], Float)
+            }
+            Builtin::Normalize | Builtin::Calculatenormal => {
+                arity(&[1])?;
+                fixed(&[Vec3], Vec3)
+            }
+            Builtin::Faceforward => {
+                arity(&[2, 3])?;
+                fixed(&[Vec3, Vec3, Vec3][..n], Vec3)
+            }
+            Builtin::Refract => {
+                arity(&[3])?;
+                fixed(&[Vec3, Vec3, Float], Vec3)
+            }
+            Builtin::Color | Builtin::Point | Builtin::Vector | Builtin::Normal => {
+                arity(&[1, 3])?;
+                let ret = if self == Builtin::Color { Color } else { Vec3 };
+                fixed(&[Float, Float, Float][..n], ret)
+            }
+            Builtin::Ambient => {
+                arity(&[0])?;
+                fixed(&[], Color)
+            }
+            Builtin::Diffuse => {
+                arity(&[1])?;
+                fixed(&[Vec3], Color)
+            }
+            Builtin::Specular | Builtin::Phong => {
+                arity(&[3])?;
+                fixed(&[Vec3, Vec3, Float], Color)
+            }
+            Builtin::Du | Builtin::Dv => {
+                arity(&[1])?;
+                match args[0] {
+                    Int | Float => fixed(&[Float], Float),
+                    Color => fixed(&[Color], Color),
+                    Vec3 => fixed(&[Vec3], Vec3),
+                    other => Err(format!(
+                        "`{}` takes a float, colour or point, found a {}",
+                        self.name(),
+                        other.name()
+                    )),
+                }
+            }
+            Builtin::Deriv => {
+                arity(&[2])?;
+                fixed(&[Float, Float], Float)
+            }
+        }
+    }
+}
+
+/// Whether a value of type `have` may stand where `want` is expected (RenderMan promotion).
+pub fn promotes(have: Ty, want: Ty) -> bool {
+    have == want
+        || (have == Ty::Int && matches!(want, Ty::Float | Ty::Color | Ty::Vec3))
+        || (have == Ty::Float && matches!(want, Ty::Color | Ty::Vec3))
+}
+
+/// The common type of two values in arithmetic, if they mix.
+pub fn join(a: Ty, b: Ty) -> Option<Ty> {
+    if promotes(a, b) {
+        Some(b)
+    } else if promotes(b, a) {
+        Some(a)
+    } else {
+        None
+    }
+}
+
+/// The closest known name within edit distance 2, for "did you mean" hints.
+pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let mut best: Option<(usize, &str)> = None;
+    for c in candidates {
+        let d = edit_distance(&name.to_lowercase(), &c.to_lowercase());
+        let limit = if name.len() <= 3 { 1 } else { 2 };
+        if d <= limit && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, c));
+        }
+    }
+    best.map(|(_, c)| c)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, &cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != cb);
+            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn arity_and_promotion() {
+        assert!(Builtin::Sin.signature(&[Ty::Float, Ty::Float]).is_err());
+        let s = Builtin::Mix.signature(&[Ty::Float, Ty::Color, Ty::Float]).unwrap();
+        assert_eq!(s.ret, Ty::Color);
+        assert!(Builtin::Normalize.signature(&[Ty::Color]).is_err());
+        assert_eq!(Builtin::Color.signature(&[Ty::Int]).unwrap().ret, Ty::Color);
+    }
+
+    #[test]
+    fn suggestions() {
+        assert_eq!(suggest("normalise", Builtin::ALL.iter().map(|b| b.name())), Some("normalize"));
+        assert_eq!(suggest("zzzzzz", Builtin::ALL.iter().map(|b| b.name())), None);
+    }
+}

@@ -1,0 +1,308 @@
+//! The error collector and the catalogue of messages.
+//!
+//! Every problem the macro can report is a [`Problem`]: a lowercase message naming the
+//! construct and a `hint:` saying what to write instead. [`Errors`] gathers all the
+//! independent problems of one stage so that the user sees them together.
+
+use proc_macro2::Span;
+
+/// Everything the macro can complain about.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Problem {
+    /// A Rust construct outside the language (`match`, `return`, closures, `loop`, ...).
+    Unsupported {
+        /// What it is (`match`, `a closure`, ...).
+        what: &'static str,
+        /// What to write instead.
+        instead: &'static str,
+    },
+    /// An identifier that is no variable, parameter or global.
+    UnknownName {
+        /// The name.
+        name: String,
+        /// A close known name.
+        suggestion: Option<String>,
+    },
+    /// A call of something that is no built-in or helper.
+    UnknownFunction {
+        /// The name.
+        name: String,
+        /// A close known name.
+        suggestion: Option<String>,
+    },
+    /// Wrong arity or argument type of a call.
+    BadCall(String),
+    /// Operands that do not mix, or a value where another type is expected.
+    TypeMismatch(String),
+    /// Assigning a value of the wrong type.
+    AssignType {
+        /// The variable.
+        name: String,
+        /// Its type.
+        want: &'static str,
+        /// The value's type.
+        have: &'static str,
+    },
+    /// Writing a read-only global.
+    ReadOnlyGlobal(String),
+    /// Writing a parameter.
+    ReadOnlyParam(String),
+    /// Writing an immutable `let`.
+    Immutable(String),
+    /// A varying value stored into a `Uniform<..>` variable.
+    VaryingIntoUniform(String),
+    /// `==` / `!=` on varying floats.
+    VaryingEquality,
+    /// A `for` loop whose bounds are varying.
+    VaryingForBounds,
+    /// A uniform argument of a built-in that must be uniform.
+    VaryingArgument {
+        /// The built-in.
+        func: &'static str,
+        /// Which argument (1-based).
+        index: usize,
+    },
+    /// `Du` (and friends) of a uniform expression: always 0.
+    UniformDerivative(&'static str),
+    /// A derivative inside a derivative's argument.
+    NestedDerivative(&'static str),
+    /// A parameter without `= default`.
+    MissingDefault(String),
+    /// A parameter type outside the language.
+    BadParamType(String),
+    /// Two parameters with one name.
+    DuplicateParam(String),
+    /// A parameter default that is not a uniform constant.
+    BadDefault,
+    /// A surface inside a surface.
+    NestedSurface,
+    /// A helper calling itself.
+    Recursion(String),
+    /// `let` without a value.
+    LetWithoutValue(String),
+    /// A statement that computes a value and drops it.
+    UselessStatement,
+    /// An unknown attribute on a surface.
+    BadAttribute,
+    /// A helper whose body does not end in a value.
+    MissingResult(String),
+    /// A condition that is not a comparison or a boolean.
+    NotACondition(&'static str),
+    /// A `for` loop over something other than `lo..hi`.
+    BadForRange,
+    /// A field that does not exist.
+    BadField {
+        /// The field.
+        field: String,
+        /// The value's type.
+        ty: &'static str,
+    },
+    /// An item other than `surface` or `fn`.
+    BadItem,
+}
+
+impl Problem {
+    /// The message and the hint.
+    pub fn render(&self) -> (String, String) {
+        use Problem::*;
+        match self {
+            Unsupported { what, instead } => {
+                (format!("{what} is not part of the shading language"), (*instead).to_string())
+            }
+            UnknownName { name, suggestion } => (
+                format!("unknown variable or global `{name}`"),
+                match suggestion {
+                    Some(s) => format!("did you mean `{s}`?"),
+                    None => "declare it with `let` first; the globals are P N Ng I E s t u v du dv dPdu dPdv Cs Os L Cl, and Ci Oi".into(),
+                },
+            ),
+            UnknownFunction { name, suggestion } => (
+                format!("unknown function `{name}`"),
+                match suggestion {
+                    Some(s) => format!("did you mean `{s}`?"),
+                    None => "call a built-in (sin, mix, normalize, diffuse, ...) or define a helper `fn` in the same `shader!`".into(),
+                },
+            ),
+            BadCall(m) => (m.clone(), "check the built-in's arguments in DESIGN.md section 4".into()),
+            TypeMismatch(m) => (m.clone(), "convert explicitly: `color(x)`, `point(x)`, or use a component such as `.x` or `.r`".into()),
+            AssignType { name, want, have } => (
+                format!("cannot assign a {have} to `{name}`, which is a {want}"),
+                match (*want, *have) {
+                    ("float", "colour") | ("float", "point") => "take a component (`.r`, `.x`) or a function of it such as `length(..)`".into(),
+                    _ => format!("declare a new variable for the {have}: `let name = ...;`"),
+                },
+            ),
+            ReadOnlyGlobal(g) => (
+                format!("the global `{g}` is read-only"),
+                format!("copy it into a variable first: `let mut my_{} = {g};` (only `Ci`, `Oi` and `N` may be written)", g.to_lowercase()),
+            ),
+            ReadOnlyParam(p) => (
+                format!("the parameter `{p}` is read-only"),
+                format!("copy it into a variable first: `let mut {p}2 = {p};`"),
+            ),
+            Immutable(v) => (
+                format!("cannot assign twice to the immutable variable `{v}`"),
+                format!("declare it with `let mut {v} = ...;`"),
+            ),
+            VaryingIntoUniform(v) => (
+                format!("cannot store a varying value in `{v}`, which must stay uniform"),
+                "`Uniform<..>` and `i32` variables are uniform: drop the annotation (a plain `let` may vary), or compute the value from parameters and constants only".into(),
+            ),
+            VaryingEquality => (
+                "`==` and `!=` on varying values are not supported".into(),
+                "a varying value is a range: compare with `<`, `<=`, `>` or `>=`, e.g. `abs(a - b) < 1e-4`".into(),
+            ),
+            VaryingForBounds => (
+                "the bounds of a `for` loop must be uniform".into(),
+                "use `while cond { ... }` for a loop that depends on varying values".into(),
+            ),
+            VaryingArgument { func, index } => (
+                format!("argument {index} of `{func}` must be uniform"),
+                "pass a parameter or a constant".into(),
+            ),
+            UniformDerivative(f) => (
+                format!("`{f}` of a uniform expression is always zero"),
+                "differentiate something that varies over the surface (s, t, P, ...), or write `0.0`".into(),
+            ),
+            NestedDerivative(f) => (
+                format!("`{f}` of a value that is itself a derivative is not supported"),
+                "derivatives are one level deep (divided differences of the surface globals); differentiate the original expression".into(),
+            ),
+            MissingDefault(p) => (
+                format!("the parameter `{p}` has no default value"),
+                format!("every parameter needs one, e.g. `{p}: f32 = 1.0`"),
+            ),
+            BadParamType(t) => (
+                format!("`{t}` is not a shader parameter type"),
+                "use one of f32, Color, Point, Vector, Normal, i32, bool".into(),
+            ),
+            DuplicateParam(p) => (
+                format!("the parameter `{p}` is declared twice"),
+                "rename one of them".into(),
+            ),
+            BadDefault => (
+                "a parameter default must be a constant".into(),
+                "use literals, `PI`, constructors such as `color(1.0, 1.0, 1.0)` and built-ins of them".into(),
+            ),
+            NestedSurface => (
+                "a surface cannot be declared inside another surface".into(),
+                "move it to the top level of the `shader!` block".into(),
+            ),
+            Recursion(f) => (
+                format!("the helper `{f}` calls itself"),
+                "helpers are inlined and cannot recurse; write the repetition as a `for` loop".into(),
+            ),
+            LetWithoutValue(v) => (
+                format!("`let {v}` needs an initial value"),
+                format!("write `let mut {v} = 0.0;` (or a colour/point)"),
+            ),
+            UselessStatement => (
+                "this statement computes a value and drops it".into(),
+                "assign it: `let x = ...;` or `Ci = ...;`".into(),
+            ),
+            BadAttribute => (
+                "unknown attribute on a surface".into(),
+                "only doc comments and `#[derivatives(deriv)]` / `#[derivatives(grad)]` are allowed".into(),
+            ),
+            MissingResult(f) => (
+                format!("the helper `{f}` must end with the value it returns"),
+                "end the body with an expression without `;`".into(),
+            ),
+            NotACondition(t) => (
+                format!("expected a condition, found a {t}"),
+                "compare it: `x > 0.0`".into(),
+            ),
+            BadForRange => (
+                "a `for` loop must run over `lo..hi`".into(),
+                "write `for i in 0..n { ... }` with integer bounds".into(),
+            ),
+            BadField { field, ty } => (
+                format!("a {ty} has no field `{field}`"),
+                "points have `.x .y .z`, colours `.r .g .b`".into(),
+            ),
+            BadItem => (
+                "expected `surface` or `fn`".into(),
+                "write `[pub] surface name(param: f32 = 1.0, ...) { ... }` or a helper `fn name(x: f32) -> f32 { ... }`".into(),
+            ),
+        }
+    }
+
+    /// The compile error at `span`.
+    pub fn at(&self, span: Span) -> syn::Error {
+        let (msg, hint) = self.render();
+        syn::Error::new(span, format!("{msg}\nhint: {hint}"))
+    }
+}
+
+/// Collects the independent errors of one stage.
+#[derive(Default)]
+#[must_use = "errors must be reported with `finish`"]
+pub struct Errors {
+    list: Vec<syn::Error>,
+}
+
+impl Errors {
+    /// No errors yet.
+    pub fn new() -> Self {
+        Errors::default()
+    }
+
+    /// Record a problem at a span.
+    pub fn report(&mut self, span: Span, p: Problem) {
+        self.list.push(p.at(span));
+    }
+
+    /// Record a ready error (from `syn`).
+    pub fn push(&mut self, e: syn::Error) {
+        self.list.push(e);
+    }
+
+    /// Whether nothing was reported.
+    pub fn is_empty(&self) -> bool {
+        self.list.is_empty()
+    }
+
+    /// Move every error of `other` into this one.
+    pub fn extend(&mut self, other: Errors) {
+        self.list.extend(other.list);
+    }
+
+    /// `Ok` if nothing was reported, else all errors combined into one.
+    pub fn finish(self) -> syn::Result<()> {
+        let mut it = self.list.into_iter();
+        match it.next() {
+            None => Ok(()),
+            Some(mut first) => {
+                for e in it {
+                    first.combine(e);
+                }
+                Err(first)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_message_is_lowercase_with_a_hint() {
+        let p = Problem::Unsupported { what: "`match`", instead: "use `if`" };
+        let (m, h) = p.render();
+        assert!(m.starts_with('`') || m.chars().next().unwrap().is_lowercase());
+        assert!(!h.is_empty());
+        let e = p.at(Span::call_site()).to_string();
+        assert!(e.contains("\nhint: use `if`"), "{e}");
+    }
+
+    #[test]
+    fn errors_combine() {
+        let mut e = Errors::new();
+        assert!(e.is_empty());
+        e.report(Span::call_site(), Problem::VaryingEquality);
+        e.report(Span::call_site(), Problem::BadAttribute);
+        let err = e.finish().unwrap_err();
+        assert_eq!(err.into_iter().count(), 2);
+    }
+}

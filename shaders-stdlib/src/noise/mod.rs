@@ -1,0 +1,4 @@
+//! Noise (being assembled).
+pub mod bound;
+pub mod perlin;
+pub mod rig;

@@ -1,0 +1,248 @@
+//! A minimal rigorous interval for the noise internals: `[lo, hi]` with f64
+//! endpoints and outward rounding (from `affine_core::round`) on every
+//! operation, so it encloses the exact real result.
+//!
+//! It exists so the noise formula can run, unchanged, on enclosures (of a box,
+//! or of a single point to get a rigorous point value) without going through
+//! the full [`Interval`](affine_core::Interval) type and its decorations: the
+//! noise inputs here are always finite and the local coordinates lie in
+//! `[0, 1]`. It adds two noise-specific tight operations: the fade over a
+//! sub-range of `[0, 1]` (monotone, so exact at the endpoints) and the exact
+//! range of a lerp with an independent weight in `[0, 1]`.
+
+use core::ops::{Add, Mul, Neg, Sub};
+
+use affine_core::round::{add_down, add_up, mul_down, mul_up, sub_down, sub_up};
+
+use super::perlin::Num;
+
+/// A rigorous interval `[lo, hi]` (finite endpoints expected).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct R {
+    /// Lower bound.
+    pub lo: f64,
+    /// Upper bound.
+    pub hi: f64,
+}
+
+impl R {
+    /// `[lo, hi]`.
+    #[inline(always)]
+    pub fn new(lo: f64, hi: f64) -> R {
+        debug_assert!(lo <= hi, "R::new({lo}, {hi})");
+        R { lo, hi }
+    }
+    /// The point `[x, x]`.
+    #[inline(always)]
+    pub fn point(x: f64) -> R {
+        R { lo: x, hi: x }
+    }
+    /// Smallest interval holding both.
+    #[inline(always)]
+    pub fn hull(self, o: R) -> R {
+        R { lo: self.lo.min(o.lo), hi: self.hi.max(o.hi) }
+    }
+    /// Intersection; both must enclose the same quantity, so it is non-empty
+    /// in exact arithmetic (an empty result can only come from a bug, and we
+    /// return the hull then, to stay sound).
+    #[inline(always)]
+    pub fn meet(self, o: R) -> R {
+        let lo = self.lo.max(o.lo);
+        let hi = self.hi.min(o.hi);
+        if lo <= hi {
+            R { lo, hi }
+        } else {
+            self.hull(o)
+        }
+    }
+    /// Upper bound of the midpoint's distance to the endpoints.
+    #[inline(always)]
+    pub fn rad(self) -> f64 {
+        let m = self.mid();
+        sub_up(self.hi, m).max(sub_up(m, self.lo))
+    }
+    /// The midpoint (rounded; not a bound).
+    #[inline(always)]
+    pub fn mid(self) -> f64 {
+        0.5 * self.lo + 0.5 * self.hi
+    }
+    /// `hi - lo`, rounded up.
+    #[inline(always)]
+    pub fn width(self) -> f64 {
+        sub_up(self.hi, self.lo)
+    }
+    /// Largest absolute value.
+    #[inline(always)]
+    pub fn mag(self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
+    }
+    /// `self` times the exact constant `c`.
+    #[inline(always)]
+    pub fn scale(self, c: f64) -> R {
+        if c >= 0.0 {
+            R { lo: mul_down(self.lo, c), hi: mul_up(self.hi, c) }
+        } else {
+            R { lo: mul_down(self.hi, c), hi: mul_up(self.lo, c) }
+        }
+    }
+    /// Clamp into `[a, b]` (both ends; `a <= b`).
+    #[inline(always)]
+    pub fn clamp(self, a: f64, b: f64) -> R {
+        let lo = self.lo.max(a).min(b);
+        let hi = self.hi.min(b).max(a);
+        R { lo, hi: hi.max(lo) }
+    }
+}
+
+impl Add for R {
+    type Output = R;
+    #[inline(always)]
+    fn add(self, o: R) -> R {
+        R { lo: add_down(self.lo, o.lo), hi: add_up(self.hi, o.hi) }
+    }
+}
+
+impl Sub for R {
+    type Output = R;
+    #[inline(always)]
+    fn sub(self, o: R) -> R {
+        R { lo: sub_down(self.lo, o.hi), hi: sub_up(self.hi, o.lo) }
+    }
+}
+
+impl Neg for R {
+    type Output = R;
+    #[inline(always)]
+    fn neg(self) -> R {
+        R { lo: -self.hi, hi: -self.lo }
+    }
+}
+
+impl Mul for R {
+    type Output = R;
+    #[inline(always)]
+    fn mul(self, o: R) -> R {
+        if self.lo >= 0.0 && o.lo >= 0.0 {
+            return R { lo: mul_down(self.lo, o.lo), hi: mul_up(self.hi, o.hi) };
+        }
+        let (a, b, c, d) = (self.lo, self.hi, o.lo, o.hi);
+        let lo = mul_down(a, c).min(mul_down(a, d)).min(mul_down(b, c)).min(mul_down(b, d));
+        let hi = mul_up(a, c).max(mul_up(a, d)).max(mul_up(b, c)).max(mul_up(b, d));
+        R { lo, hi }
+    }
+}
+
+/// Rigorous enclosure of `fade(t)` at one point `t`, by the Horner form
+/// `t^3 (t (6t - 15) + 10)` in outward-rounded arithmetic.
+#[inline(always)]
+fn fade_at(t: f64) -> R {
+    let x = R::point(t);
+    x * x * x * (x * (x.scale(6.0) - R::point(15.0)) + R::point(10.0))
+}
+
+/// Rigorous enclosure of `t (1 - t)` at one point.
+#[inline(always)]
+fn q_at(t: f64) -> R {
+    let x = R::point(t);
+    x * (R::point(1.0) - x)
+}
+
+impl Num for R {
+    #[inline(always)]
+    fn k(x: f32) -> Self {
+        R::point(x as f64)
+    }
+
+    /// `fade` is increasing on `[0, 1]` (`fade' = 30 t^2 (1-t)^2 >= 0`), so over
+    /// `[a, b]` inside `[0, 1]` its exact range is `[fade(a), fade(b)]`; each
+    /// endpoint value is itself enclosed by rigorous Horner evaluation.
+    /// Outside `[0, 1]` (never used by the noise) the interval Horner form.
+    #[inline(always)]
+    fn fade(self) -> Self {
+        if self.lo >= 0.0 && self.hi <= 1.0 {
+            R { lo: fade_at(self.lo).lo.max(0.0), hi: fade_at(self.hi).hi.min(1.0) }
+        } else {
+            let x = self;
+            x * x * x * (x * (x.scale(6.0) - R::point(15.0)) + R::point(10.0))
+        }
+    }
+
+    /// `fade' = 30 q^2` with `q = t (1 - t)`; `q` increases on `[0, 1/2]` and
+    /// decreases on `[1/2, 1]` (maximum `1/4`), so over `[a, b]` in `[0, 1]` its
+    /// range is spanned by `q(a)`, `q(b)` and `1/4` when `1/2` is inside.
+    #[inline(always)]
+    fn dfade(self) -> Self {
+        let q = if self.lo >= 0.0 && self.hi <= 1.0 {
+            let (qa, qb) = (q_at(self.lo), q_at(self.hi));
+            let lo = qa.lo.min(qb.lo).max(0.0);
+            let hi = if self.lo <= 0.5 && 0.5 <= self.hi { 0.25 } else { qa.hi.max(qb.hi) };
+            R { lo, hi }
+        } else {
+            let q = self * (R::point(1.0) - self);
+            // q^2 >= 0 whatever q's sign.
+            let m = q.mag();
+            return R { lo: 0.0, hi: mul_up(mul_up(m, m), 30.0) };
+        };
+        (q * q).scale(30.0)
+    }
+
+    /// The exact range of `(1-u) a + u b` over independent `u` in `[u0, u1]`
+    /// inside `[0, 1]`, `a` in `A`, `b` in `B`: for fixed `u` both weights are
+    /// non-negative, so the minimum over `a, b` is `(1-u) A.lo + u B.lo`, which
+    /// is linear in `u` and so minimal at `u0` or `u1`; likewise the maximum.
+    /// (The naive `A + U (B - A)` counts `A` twice and is wider.)
+    #[inline(always)]
+    fn lerp(u: Self, a: Self, b: Self) -> Self {
+        if !(u.lo >= 0.0 && u.hi <= 1.0) {
+            return a + u * (b - a);
+        }
+        let at = |w: f64, x: f64, y: f64| {
+            let w = R::point(w);
+            R::point(x) + w * (R::point(y) - R::point(x))
+        };
+        let l0 = at(u.lo, a.lo, b.lo);
+        let l1 = at(u.hi, a.lo, b.lo);
+        let h0 = at(u.lo, a.hi, b.hi);
+        let h1 = at(u.hi, a.hi, b.hi);
+        R { lo: l0.lo.min(l1.lo), hi: h0.hi.max(h1.hi) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fade_encloses_points() {
+        for i in 0..=1000 {
+            let a = i as f64 / 1000.0;
+            let b = (a + 0.0371).min(1.0);
+            let r = R::new(a, b).fade();
+            let dr = R::new(a, b).dfade();
+            for j in 0..=50 {
+                let t = a + (b - a) * j as f64 / 50.0;
+                assert!(r.lo <= t.fade() && t.fade() <= r.hi);
+                assert!(dr.lo <= t.dfade() && t.dfade() <= dr.hi);
+            }
+        }
+    }
+
+    #[test]
+    fn lerp_is_exact_range_and_sound() {
+        let (u, a, b) = (R::new(0.2, 0.7), R::new(-1.0, 0.5), R::new(0.25, 2.0));
+        let r = R::lerp(u, a, b);
+        let naive = a + u * (b - a);
+        assert!(r.width() < naive.width());
+        for i in 0..=20 {
+            for j in 0..=20 {
+                for k in 0..=20 {
+                    let uu = 0.2 + 0.5 * i as f64 / 20.0;
+                    let aa = -1.0 + 1.5 * j as f64 / 20.0;
+                    let bb = 0.25 + 1.75 * k as f64 / 20.0;
+                    let v = aa + uu * (bb - aa);
+                    assert!(r.lo <= v + 1e-15 && v - 1e-15 <= r.hi);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,167 @@
+//! Lights and the lighting built-ins `ambient`, `diffuse`, `specular`, `phong`.
+//!
+//! Lights are uniform (`f32`); the built-ins work over every [`Real`], lifting the
+//! light data once. The definitions are RenderMan's, with `illuminance(P, N, PI/2)`
+//! spelled out: a light contributes only where it is on the side `N` faces
+//! (`N . L > 0`), which `diffuse` gets from `max(0, N . L)` and `specular`/`phong`
+//! from the mask `step(0, N . L)` (on ranges the mask encloses both cases).
+//! `N` and `V` are expected to be unit vectors, as in RenderMan's definitions.
+
+use affine_core::{Color, Vec3};
+
+use super::Real;
+
+/// What kind of light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LightKind {
+    /// Light from everywhere: only `ambient()` sees it.
+    Ambient,
+    /// Light from infinitely far, travelling along `direction` (RenderMan's `to - from`).
+    Distant {
+        /// The direction the light travels.
+        direction: Vec3<f32>,
+    },
+    /// Light from a point.
+    Point {
+        /// Its position.
+        position: Vec3<f32>,
+    },
+}
+
+/// One light: a kind and a colour (intensity included).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Where it shines from.
+    pub kind: LightKind,
+    /// Its colour times its intensity.
+    pub color: Color<f32>,
+}
+
+impl Light {
+    /// An ambient light.
+    pub fn ambient(intensity: f32) -> Light {
+        Light { kind: LightKind::Ambient, color: Color::cst(intensity, intensity, intensity) }
+    }
+
+    /// A white distant light travelling along `direction`.
+    pub fn distant(direction: [f32; 3], intensity: f32) -> Light {
+        let [x, y, z] = direction;
+        Light {
+            kind: LightKind::Distant { direction: Vec3::new(x, y, z) },
+            color: Color::cst(intensity, intensity, intensity),
+        }
+    }
+
+    /// A white point light at `position`.
+    pub fn point(position: [f32; 3], intensity: f32) -> Light {
+        let [x, y, z] = position;
+        Light {
+            kind: LightKind::Point { position: Vec3::new(x, y, z) },
+            color: Color::cst(intensity, intensity, intensity),
+        }
+    }
+
+    /// `L` at `p`: the (unnormalized) direction from `p` towards the light;
+    /// `None` for ambient lights.
+    pub fn direction_from<T: Real>(&self, p: &Vec3<T>) -> Option<Vec3<T>> {
+        match self.kind {
+            LightKind::Ambient => None,
+            LightKind::Distant { direction } => Some(lift_v(&(-direction))),
+            LightKind::Point { position } => Some(lift_v::<T>(&position) - p.clone()),
+        }
+    }
+}
+
+/// The lights of a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lights {
+    /// Every light.
+    pub lights: Vec<Light>,
+}
+
+impl Lights {
+    /// These lights.
+    pub fn new(lights: Vec<Light>) -> Lights {
+        Lights { lights }
+    }
+
+    /// No light at all (everything shades black but the emission).
+    pub fn none() -> Lights {
+        Lights { lights: Vec::new() }
+    }
+
+    /// The first non-ambient light, which fills the globals `L` and `Cl`.
+    pub fn first_direct(&self) -> Option<&Light> {
+        self.lights.iter().find(|l| l.kind != LightKind::Ambient)
+    }
+}
+
+impl Default for Lights {
+    /// The figures' lighting: ambient 0.2 plus a white distant light of intensity 1
+    /// shining from the upper left front (`(-1, 1, 1)` towards the origin).
+    fn default() -> Lights {
+        Lights::new(vec![Light::ambient(0.2), Light::distant([1.0, -1.0, -1.0], 1.0)])
+    }
+}
+
+fn lift_v<T: Real>(v: &Vec3<f32>) -> Vec3<T> {
+    Vec3::new(T::cst(v.x), T::cst(v.y), T::cst(v.z))
+}
+
+fn lift_c<T: Real>(c: &Color<f32>) -> Color<T> {
+    Color::new(T::cst(c.r), T::cst(c.g), T::cst(c.b))
+}
+
+fn zero<T: Real>() -> Color<T> {
+    Color::new(T::cst(0.0), T::cst(0.0), T::cst(0.0))
+}
+
+/// `ambient()`: the sum of the ambient lights (uniform).
+pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
+    let mut c = Color::cst(0.0, 0.0, 0.0);
+    for l in lights.lights.iter().filter(|l| l.kind == LightKind::Ambient) {
+        c = c + l.color;
+    }
+    lift_c(&c)
+}
+
+/// `diffuse(N)`: `sum Cl * max(0, N . normalize(L))` over the non-ambient lights.
+pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
+    let mut c = zero::<T>();
+    for l in &lights.lights {
+        let Some(dir) = l.direction_from(p) else { continue };
+        let k = n.dot(&dir.normalize()).max(&T::cst(0.0));
+        c = c + lift_c::<T>(&l.color).scale(&k);
+    }
+    c
+}
+
+/// `specular(N, V, roughness)`: RenderMan's Blinn model,
+/// `sum Cl * [N.L > 0] * max(0, N . H)^(1/roughness)`, `H = normalize(normalize(L) + V)`.
+pub fn specular<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, v: &Vec3<T>, roughness: f32) -> Color<T> {
+    let mut c = zero::<T>();
+    for l in &lights.lights {
+        let Some(dir) = l.direction_from(p) else { continue };
+        let ln = dir.normalize();
+        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+        let h = (ln + v.clone()).normalize();
+        let k = n.dot(&h).max(&T::cst(0.0)).powf(1.0 / roughness) * facing;
+        c = c + lift_c::<T>(&l.color).scale(&k);
+    }
+    c
+}
+
+/// `phong(N, V, size)`: `sum Cl * [N.L > 0] * max(0, R . normalize(L))^size`,
+/// `R = reflect(-V, N)`.
+pub fn phong<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, v: &Vec3<T>, size: f32) -> Color<T> {
+    let mut c = zero::<T>();
+    let r = (-v.clone()).reflect(n);
+    for l in &lights.lights {
+        let Some(dir) = l.direction_from(p) else { continue };
+        let ln = dir.normalize();
+        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+        let k = r.dot(&ln).max(&T::cst(0.0)).powf(size) * facing;
+        c = c + lift_c::<T>(&l.color).scale(&k);
+    }
+    c
+}

@@ -1,0 +1,102 @@
+//! What a surface supplies, the reference [`Plane`], and the [`shade`] driver.
+
+use affine_core::{Color, Deriv, Grad, Vec3};
+
+use super::{DerivKind, GlobalSet, Globals, Lights, ShadeInput, Shaded, Shader, Real};
+
+/// A parametric surface: the globals as functions of the parameters `(u, v)`.
+///
+/// `globals` is generic over the number type so that one definition serves points,
+/// ranges and the derivative carriers: [`shade`] calls it with `T = S` for the plain
+/// globals and with `T = Deriv<S>` (seeded `u = (u, u + du, u)`, `v = (v, v, v + dv)`)
+/// or `T = Grad<S>` (seeded `du/du = 1`, `dv/dv = 1`) for the derivative copies.
+pub trait Surface {
+    /// The globals at `(u, v)` with parameter steps `du`, `dv`. Only the members of
+    /// `needs` have to be meaningful.
+    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T>;
+}
+
+/// The reference surface: the unit square of the plane `z = 0`, seen from a fixed eye.
+///
+/// `P = (u, v, 0)`, `s = u`, `t = v`, `N = Ng = (0, 0, 1)`, `dPdu = (1, 0, 0)`,
+/// `dPdv = (0, 1, 0)`, `I = P - E`, `Cs`/`Os` from the fields.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plane {
+    /// The eye position `E`.
+    pub eye: [f32; 3],
+    /// The surface colour `Cs`.
+    pub color: [f32; 3],
+    /// The surface opacity `Os`.
+    pub opacity: [f32; 3],
+}
+
+impl Default for Plane {
+    /// Eye at `(0.5, 0.5, 2)` above the square's centre, white, opaque.
+    fn default() -> Plane {
+        Plane { eye: [0.5, 0.5, 2.0], color: [1.0; 3], opacity: [1.0; 3] }
+    }
+}
+
+impl Surface for Plane {
+    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, _needs: GlobalSet) -> Globals<T> {
+        let c = |x: f32| T::cst(x);
+        let p = Vec3::new(u.clone(), v.clone(), c(0.0));
+        let e = Vec3::cst(self.eye[0], self.eye[1], self.eye[2]);
+        let mut g = Globals::zero();
+        g.i = p.clone() - e.clone();
+        g.p = p;
+        g.e = e;
+        g.n = Vec3::cst(0.0, 0.0, 1.0);
+        g.ng = Vec3::cst(0.0, 0.0, 1.0);
+        g.s = u.clone();
+        g.t = v.clone();
+        g.u = u.clone();
+        g.v = v.clone();
+        g.du = c(du);
+        g.dv = c(dv);
+        g.dpdu = Vec3::cst(1.0, 0.0, 0.0);
+        g.dpdv = Vec3::cst(0.0, 1.0, 0.0);
+        g.cs = Color::cst(self.color[0], self.color[1], self.color[2]);
+        g.os = Color::cst(self.opacity[0], self.opacity[1], self.opacity[2]);
+        g
+    }
+}
+
+fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
+    if let Some(l) = lights.first_direct() {
+        if let Some(d) = l.direction_from(&g.p) {
+            g.l = d;
+        }
+        g.cl = Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b));
+    }
+    g
+}
+
+/// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
+/// parameter steps `du`, `dv`: computes the globals the shader needs, their
+/// derivative copies if it needs any, and runs it.
+pub fn shade<Sh, Su, S>(shader: &Sh, surface: &Su, u: S, v: S, du: f32, dv: f32, lights: &Lights) -> Shaded<S>
+where
+    Sh: Shader + ?Sized,
+    Su: Surface + ?Sized,
+    S: Real,
+{
+    let needs = Sh::NEEDS;
+    let globals = with_lights(surface.globals(&u, &v, du, dv, needs.read), lights);
+    let mut input = ShadeInput::new(globals, lights);
+    if !needs.deriv.is_empty() {
+        match needs.kind {
+            DerivKind::Deriv => {
+                let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
+                let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
+                input.deriv = Some(with_lights(surface.globals(&ud, &vd, du, dv, needs.deriv), lights));
+            }
+            DerivKind::Grad => {
+                let ug = Grad::variable_u(u.clone());
+                let vg = Grad::variable_v(v.clone());
+                input.grad = Some(with_lights(surface.globals(&ug, &vg, du, dv, needs.deriv), lights));
+            }
+        }
+    }
+    shader.shade(&input)
+}
