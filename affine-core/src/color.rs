@@ -378,3 +378,56 @@ mod tests {
         assert_eq!(Color::from(p), c);
     }
 }
+
+/// Containment of Color operations over Interval and Affine inputs.
+#[cfg(test)]
+mod range_tests {
+    use super::Color;
+    use crate::point::range_case;
+    use crate::Scalar;
+
+    /// The colour made of `x[i..i + 3]`.
+    fn c3<S: Scalar>(x: &[S], i: usize) -> Color<S> {
+        Color::new(x[i].clone(), x[i + 1].clone(), x[i + 2].clone())
+    }
+
+    /// All channels of the colours, in order.
+    fn flat<S: Scalar>(cs: &[Color<S>]) -> Vec<S> {
+        cs.iter().flat_map(|c| c.clone().to_array()).collect()
+    }
+
+    #[test]
+    fn color_range_ops() {
+        range_case!(
+            "color ops",
+            [
+                (0.1, 0.3),
+                (0.4, 0.5),
+                (0.8, 1.0),
+                (0.5, 0.9),
+                (0.2, 0.25),
+                (0.6, 0.7),
+                (0.3, 0.8)
+            ],
+            |x| {
+                let (a, b, t) = (c3(x, 0), c3(x, 3), x[6].clone());
+                let mut out = flat(&[
+                    a.clone() + b.clone(),
+                    a.clone() - b.clone(),
+                    a.clone() * b.clone(),
+                    a.clone() / b.clone(),
+                    a.clone() * t.clone(),
+                    a.clone() / t.clone(),
+                    a.scale(&t),
+                    a.mul_f32(0.3),
+                    a.div_f32(7.0),
+                    -a.clone(),
+                    Color::mix(&a, &b, &t),
+                    Color::select(&S::step(&S::cst(0.5), &t), &a, &b),
+                ]);
+                out.extend([a.average(), a.luminance()]);
+                out
+            }
+        );
+    }
+}

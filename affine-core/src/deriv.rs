@@ -550,3 +550,97 @@ mod tests {
         assert_eq!(n.deriv_ops, 3);
     }
 }
+
+/// Containment of Deriv triples over Interval and Affine regions.
+#[cfg(test)]
+mod range_tests {
+    use super::Deriv;
+    use crate::point::range_case;
+    use crate::Scalar;
+
+    /// `u` as a triple for the step `du = 0.01`: `(u, u + du, u)`.
+    fn tu<S: Scalar>(u: &S) -> Deriv<S> {
+        Deriv::new(u.clone(), u.add_f32(0.01), u.clone())
+    }
+
+    /// `v` as a triple for the step `dv = 0.02`: `(v, v, v + dv)`.
+    fn tv<S: Scalar>(v: &S) -> Deriv<S> {
+        Deriv::new(v.clone(), v.clone(), v.add_f32(0.02))
+    }
+
+    /// The three components and both divided differences.
+    fn out<S: Scalar>(d: &Deriv<S>) -> Vec<S> {
+        vec![
+            d.f.clone(),
+            d.fu.clone(),
+            d.fv.clone(),
+            d.du(&S::cst(0.01)),
+            d.dv(&S::cst(0.02)),
+        ]
+    }
+
+    #[test]
+    fn deriv_range_unary() {
+        range_case!("deriv unary", [(0.3, 0.34), (1.2, 1.25)], |x| {
+            let (u, v) = (tu(&x[0]), tv(&x[1]));
+            let w = u.clone() * v.clone();
+            [
+                w.sqr(),
+                w.recip(),
+                w.sqrt(),
+                w.inversesqrt(),
+                w.exp(),
+                w.ln(),
+                w.log(10.0),
+                w.powf(2.5),
+                w.sin(),
+                w.cos(),
+                w.tan(),
+                w.asin(),
+                w.acos(),
+                w.atan(),
+                (w.clone() - v.clone()).abs(),
+                (w.clone() - v.clone()).sign(),
+                w.mul_f32(3.0).floor(),
+                w.mul_f32(3.0).ceil(),
+                w.mul_f32(3.0).round(),
+                w.mul_f32(3.0).fract(),
+                w.modulo(0.25),
+                w.clamp(0.0, 0.4),
+                w.rdiv_f32(2.0),
+                w.rsub_f32(2.0),
+            ]
+            .iter()
+            .flat_map(out)
+            .collect()
+        });
+    }
+
+    #[test]
+    fn deriv_range_binary_and_chain() {
+        range_case!("deriv binary", [(0.3, 0.34), (1.2, 1.25)], |x| {
+            let (u, v) = (tu(&x[0]), tv(&x[1]));
+            let chain = (u.sqr() * v.clone()).sin() * (-u.clone()).exp() / v.sqr().add_f32(1.0)
+                + u.sqrt() * v.ln();
+            let mask = Deriv::step(&u.mul_f32(4.0), &v);
+            [
+                u.clone() + v.clone(),
+                u.clone() - v.clone(),
+                u.clone() * v.clone(),
+                u.clone() / v.clone(),
+                u.pow(&v),
+                u.atan2(&v),
+                u.min(&v.mul_f32(0.27)),
+                u.max(&v.mul_f32(0.27)),
+                Deriv::step(&v.mul_f32(0.27), &u),
+                Deriv::smoothstep(&u, &v, &v.mul_f32(0.8)),
+                Deriv::mix(&u, &v, &u),
+                Deriv::select(&mask, &u.sin(), &v.cos()),
+                chain,
+            ]
+            .iter()
+            .flat_map(out)
+            .collect()
+        });
+    }
+}

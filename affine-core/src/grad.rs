@@ -376,6 +376,11 @@ impl<S: Scalar> Scalar for Grad<S> {
     #[inline]
     fn powf(&self, e: f32) -> Self {
         let z = self.f.powf(e);
+        if e == 0.0 {
+            // f^0 = 1 everywhere (IEEE pow(x, 0) = 1 even at 0): flat, with
+            // no 0 * f^-1 to turn into NaN at a zero base.
+            return Grad::flat(z);
+        }
         let em1 = e as f64 - 1.0;
         let k = if (em1 as f32) as f64 == em1 {
             self.f.powf(em1 as f32).mul_f32(e)
@@ -924,6 +929,8 @@ mod tests {
         assert_eq!((z.f, z.du), (0.0, 0.0));
         let z = Grad::variable_u(0.0f64).powf(1.0);
         assert_eq!((z.f, z.du), (0.0, 1.0));
+        let z = Grad::variable_u(0.0f64).powf(0.0);
+        assert_eq!((z.f, z.du, z.dv), (1.0, 0.0, 0.0));
     }
 
     #[test]
@@ -952,5 +959,116 @@ mod tests {
         let x = Grad::variable_u(1.0f64);
         let (_, n) = crate::counter::measure(|| (x * x).sin() + x);
         assert_eq!(n.grad_ops, 3);
+    }
+}
+
+/// Containment of Grad values and partials over Interval and Affine regions:
+/// the partials of a range Grad must enclose the f64 partials at every
+/// sampled point.
+#[cfg(test)]
+mod range_tests {
+    use super::Grad;
+    use crate::point::range_case;
+    use crate::Scalar;
+
+    /// Value and both partials.
+    fn out<S: Scalar>(g: &Grad<S>) -> Vec<S> {
+        vec![g.f.clone(), g.du.clone(), g.dv.clone()]
+    }
+
+    #[test]
+    fn grad_range_smooth() {
+        range_case!("grad smooth", [(0.3, 0.34), (1.2, 1.25)], |x| {
+            let (u, v) = (
+                Grad::variable_u(x[0].clone()),
+                Grad::variable_v(x[1].clone()),
+            );
+            let w = u.clone() * v.clone();
+            let chain = (u.sqr() * v.clone()).sin() * (-u.clone()).exp() / v.sqr().add_f32(1.0)
+                + u.sqrt() * v.ln();
+            [
+                w.sqr(),
+                w.recip(),
+                w.sqrt(),
+                w.inversesqrt(),
+                w.exp(),
+                w.ln(),
+                w.log(10.0),
+                w.powf(2.5),
+                w.powf(-1.0),
+                w.sin(),
+                w.cos(),
+                w.tan(),
+                w.asin(),
+                w.acos(),
+                w.atan(),
+                w.rdiv_f32(2.0),
+                w.rsub_f32(2.0),
+                w.div_f32(3.0),
+                u.clone() + v.clone(),
+                u.clone() - v.clone(),
+                u.clone() / v.clone(),
+                u.pow(&v),
+                v.pow(&u),
+                u.atan2(&v),
+                v.atan2(&(u.clone() - Grad::cst(0.5))),
+                Grad::mix(&u, &v, &u),
+                Grad::smoothstep(&u, &v, &v.mul_f32(0.8)),
+                chain,
+            ]
+            .iter()
+            .flat_map(out)
+            .collect()
+        });
+    }
+
+    #[test]
+    fn grad_range_non_smooth() {
+        // u - 0.32 changes sign inside the region, so every switch below
+        // happens inside it: both sides' partials must be enclosed.
+        range_case!("grad non-smooth", [(0.3, 0.34), (1.2, 1.25)], |x| {
+            let (u, v) = (
+                Grad::variable_u(x[0].clone()),
+                Grad::variable_v(x[1].clone()),
+            );
+            let d = u.sub_f32(0.32) * v.clone();
+            let other = u.rsub_f32(0.64) * v.sqr();
+            [
+                d.abs(),
+                d.sign(),
+                d.mul_f32(10.0).floor(),
+                d.mul_f32(10.0).fract(),
+                d.modulo(0.01),
+                u.min(&other.div_f32(1.5)),
+                u.max(&other.div_f32(1.5)),
+                d.clamp(-0.01, 0.01),
+                d.clamp(0.0, 1.0),
+                Grad::step(&Grad::cst(0.0), &d),
+                Grad::smoothstep(&Grad::cst(-0.01), &Grad::cst(0.01), &d),
+                Grad::select(&Grad::step(&Grad::cst(0.0), &d), &u.sin(), &v.cos()),
+            ]
+            .iter()
+            .flat_map(out)
+            .collect()
+        });
+    }
+
+    #[test]
+    fn grad_range_vectors() {
+        // A Vec3 of Grads: the normal of a sphere patch, P = (cos u sin v, sin u sin v, cos v),
+        // N = dP/du x dP/dv, normalized.
+        range_case!("grad vec3", [(0.3, 0.34), (1.2, 1.25)], |x| {
+            let (u, v) = (
+                Grad::variable_u(x[0].clone()),
+                Grad::variable_v(x[1].clone()),
+            );
+            let p = crate::Vec3::new(u.cos() * v.sin(), u.sin() * v.sin(), v.cos());
+            let dpdu = p.map(|c| Grad::constant(c.du.clone()));
+            let dpdv = p.map(|c| Grad::constant(c.dv.clone()));
+            let n = dpdu.cross(&dpdv).normalize();
+            let mut o: Vec<S> = n.to_array().iter().map(|c| c.f.clone()).collect();
+            o.extend(p.to_array().iter().flat_map(out));
+            o
+        });
     }
 }

@@ -33,6 +33,8 @@ mod vec3;
 
 pub use scalar::{Scalar, Truth};
 pub use interval::{Decoration, Interval, IntervalError};
+pub use interval::Overlap;
+pub use affine::Affine;
 pub use deriv::{Deriv, Differential};
 pub use grad::Grad;
 pub use vec3::Vec3;

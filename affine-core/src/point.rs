@@ -585,8 +585,6 @@ pub(crate) mod oracle {
 #[cfg(test)]
 macro_rules! range_case {
     ($name:expr, [$($r:expr),* $(,)?], |$x:ident| $body:expr) => {{
-        #[allow(unused_imports)]
-        use $crate::Scalar as _;
         fn op<S: $crate::Scalar>($x: &[S]) -> Vec<S> {
             $body
         }
@@ -609,3 +607,32 @@ macro_rules! range_case {
 }
 #[cfg(test)]
 pub(crate) use range_case;
+
+/// The oracle itself must be able to fail.
+#[cfg(test)]
+mod oracle_tests {
+    #[test]
+    #[should_panic(expected = "outside")]
+    fn point_oracle_catches_an_unsound_result() {
+        // A constant at the centre does not enclose the other points.
+        range_case!("unsound", [(0.3, 0.34)], |x| vec![S::cst(
+            x[0].center() as f32
+        )]);
+    }
+
+    #[test]
+    #[should_panic(expected = "unbounded")]
+    fn point_oracle_rejects_unbounded_results() {
+        range_case!("entire", [(-0.3, 0.34)], |x| vec![x[0].recip()]);
+    }
+
+    #[test]
+    fn point_oracle_samples_corners_and_inside() {
+        let pts = super::oracle::sample_points(&[(0.0, 1.0), (2.0, 3.0)], 10);
+        assert_eq!(pts.len(), 4 + 1 + 10);
+        assert!(pts.contains(&vec![0.0, 3.0]) && pts.contains(&vec![1.0, 2.0]));
+        assert!(pts
+            .iter()
+            .all(|p| (0.0..=1.0).contains(&p[0]) && (2.0..=3.0).contains(&p[1])));
+    }
+}

@@ -116,7 +116,8 @@ pub trait Scalar:
     fn ln(&self) -> Self;
     /// Logarithm to a uniform base (RenderMan's two-argument `log`).
     fn log(&self, base: f32) -> Self;
-    /// `self ^ e` for a varying exponent; domain `self > 0`, plus `self = 0` with `e > 0`.
+    /// `self ^ e` for a varying exponent; domain `self > 0`, plus `self = 0` with `e > 0`
+    /// (and `e = 0` anywhere: `x^0 = 1`).
     fn pow(&self, e: &Self) -> Self;
     /// `self ^ e` for a uniform exponent; integer exponents accept negative bases.
     fn powf(&self, e: f32) -> Self;

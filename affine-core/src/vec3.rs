@@ -584,3 +584,135 @@ mod tests {
         assert_eq!(Vec3::from(c), a);
     }
 }
+
+/// Containment of Vec3 operations over Interval and Affine inputs.
+#[cfg(test)]
+mod range_tests {
+    use super::Vec3;
+    use crate::point::range_case;
+    use crate::Scalar;
+
+    /// The vector made of `x[i..i + 3]`.
+    fn v3<S: Scalar>(x: &[S], i: usize) -> Vec3<S> {
+        Vec3::new(x[i].clone(), x[i + 1].clone(), x[i + 2].clone())
+    }
+
+    /// All components of the vectors, in order.
+    fn flat<S: Scalar>(vs: &[Vec3<S>]) -> Vec<S> {
+        vs.iter().flat_map(|v| v.clone().to_array()).collect()
+    }
+
+    const A: [(f64, f64); 3] = [(0.5, 0.7), (-0.2, 0.1), (1.0, 1.3)];
+    const B: [(f64, f64); 3] = [(-1.0, -0.8), (0.3, 0.4), (0.0, 0.2)];
+
+    #[test]
+    fn vec3_range_arithmetic() {
+        range_case!(
+            "vec3 arithmetic",
+            [A[0], A[1], A[2], B[0], B[1], B[2], (1.5, 2.0)],
+            |x| {
+                let (a, b, s) = (v3(x, 0), v3(x, 3), x[6].clone());
+                flat(&[
+                    a.clone() + b.clone(),
+                    a.clone() - b.clone(),
+                    -a.clone(),
+                    a.scale(&s),
+                    a.clone() * s.clone(),
+                    a.clone() / s.clone(),
+                    a.mul_f32(1.5),
+                    a.div_f32(3.0),
+                    a.mul_elem(&b),
+                    Vec3::mix(&a, &b, &s.sub_f32(1.5)),
+                ])
+            }
+        );
+    }
+
+    #[test]
+    fn vec3_range_products_and_lengths() {
+        range_case!("vec3 products", [A[0], A[1], A[2], B[0], B[1], B[2]], |x| {
+            let (a, b) = (v3(x, 0), v3(x, 3));
+            let mut out = flat(&[a.cross(&b), a.normalize(), b.normalize()]);
+            out.extend([a.dot(&b), a.length_squared(), a.length(), a.distance(&b)]);
+            out
+        });
+    }
+
+    #[test]
+    fn vec3_range_reflect() {
+        range_case!("vec3 reflect", [A[0], A[1], A[2], B[0], B[1], B[2]], |x| {
+            let (i, n) = (v3(x, 0), v3(x, 3).normalize());
+            flat(&[i.reflect(&n)])
+        });
+    }
+
+    #[test]
+    fn vec3_range_faceforward() {
+        // I . N changes sign inside the box: both N and -N must be covered.
+        range_case!(
+            "vec3 faceforward (both)",
+            [
+                (0.1, 0.2),
+                (-0.1, 0.1),
+                (0.9, 1.0),
+                (-0.3, 0.3),
+                (0.1, 0.2),
+                (-0.1, 0.1)
+            ],
+            |x| flat(&[v3(x, 0).faceforward(&v3(x, 3))])
+        );
+        // Certainly facing away: only -N.
+        range_case!(
+            "vec3 faceforward (flip)",
+            [
+                (0.1, 0.2),
+                (-0.1, 0.1),
+                (0.9, 1.0),
+                (-0.1, 0.1),
+                (0.1, 0.2),
+                (0.5, 0.7)
+            ],
+            |x| flat(&[v3(x, 0).faceforward(&v3(x, 3))])
+        );
+        range_case!(
+            "vec3 faceforward_with",
+            [
+                (0.1, 0.2),
+                (-0.1, 0.1),
+                (0.9, 1.0),
+                (-0.3, 0.3),
+                (0.1, 0.2),
+                (-0.1, 0.1)
+            ],
+            |x| flat(&[v3(x, 0).faceforward_with(&v3(x, 3), &Vec3::cst(0.0, 0.0, -1.0))])
+        );
+    }
+
+    #[test]
+    fn vec3_range_refract() {
+        // Incidence 30..40 degrees on N = z (a range of unit vectors).
+        let ang = (30f64.to_radians(), 40f64.to_radians());
+        // No total internal reflection for eta < 1.
+        range_case!("vec3 refract", [ang, (0.6, 0.7)], |x| {
+            let i = Vec3::new(x[0].sin(), S::cst(0.0), -x[0].cos());
+            flat(&[i.refract(&Vec3::cst(0.0, 0.0, 1.0), &x[1])])
+        });
+        // eta * sin(i) crosses 1 inside the box: refracted and zero both covered.
+        range_case!("vec3 refract (tir)", [ang, (1.6, 2.2)], |x| {
+            let i = Vec3::new(x[0].sin(), S::cst(0.0), -x[0].cos());
+            flat(&[i.refract(&Vec3::cst(0.0, 0.0, 1.0), &x[1])])
+        });
+    }
+
+    #[test]
+    fn vec3_range_select() {
+        range_case!(
+            "vec3 select",
+            [A[0], A[1], A[2], B[0], B[1], B[2], (-1.0, 1.0)],
+            |x| {
+                let m = S::step(&S::cst(0.0), &x[6]);
+                flat(&[Vec3::select(&m, &v3(x, 0), &v3(x, 3))])
+            }
+        );
+    }
+}

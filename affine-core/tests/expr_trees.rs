@@ -6,8 +6,9 @@
 
 mod common;
 
+use affine_core::affine::Symbol;
 use affine_core::{Affine, Deriv, Grad, Interval, Scalar};
-use common::cases::{at, Case};
+use common::cases::{at, Case, Tolerance};
 use common::ops::{Bin, Tern, Un, BINARY, TERNARY, UNARY};
 use proptest::prelude::*;
 
@@ -32,6 +33,35 @@ impl Expr {
             Expr::Bin(op, a, b) => op.apply(&a.eval(x, y), &b.eval(x, y)),
             Expr::Tern(op, a, b, c) => op.apply(&a.eval(x, y), &b.eval(x, y), &c.eval(x, y)),
         }
+    }
+
+    /// The point oracle: like `eval`, but `None` as soon as an operation's
+    /// input (its main value) leaves that operation's domain, where IEEE
+    /// arithmetic gives values (`pow` of a negative base, infinities at poles)
+    /// that the range types' set-based contract does not promise to hold.
+    fn eval_point<T: Scalar>(&self, x: &T, y: &T) -> Option<T> {
+        Some(match self {
+            Expr::X => x.clone(),
+            Expr::Y => y.clone(),
+            Expr::Const(c) => T::cst(*c),
+            Expr::Un(op, a) => {
+                let a = a.eval_point(x, y)?;
+                if !op.in_domain(a.center()) {
+                    return None;
+                }
+                op.apply(&a)
+            }
+            Expr::Bin(op, a, b) => {
+                let (a, b) = (a.eval_point(x, y)?, b.eval_point(x, y)?);
+                if !op.in_domain(a.center(), b.center()) {
+                    return None;
+                }
+                op.apply(&a, &b)
+            }
+            Expr::Tern(op, a, b, c) => {
+                op.apply(&a.eval_point(x, y)?, &b.eval_point(x, y)?, &c.eval_point(x, y)?)
+            }
+        })
     }
 }
 
@@ -66,8 +96,19 @@ fn contains_samples<S: Case>(e: &Expr, x: (f64, f64), y: (f64, f64)) -> Result<(
     for i in 0..=8 {
         for j in 0..=8 {
             let (tx, ty) = (i as f64 / 8.0, j as f64 / 8.0);
-            let p = e.eval(&S::point(x.0, x.1, tx), &S::point(y.0, y.1, ty));
-            r.check(&p, false)
+            let Some(p) = e.eval_point(&S::point(x.0, x.1, tx), &S::point(y.0, y.1, ty)) else {
+                continue;
+            };
+            // Only the main value's domain is tracked by the oracle (a Deriv's
+            // other two components run the same code at shifted points), and a
+            // deep f64 evaluation carries its own rounding error.
+            let tol = Tolerance {
+                in_domain: [true, S::NAME != "Deriv", S::NAME != "Deriv"],
+                strict_infinities: false,
+                relative: 1e-12,
+                scale: 1.0,
+            };
+            r.check(&p, &tol)
                 .map_err(|m| format!("{}: {e:?} on x={x:?} y={y:?} at ({tx}, {ty}): {m}", S::NAME))?;
         }
     }
@@ -90,14 +131,13 @@ fn affine_assignments(e: &Expr, x: (f64, f64), y: (f64, f64), seed: u64) -> Resu
         let ey = uniform(&mut state);
         let px = at(x.0, x.1, (ex + 1.0) / 2.0);
         let py = at(y.0, y.1, (ey + 1.0) / 2.0);
-        let want = e.eval(&px, &py);
-        if !want.is_finite() {
+        let Some(want) = e.eval_point(&px, &py).filter(|w: &f64| w.is_finite()) else {
             continue;
-        }
+        };
         // the result evaluated at the fixed input symbols, +- its other terms
         let mut value = r.center();
         let mut slack = 0.0;
-        for (sym, c) in r.terms() {
+        for &(sym, c) in r.terms() {
             if Some(sym) == sx {
                 value += c * ex;
             } else if Some(sym) == sy {
@@ -117,8 +157,8 @@ fn affine_assignments(e: &Expr, x: (f64, f64), y: (f64, f64), seed: u64) -> Resu
     Ok(())
 }
 
-fn only_symbol(a: &Affine) -> Option<u64> {
-    a.terms().next().map(|(s, _)| s)
+fn only_symbol(a: &Affine) -> Option<Symbol> {
+    a.terms().first().map(|(s, _)| *s)
 }
 
 /// A uniform value in [-1, 1] from a xorshift state.

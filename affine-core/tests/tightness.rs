@@ -18,7 +18,7 @@ fn x_minus_x_is_exactly_zero() {
 
 #[test]
 fn affine_is_strictly_narrower_on_dependency_heavy_expressions() {
-    for (lo, hi) in [(0.0, 1.0), (-0.5, 0.75), (2.0, 2.5)] {
+    for (lo, hi) in [(0.0, 1.0), (-0.5, 0.75), (-2.0, 2.0)] {
         let (i, a) = (Interval::new(lo, hi), Affine::from_range(lo, hi));
         // (x + 1) * (x - 1)
         let wi = width(&((i + 1.0) * (i - 1.0)));
@@ -28,7 +28,11 @@ fn affine_is_strictly_narrower_on_dependency_heavy_expressions() {
         let wi = width(&(i * i.rsub_f32(1.0)));
         let wa = width(&(a.clone() * a.rsub_f32(1.0)));
         assert!(wa < wi, "x(1-x) on [{lo}, {hi}]: affine {wa} vs interval {wi}");
-        // sin(x)^2 + cos(x)^2
+    }
+    // sin(x)^2 + cos(x)^2, over ranges narrow enough for linear approximations
+    // of sin and cos to beat their ranges (on [-2, 2] they do not)
+    for (lo, hi) in [(0.0, 0.5), (1.0, 1.25), (-0.3, 0.2)] {
+        let (i, a) = (Interval::new(lo, hi), Affine::from_range(lo, hi));
         let wi = width(&(i.sin().sqr() + i.cos().sqr()));
         let wa = width(&(a.sin().sqr() + a.cos().sqr()));
         assert!(wa < wi, "sin^2+cos^2 on [{lo}, {hi}]: affine {wa} vs interval {wi}");
@@ -43,8 +47,8 @@ fn reciprocal_matches_the_papers_worked_example() {
     let x = Affine::from_range(0.5, 2.0);
     let r = x.recip();
     assert!((r.center() - 1.0).abs() < 1e-12, "centre {}", r.center());
-    let sym = x.terms().next().unwrap().0;
-    let lin = r.terms().find(|(s, _)| *s == sym).unwrap().1;
+    let sym = x.terms()[0].0;
+    let lin = r.terms().iter().find(|(s, _)| *s == sym).unwrap().1;
     assert!((lin + 0.75).abs() < 1e-12, "linear coefficient {lin}");
     let b = r.bounds();
     assert!((b.lo() - 0.0).abs() < 1e-12 && (b.hi() - 2.0).abs() < 1e-12, "{b:?}");

@@ -104,6 +104,32 @@ impl Ty {
     }
 }
 
+/// The first and last token of a piece of source: errors underline the whole range
+/// (`syn::Error::new_spanned` does the same; `Span::join` is nightly-only).
+#[derive(Clone, Copy, Debug)]
+pub struct Range {
+    /// The first token.
+    pub start: Span,
+    /// The last token.
+    pub end: Span,
+}
+
+impl Range {
+    /// The range of some tokens.
+    pub fn of(t: &impl quote::ToTokens) -> Range {
+        let mut it = t.to_token_stream().into_iter();
+        let start = it.next().map_or_else(Span::call_site, |t| t.span());
+        let end = it.last().map_or(start, |t| t.span());
+        Range { start, end }
+    }
+}
+
+impl From<Span> for Range {
+    fn from(s: Span) -> Range {
+        Range { start: s, end: s }
+    }
+}
+
 /// A position in the typed tree (index into the analyses' tables).
 pub type NodeId = usize;
 /// A variable (locals, helper locals, `Ci`, `Oi`, a writable `N`, loop indices).
@@ -137,10 +163,6 @@ pub struct Var {
     pub uniform_decl: bool,
     /// `let mut`.
     pub mutable: bool,
-    /// What it is.
-    pub kind: VarKind,
-    /// Where it was declared.
-    pub span: Span,
 }
 
 /// The implicit RenderMan globals a shader reads.
@@ -297,7 +319,7 @@ pub struct Expr {
     /// Its type.
     pub ty: Ty,
     /// The user's tokens it came from.
-    pub span: Span,
+    pub span: Range,
     /// What it is.
     pub kind: ExprKind,
 }
@@ -376,7 +398,7 @@ pub enum Stmt {
         /// The new value (already of the variable's, or the component's, type).
         value: Expr,
         /// The assignment's tokens.
-        span: Span,
+        span: Range,
     },
     /// `if cond { then } else { els }` (a missing else is empty).
     If {

@@ -48,7 +48,7 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
         let pname: Ident = content.parse()?;
         content.parse::<Token![:]>()?;
         let ty: syn::Type = content.parse()?;
-        let ty_span = syn::spanned::Spanned::span(&ty);
+        let ty_span = crate::ast::Range::of(&ty);
         let pty = param_type(&ty).unwrap_or_else(|| {
             errors.report(ty_span, Problem::BadParamType(type_text(&ty)));
             Ty::Float
@@ -66,7 +66,7 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
             params.push(ParamDef {
                 name: pname,
                 ty: pty,
-                ty_span,
+                ty_span: ty_span.start,
                 default: default.unwrap_or_else(|| match pty {
                     Ty::Bool => syn::parse_quote!(false),
                     Ty::Int => syn::parse_quote!(0),
@@ -104,10 +104,10 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
             match a.parse_args::<Ident>() {
                 Ok(k) if k == "grad" => deriv = DerivKind::Grad,
                 Ok(k) if k == "deriv" => deriv = DerivKind::Deriv,
-                _ => errors.report(syn::spanned::Spanned::span(a), Problem::BadAttribute),
+                _ => errors.report(crate::ast::Range::of(&a), Problem::BadAttribute),
             }
         } else {
-            errors.report(syn::spanned::Spanned::span(a), Problem::BadAttribute);
+            errors.report(crate::ast::Range::of(&a), Problem::BadAttribute);
         }
     }
     Ok(Item::Surface(SurfaceDef {
@@ -115,13 +115,20 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
         vis,
         name,
         params,
-        body: syn::Block { brace_token: Default::default(), stmts },
+        body: syn::Block {
+            brace_token: Default::default(),
+            stmts,
+        },
         deriv,
     }))
 }
 
 fn docs(attrs: &[syn::Attribute]) -> Vec<syn::Attribute> {
-    attrs.iter().filter(|a| a.path().is_ident("doc")).cloned().collect()
+    attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .cloned()
+        .collect()
 }
 
 fn helper(f: syn::ItemFn, errors: &mut Errors) -> HelperDef {
@@ -133,7 +140,7 @@ fn helper(f: syn::ItemFn, errors: &mut Errors) -> HelperDef {
                     syn::Pat::Ident(pi) => pi.ident.clone(),
                     other => {
                         errors.report(
-                            syn::spanned::Spanned::span(other),
+                            crate::ast::Range::of(&other),
                             Problem::Unsupported {
                                 what: "a pattern",
                                 instead: "name the parameter: `x: f32`",
@@ -144,7 +151,7 @@ fn helper(f: syn::ItemFn, errors: &mut Errors) -> HelperDef {
                 };
                 let ty = param_type(&pt.ty).unwrap_or_else(|| {
                     errors.report(
-                        syn::spanned::Spanned::span(&pt.ty),
+                        crate::ast::Range::of(&pt.ty),
                         Problem::BadParamType(type_text(&pt.ty)),
                     );
                     Ty::Float
@@ -152,7 +159,7 @@ fn helper(f: syn::ItemFn, errors: &mut Errors) -> HelperDef {
                 params.push((name, ty));
             }
             syn::FnArg::Receiver(r) => errors.report(
-                syn::spanned::Spanned::span(r),
+                crate::ast::Range::of(&r),
                 Problem::Unsupported {
                     what: "`self`",
                     instead: "helpers are plain functions of their arguments",
@@ -163,11 +170,19 @@ fn helper(f: syn::ItemFn, errors: &mut Errors) -> HelperDef {
     let ret = match &f.sig.output {
         syn::ReturnType::Default => Ty::Void,
         syn::ReturnType::Type(_, t) => param_type(t).unwrap_or_else(|| {
-            errors.report(syn::spanned::Spanned::span(t), Problem::BadParamType(type_text(t)));
+            errors.report(
+                crate::ast::Range::of(&t),
+                Problem::BadParamType(type_text(t)),
+            );
             Ty::Float
         }),
     };
-    HelperDef { name: f.sig.ident, params, ret, body: *f.block }
+    HelperDef {
+        name: f.sig.ident,
+        params,
+        ret,
+        body: *f.block,
+    }
 }
 
 /// The language type named by a Rust type (`f32`, `Color`, ...).
@@ -230,24 +245,34 @@ mod tests {
         .unwrap();
         assert!(errors.is_empty());
         assert_eq!(input.items.len(), 2);
-        let Item::Surface(s) = &input.items[0] else { panic!() };
+        let Item::Surface(s) = &input.items[0] else {
+            panic!()
+        };
         assert_eq!(s.name, "screen");
         assert_eq!(s.params.len(), 2);
         assert_eq!(s.params[1].ty, Ty::Color);
         assert_eq!(s.docs.len(), 1);
-        let Item::Helper(h) = &input.items[1] else { panic!() };
+        let Item::Helper(h) = &input.items[1] else {
+            panic!()
+        };
         assert_eq!(h.ret, Ty::Float);
     }
 
     #[test]
     fn header_problems_are_collected() {
         let mut errors = Errors::new();
-        let input =
-            parse(quote! { surface a(x: f32, y: String = 1.0, x: f32 = 2.0) { } }, &mut errors)
-                .unwrap();
+        let input = parse(
+            quote! { surface a(x: f32, y: String = 1.0, x: f32 = 2.0) { } },
+            &mut errors,
+        )
+        .unwrap();
         assert_eq!(input.items.len(), 1);
-        let msgs: Vec<String> =
-            errors.finish().unwrap_err().into_iter().map(|e| e.to_string()).collect();
+        let msgs: Vec<String> = errors
+            .finish()
+            .unwrap_err()
+            .into_iter()
+            .map(|e| e.to_string())
+            .collect();
         assert_eq!(msgs.len(), 3, "{msgs:?}");
         assert!(msgs[0].contains("no default"));
         assert!(msgs[1].contains("not a shader parameter type"));
@@ -258,6 +283,10 @@ mod tests {
     fn nested_surface_is_found() {
         let mut errors = Errors::new();
         parse(quote! { surface a() { surface b() { } } }, &mut errors).unwrap();
-        assert!(errors.finish().unwrap_err().to_string().contains("inside another surface"));
+        assert!(errors
+            .finish()
+            .unwrap_err()
+            .to_string()
+            .contains("inside another surface"));
     }
 }

@@ -4,7 +4,9 @@
 //! construct and a `hint:` saying what to write instead. [`Errors`] gathers all the
 //! independent problems of one stage so that the user sees them together.
 
-use proc_macro2::Span;
+use proc_macro2::Ident;
+
+use crate::ast::Range;
 
 /// Everything the macro can complain about.
 #[derive(Clone, Debug, PartialEq)]
@@ -23,6 +25,8 @@ pub enum Problem {
         /// A close known name.
         suggestion: Option<String>,
     },
+    /// A name a helper cannot see (a caller's local or a surface parameter).
+    HelperScope(String),
     /// A call of something that is no built-in or helper.
     UnknownFunction {
         /// The name.
@@ -116,6 +120,10 @@ impl Problem {
                     None => "declare it with `let` first; the globals are P N Ng I E s t u v du dv dPdu dPdv Cs Os L Cl, and Ci Oi".into(),
                 },
             ),
+            HelperScope(name) => (
+                format!("unknown variable or global `{name}` in a helper"),
+                format!("helpers see only their own parameters and the globals: pass `{name}` as an argument"),
+            ),
             UnknownFunction { name, suggestion } => (
                 format!("unknown function `{name}`"),
                 match suggestion {
@@ -153,8 +161,8 @@ impl Problem {
                 "a varying value is a range: compare with `<`, `<=`, `>` or `>=`, e.g. `abs(a - b) < 1e-4`".into(),
             ),
             VaryingForBounds => (
-                "the bounds of a `for` loop must be uniform".into(),
-                "use `while cond { ... }` for a loop that depends on varying values".into(),
+                "the bounds of a `for` loop must be uniform integers".into(),
+                "use an `i32` parameter or literal; for a loop that depends on varying values write `while cond { ... }`".into(),
             ),
             VaryingArgument { func, index } => (
                 format!("argument {index} of `{func}` must be uniform"),
@@ -227,10 +235,12 @@ impl Problem {
         }
     }
 
-    /// The compile error at `span`.
-    pub fn at(&self, span: Span) -> syn::Error {
+    /// The compile error at `span` (a token or a range of tokens).
+    pub fn at(&self, span: impl Into<Range>) -> syn::Error {
         let (msg, hint) = self.render();
-        syn::Error::new(span, format!("{msg}\nhint: {hint}"))
+        let r = span.into();
+        let (a, b) = (Ident::new("a", r.start), Ident::new("b", r.end));
+        syn::Error::new_spanned(quote::quote!(#a #b), format!("{msg}\nhint: {hint}"))
     }
 }
 
@@ -248,7 +258,7 @@ impl Errors {
     }
 
     /// Record a problem at a span.
-    pub fn report(&mut self, span: Span, p: Problem) {
+    pub fn report(&mut self, span: impl Into<Range>, p: Problem) {
         self.list.push(p.at(span));
     }
 
@@ -285,10 +295,14 @@ impl Errors {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proc_macro2::Span;
 
     #[test]
     fn every_message_is_lowercase_with_a_hint() {
-        let p = Problem::Unsupported { what: "`match`", instead: "use `if`" };
+        let p = Problem::Unsupported {
+            what: "`match`",
+            instead: "use `if`",
+        };
         let (m, h) = p.render();
         assert!(m.starts_with('`') || m.chars().next().unwrap().is_lowercase());
         assert!(!h.is_empty());

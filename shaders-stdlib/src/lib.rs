@@ -28,6 +28,7 @@
 extern crate self as shaders_stdlib;
 
 pub mod runtime;
+pub mod noise;
 
 pub use runtime::*;
 

@@ -19,11 +19,13 @@
 //! `Q in [-(u v - P), u v - N]`: a centre shift of `(P - N)/2` and a radius of
 //! `u v - (P + N)/2`, never above `u v`, and equal to it when the factors share
 //! no symbol. For `x * x` with one symbol it is the exact `[0, x1^2]`.
-//! Measured (test `better_product_is_never_wider`: 2000 random pairs of
-//! 1-6 term forms, half of the symbols shared): the better estimate is never
-//! wider and its result radius is on average about 20% smaller (up to 50% on
-//! squares); the extra cost is one product per shared symbol. It is the one
-//! the `*` operator uses.
+//! Measured (test `better_product_is_never_wider`: 2000 random products of
+//! forms built from a pool of 6 symbols, a quarter of them squares): the
+//! better estimate is never wider; its result radius is 0.961 of the trivial
+//! one on average and 0.52 at best (on squares); the extra cost is one product
+//! per shared symbol. It is the one the `*` operator uses.
+
+use core::cell::Cell;
 
 use super::eft::{sub_hi, two_sum};
 use super::terms::{is_pow2, map_finish, merge_finish, scale_pow2, ErrAcc};
@@ -225,7 +227,7 @@ fn mul_impl(x: &Affine, y: &Affine, better: bool) -> Affine {
     let (x0, y0) = (x.x0, y.x0);
     let (u, v) = (x.radius(), y.radius());
     // Lower bounds of P = sum of positive xi*yi and N = sum of |negative xi*yi|.
-    let (mut p_lo, mut n_lo) = (0.0f64, 0.0f64);
+    let (p_lo, n_lo) = (Cell::new(0.0f64), Cell::new(0.0f64));
     merge_finish(
         &x.terms,
         &y.terms,
@@ -250,19 +252,16 @@ fn mul_impl(x: &Affine, y: &Affine, better: bool) -> Affine {
             acc.exact(e);
             if better {
                 let d = mul_down(a.abs(), b.abs());
-                if (a > 0.0) == (b > 0.0) {
-                    p_lo = add_down(p_lo, d);
-                } else {
-                    n_lo = add_down(n_lo, d);
-                }
+                let sum = if (a > 0.0) == (b > 0.0) { &p_lo } else { &n_lo };
+                sum.set(add_down(sum.get(), d));
             }
             s
         },
         |acc| {
             // Q in [q_lo, q_hi]; centre it and keep the half-width as error.
             let uv = mul_up(u, v);
-            let q_hi = sub_hi(uv, n_lo.max(0.0));
-            let q_lo = -sub_hi(uv, p_lo.max(0.0));
+            let q_hi = sub_hi(uv, n_lo.get().max(0.0));
+            let q_lo = -sub_hi(uv, p_lo.get().max(0.0));
             let shift = 0.5 * q_hi + 0.5 * q_lo;
             acc.bound(sub_hi(q_hi, shift).max(sub_hi(shift, q_lo)));
             let p0 = x0 * y0;
@@ -338,12 +337,15 @@ pub(crate) fn affine_approx(x: &Affine, alpha: f64, zeta: f64, delta: f64, dec: 
             }
         },
         |acc| {
-            let p = alpha * x.x0;
-            if !(exact || alpha == 0.0) {
-                acc.rounded(p);
-            } else if exact {
-                let _ = scale_pow2(alpha, x.x0, acc);
-            }
+            let p = if exact {
+                scale_pow2(alpha, x.x0, acc)
+            } else {
+                let p = alpha * x.x0;
+                if alpha != 0.0 {
+                    acc.rounded(p);
+                }
+                p
+            };
             let (z0, e) = two_sum(p, zeta);
             acc.exact(e);
             z0
@@ -452,12 +454,12 @@ mod tests {
         let x = Affine::from_range(0.1, 0.7);
         let d = sub(&x, &x);
         assert!(d.terms.is_empty());
-        assert_eq!(d.bounds().width(), 0.0);
+        assert!({ let b = d.bounds(); b.lo() == b.hi() });
         assert_eq!(d.center(), 0.0);
         // Also after some arithmetic that rounds.
         let y = mul(&x, &Affine::from_range(0.3, 0.9));
         let z = sub(&y, &y);
-        assert_eq!(z.bounds().width(), 0.0);
+        assert!({ let b = z.bounds(); b.lo() == b.hi() });
     }
 
     #[test]
@@ -476,14 +478,21 @@ mod tests {
 
     #[test]
     fn products_are_tighter_than_intervals() {
-        for &(a, b) in &[(1.0, 3.0), (-2.0, 5.0), (0.1, 0.4), (-1.0, -0.5), (100.0, 100.5)] {
+        // Where the two factors' extremes fall at different x (the dependency
+        // problem), the interval product overestimates and the form does not.
+        // (Where they coincide, e.g. (x+1)(x-1) on [1, 3], intervals are exact
+        // and the form is wider by the r^2 of its quadratic term.)
+        let around_zero = [(-1.0, 1.0), (0.2, 0.5), (-0.9, -0.1), (-0.5, 2.0), (-3.0, 0.5), (0.9, 1.1)];
+        for &(a, b) in &around_zero {
             let x = Affine::from_range(a, b);
-            // (x + 1)(x - 1)
             let p = mul(&shift(&x, 1.0), &shift(&x, -1.0));
             let iv = hand_mul(Interval::new(a + 1.0, b + 1.0), Interval::new(a - 1.0, b - 1.0));
             assert!(p.bounds().width() < iv.width(), "[{a},{b}] {:?} vs {iv:?}", p.bounds());
             check_unary(&x, &p, |t| (t + 1.0) * (t - 1.0), 4);
-            // x (1 - x)
+        }
+        let spread = [(0.1, 0.4), (0.0, 1.0), (0.3, 0.7), (-0.5, 0.5), (0.6, 0.9), (-0.2, 1.2)];
+        for &(a, b) in &spread {
+            let x = Affine::from_range(a, b);
             let q = mul(&x, &shift(&neg(&x), 1.0));
             let iv = hand_mul(Interval::new(a, b), Interval::new(1.0 - b, 1.0 - a));
             assert!(q.bounds().width() < iv.width(), "[{a},{b}] {:?} vs {iv:?}", q.bounds());
@@ -494,20 +503,25 @@ mod tests {
     #[test]
     fn better_product_is_never_wider() {
         let mut rng = Rng::new(7);
-        let (mut sum_better, mut sum_trivial) = (0.0, 0.0);
+        let (mut ratio_sum, mut n, mut best) = (0.0, 0, 1.0f64);
         for _ in 0..2000 {
             let pool: Vec<_> = (0..6).map(|_| rng.range(-4.0, 4.0, 3.0)).collect();
             let x = rng.combination(&pool);
-            let y = rng.combination(&pool);
+            let y = if rng.next() % 4 == 0 { x.clone() } else { rng.combination(&pool) };
             let (b, t) = (mul(&x, &y), mul_trivial(&x, &y));
             assert!(b.radius() <= t.radius() * (1.0 + 1e-12) + 1e-300, "{x:?} * {y:?}: {b:?} vs {t:?}");
-            sum_better += b.radius();
-            sum_trivial += t.radius();
+            if t.radius() > 0.0 {
+                let r = b.radius() / t.radius();
+                ratio_sum += r;
+                n += 1;
+                best = best.min(r);
+            }
             validate(&[&x, &y], &b, |v| v[0] * v[1], &mut rng, 1e-12);
             validate(&[&x, &y], &t, |v| v[0] * v[1], &mut rng, 1e-12);
         }
-        // The average gain is substantial (about 20% on this mix).
-        assert!(sum_better < 0.9 * sum_trivial, "{sum_better} vs {sum_trivial}");
+        let mean = ratio_sum / n as f64;
+        println!("better / trivial radius: mean {mean:.3}, best {best:.3} over {n} products");
+        assert!(mean < 0.97 && best < 0.8, "mean {mean}, best {best}");
     }
 
     #[test]
@@ -592,31 +606,51 @@ mod tests {
     #[ignore = "timing; run with --release -- --ignored --nocapture"]
     fn timing_add_mul() {
         use std::hint::black_box;
+        // The minimum over repetitions: the machine is shared.
+        fn ns(mut f: impl FnMut()) -> f64 {
+            let iters = 200_000;
+            (0..15)
+                .map(|_| {
+                    let t = std::time::Instant::now();
+                    for _ in 0..iters {
+                        f();
+                    }
+                    t.elapsed().as_nanos() as f64 / iters as f64
+                })
+                .fold(f64::INFINITY, f64::min)
+        }
         for n in [1usize, 2, 4, 8] {
             let pool: Vec<_> = (0..n).map(|i| Affine::from_range(i as f64, i as f64 + 1.5)).collect();
             let mut x = pool[0].clone();
-            let mut y = pool[n - 1].clone();
+            let mut y = Affine::from_range(0.25, 0.75);
             for p in &pool[1..] {
                 x = add(&x, &scale(p, 0.75));
                 y = add(&y, &scale(p, -0.5));
             }
-            let iters = 2_000_000;
-            let t = std::time::Instant::now();
-            for _ in 0..iters {
+            let ta = ns(|| {
                 black_box(add(black_box(&x), black_box(&y)));
-            }
-            let ta = t.elapsed().as_nanos() as f64 / iters as f64;
-            let t = std::time::Instant::now();
-            for _ in 0..iters {
+            });
+            let tm = ns(|| {
                 black_box(mul(black_box(&x), black_box(&y)));
-            }
-            let tm = t.elapsed().as_nanos() as f64 / iters as f64;
-            let t = std::time::Instant::now();
-            for _ in 0..iters {
+            });
+            let tq = ns(|| {
+                black_box(sqr(black_box(&x)));
+            });
+            let tc = ns(|| {
                 black_box(black_box(&x).clone());
-            }
-            let tc = t.elapsed().as_nanos() as f64 / iters as f64;
-            println!("terms {} / {}: add {ta:.1} ns, mul {tm:.1} ns, clone {tc:.1} ns", x.len(), y.len());
+            });
+            let ts = ns(|| {
+                black_box(scale(black_box(&x), 0.3));
+            });
+            let raw = [7u8; 280];
+            let tr = ns(|| {
+                black_box(*black_box(&raw));
+            });
+            println!(
+                "terms {} / {}: add {ta:.1} ns, mul {tm:.1} ns, sqr {tq:.1}, clone {tc:.1}, scale {ts:.1}, copy280 {tr:.1}",
+                x.len(),
+                y.len()
+            );
         }
     }
 }

@@ -58,10 +58,10 @@
 //! use affine_core::{Affine, Scalar};
 //! let x = Affine::from_range(1.0, 3.0);
 //! // x (4 - x) over [1, 3] is [3, 4]; intervals give [1, 3] * [1, 3] = [1, 9].
-//! let y = &x * &(4.0 - &x);
+//! let y = &x * &(4.0f64 - &x);
 //! let b = y.bounds();
 //! assert!(b.lo() <= 3.0 && b.hi() >= 4.0 && b.width() < 1.0 + 1e-12);
-//! assert_eq!((&x - &x).bounds().width(), 0.0);
+//! assert!({ let b = (&x - &x).bounds(); b.lo() == b.hi() });
 //! ```
 
 use core::fmt;
@@ -110,7 +110,11 @@ pub struct Affine {
 impl Clone for Affine {
     #[inline]
     fn clone(&self) -> Affine {
-        Affine { x0: self.x0, terms: Terms::from_slice(&self.terms), entire: self.entire, dec: self.dec }
+        let mut out = Affine::empty(self.dec);
+        out.x0 = self.x0;
+        out.entire = self.entire;
+        out.terms.extend_from_slice(&self.terms);
+        out
     }
 }
 
@@ -139,6 +143,12 @@ impl Affine {
     #[inline]
     pub fn entire() -> Affine {
         Affine::entire_with(Decoration::Defined)
+    }
+
+    /// The constant 0 with decoration `dec`, to be filled in place.
+    #[inline(always)]
+    pub(crate) fn empty(dec: Decoration) -> Affine {
+        Affine { x0: 0.0, terms: Terms::new(), entire: false, dec }
     }
 
     /// The entire form with decoration `dec`.
@@ -228,7 +238,7 @@ impl Affine {
     /// let e = fresh_symbol();
     /// let u = Affine::from_terms(0.5, [(e, 0.25)]);
     /// let v = Affine::from_terms(1.0, [(e, -0.5)]); // v = 2 - 2u, exactly
-    /// assert_eq!((v + u.clone() * 2.0).bounds().width(), 0.0);
+    /// assert!({ let b = (v + u.clone() * 2.0f64).bounds(); b.lo() == b.hi() });
     /// ```
     pub fn from_terms(center: f64, terms: impl IntoIterator<Item = (Symbol, f64)>) -> Affine {
         let mut raw: smallvec::SmallVec<[Term; 2 * terms::INLINE + 1]> = terms.into_iter().collect();
@@ -415,7 +425,7 @@ mod tests {
         assert!(Affine::from_range(f64::NEG_INFINITY, 0.0).is_entire());
         assert!(Affine::try_from_range(f64::NAN, 0.0).is_err());
         let z = Affine::from_range(-0.0, 0.0);
-        assert_eq!(z.bounds().width(), 0.0);
+        assert!({ let b = z.bounds(); b.lo() == b.hi() });
     }
 
     #[test]

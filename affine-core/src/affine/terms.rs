@@ -226,27 +226,33 @@ pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usi
     removed
 }
 
-/// Assembles a form: `x0 + terms + err*e_new` with the cap enforced.
-///
-/// `err` is an upper bound on everything the terms do not represent exactly
-/// (rounding and approximation errors). If `x0` or `err` is not finite the
-/// result is the entire form.
-#[inline]
-pub(crate) fn finish(x0: f64, mut terms: Terms, err: f64, dec: Decoration) -> Affine {
-    if !(x0.is_finite() && err.is_finite()) {
-        return Affine::entire_with(dec);
+/// Completes a form built in place: appends `err*e_new` with the cap
+/// enforced, or turns it into the entire form if its centre or `err` is not
+/// finite. `err` bounds everything the terms do not represent exactly
+/// (rounding and approximation errors).
+#[inline(always)]
+pub(crate) fn finish_in_place(out: &mut Affine, err: f64) {
+    if !(out.x0.is_finite() && err.is_finite()) {
+        out.x0 = 0.0;
+        out.terms.clear();
+        out.entire = true;
+        return;
     }
-    cap_and_insert(&mut terms, err, max_terms());
-    Affine { x0, terms, entire: false, dec }
+    cap_and_insert(&mut out.terms, err, max_terms());
 }
 
-/// [`finish`] from the wide scratch buffer (long merges).
+/// Assembles a form from the wide scratch buffer (long merges): the cap is
+/// enforced there, then the terms move into inline storage.
 pub(crate) fn finish_wide(x0: f64, mut terms: Wide, err: f64, dec: Decoration) -> Affine {
+    let mut out = Affine::empty(dec);
     if !(x0.is_finite() && err.is_finite()) {
-        return Affine::entire_with(dec);
+        out.entire = true;
+        return out;
     }
     cap_and_insert(&mut terms, err, max_terms());
-    Affine { x0, terms: Terms::from_slice(&terms), entire: false, dec }
+    out.x0 = x0;
+    out.terms.extend_from_slice(&terms);
+    out
 }
 
 /// Appends the error term (if `err > 0`) and enforces the cap `cap >= 1`:
@@ -282,16 +288,33 @@ pub(crate) fn merge_finish(
     center: impl FnOnce(&mut ErrAcc) -> f64,
 ) -> Affine {
     if x.len() + y.len() <= INLINE {
-        let mut out = Terms::new();
-        merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
-        let x0 = center(&mut acc);
-        finish(x0, out, acc.total(), dec)
+        let mut out = Affine::empty(dec);
+        merge_into(x, y, &mut out.terms, &mut acc, fx, fy, fxy);
+        out.x0 = center(&mut acc);
+        finish_in_place(&mut out, acc.total());
+        out
     } else {
-        let mut out = Wide::new();
-        merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
-        let x0 = center(&mut acc);
-        finish_wide(x0, out, acc.total(), dec)
+        merge_wide(x, y, dec, acc, fx, fy, fxy, center)
     }
+}
+
+/// The long-merge path of [`merge_finish`], kept out of line.
+#[allow(clippy::too_many_arguments)] // reason: as merge_finish
+#[inline(never)]
+fn merge_wide(
+    x: &[Term],
+    y: &[Term],
+    dec: Decoration,
+    mut acc: ErrAcc,
+    fx: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fy: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
+    center: impl FnOnce(&mut ErrAcc) -> f64,
+) -> Affine {
+    let mut out = Wide::new();
+    merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
+    let x0 = center(&mut acc);
+    finish_wide(x0, out, acc.total(), dec)
 }
 
 /// Maps `x`'s terms and finishes the form (the one-operand [`merge_finish`]).
@@ -303,10 +326,11 @@ pub(crate) fn map_finish(
     f: impl FnMut(f64, &mut ErrAcc) -> f64,
     center: impl FnOnce(&mut ErrAcc) -> f64,
 ) -> Affine {
-    let mut out = Terms::new();
-    map_into(x, &mut out, &mut acc, f);
-    let x0 = center(&mut acc);
-    finish(x0, out, acc.total(), dec)
+    let mut out = Affine::empty(dec);
+    map_into(x, &mut out.terms, &mut acc, f);
+    out.x0 = center(&mut acc);
+    finish_in_place(&mut out, acc.total());
+    out
 }
 
 #[cfg(test)]
@@ -377,6 +401,54 @@ mod tests {
         let mut acc = ErrAcc::default();
         merge_into(&x, &y, &mut out, &mut acc, |a, _| a, |b, _| b, |a, b, _| a + b);
         assert_eq!(out.as_slice(), &[(s[0], 1.0), (s[1], 3.0), (s[3], 4.0)]);
+    }
+
+    /// A 10,000-operation chain: the cap holds at every step and the result
+    /// still encloses the chain evaluated in f64 at sample inputs.
+    #[test]
+    fn long_chain_respects_the_cap_and_stays_sound() {
+        use super::super::arith::{add, mul, scale, shift, sqr};
+        use super::super::trig::sin;
+        fn step_f(z: f64, x: f64, y: f64, i: usize) -> f64 {
+            match i % 4 {
+                0 => (z * 1.1 + x).sin(),
+                1 => z * 0.5 + x * y,
+                2 => z * z * 0.25 + 0.1 * y,
+                _ => z - 0.3 * x,
+            }
+        }
+        let x = Affine::from_range(0.1, 0.2);
+        let y = Affine::from_range(-0.3, 0.1);
+        let mut z = Affine::from_range(0.0, 0.05);
+        let cap = max_terms();
+        for i in 0..10_000 {
+            z = match i % 4 {
+                0 => sin(&add(&scale(&z, 1.1), &x)),
+                1 => add(&scale(&z, 0.5), &mul(&x, &y)),
+                2 => add(&scale(&sqr(&z), 0.25), &scale(&y, 0.1)),
+                _ => sub_form(&z, &scale(&x, 0.3)),
+            };
+            assert!(z.len() <= cap, "step {i}: {} terms", z.len());
+            assert!(!z.is_entire(), "step {i}");
+        }
+        let b = z.bounds();
+        assert!(b.width() < 10.0, "{b:?}");
+        for xs in [0.1, 0.15, 0.2, 0.1234] {
+            for ys in [-0.3, 0.0, 0.1, -0.17] {
+                for zs in [0.0, 0.05, 0.025] {
+                    let mut v = zs;
+                    for i in 0..10_000 {
+                        v = step_f(v, xs, ys, i);
+                    }
+                    // The f64 chain has its own rounding; a little slack for it.
+                    assert!(b.lo() - 1e-9 <= v && v <= b.hi() + 1e-9, "{v} outside {b:?}");
+                }
+            }
+        }
+        let _ = shift(&x, 0.0);
+        fn sub_form(a: &Affine, b: &Affine) -> Affine {
+            super::super::arith::sub(a, b)
+        }
     }
 
     #[test]

@@ -31,13 +31,21 @@ use crate::round::{down, up};
 /// `[a, b] + [c, d] = [a + c, b + d]`. A sum that rounds to zero is exact.
 #[inline]
 pub(super) fn add(x: Interval, y: Interval) -> Interval {
-    Interval::raw(lo_of(x.lo + y.lo, true), hi_of(x.hi + y.hi, true), x.dec.combine(y.dec))
+    Interval::raw(
+        lo_of(x.lo + y.lo, true),
+        hi_of(x.hi + y.hi, true),
+        x.dec.combine(y.dec),
+    )
 }
 
 /// `[a, b] - [c, d] = [a - d, b - c]`.
 #[inline]
 pub(super) fn sub(x: Interval, y: Interval) -> Interval {
-    Interval::raw(lo_of(x.lo - y.hi, true), hi_of(x.hi - y.lo, true), x.dec.combine(y.dec))
+    Interval::raw(
+        lo_of(x.lo - y.hi, true),
+        hi_of(x.hi - y.lo, true),
+        x.dec.combine(y.dec),
+    )
 }
 
 /// `-[a, b] = [-b, -a]`, exact.
@@ -62,8 +70,16 @@ pub(super) fn mul(x: Interval, y: Interval) -> Interval {
     let m = p1.min(p2).min(p3.min(p4));
     let mm = p1.max(p2).max(p3.max(p4));
     // `abs() > 0` is false for zeros and NaN.
-    let lo = if m.abs() > 0.0 { down(m) } else { mul_lo_slow(x, y) };
-    let hi = if mm.abs() > 0.0 { up(mm) } else { mul_hi_slow(x, y) };
+    let lo = if m.abs() > 0.0 {
+        down(m)
+    } else {
+        mul_lo_slow(x, y)
+    };
+    let hi = if mm.abs() > 0.0 {
+        up(mm)
+    } else {
+        mul_hi_slow(x, y)
+    };
     Interval::raw(lo, hi, x.dec.combine(y.dec))
 }
 
@@ -89,13 +105,17 @@ fn corner_hi(a: f64, b: f64) -> f64 {
 #[cold]
 #[inline(never)]
 fn mul_lo_slow(x: Interval, y: Interval) -> f64 {
-    corner_lo(x.lo, y.lo).min(corner_lo(x.lo, y.hi)).min(corner_lo(x.hi, y.lo).min(corner_lo(x.hi, y.hi)))
+    corner_lo(x.lo, y.lo)
+        .min(corner_lo(x.lo, y.hi))
+        .min(corner_lo(x.hi, y.lo).min(corner_lo(x.hi, y.hi)))
 }
 
 #[cold]
 #[inline(never)]
 fn mul_hi_slow(x: Interval, y: Interval) -> f64 {
-    corner_hi(x.lo, y.lo).max(corner_hi(x.lo, y.hi)).max(corner_hi(x.hi, y.lo).max(corner_hi(x.hi, y.hi)))
+    corner_hi(x.lo, y.lo)
+        .max(corner_hi(x.lo, y.hi))
+        .max(corner_hi(x.hi, y.lo).max(corner_hi(x.hi, y.hi)))
 }
 
 /// `[a, b] / [c, d]`.
@@ -131,6 +151,9 @@ pub(super) fn div(x: Interval, y: Interval) -> Interval {
 /// - `y = [c, 0]`: mirrored, `x >= 0` gives `[-inf, a / c]`, `x <= 0`
 ///   gives `[b / c, +inf]`;
 /// - `c < 0 < d`: the two half-lines meet, the entire line.
+///
+/// `+0` and `-0` are the same real here: the point `y = 0` itself is outside
+/// the domain, whatever infinity IEEE 754 divides to there.
 #[cold]
 #[inline(never)]
 pub(super) fn div_by_zero(x: Interval, y: Interval) -> Interval {
@@ -198,9 +221,17 @@ pub(super) fn rsub_f64(c: f64, x: Interval) -> Interval {
 pub(super) fn mul_f64(x: Interval, c: f64) -> Interval {
     if c.is_finite() {
         if c > 0.0 {
-            Interval::raw(lo_of(x.lo * c, x.lo == 0.0), hi_of(x.hi * c, x.hi == 0.0), x.dec)
+            Interval::raw(
+                lo_of(x.lo * c, x.lo == 0.0),
+                hi_of(x.hi * c, x.hi == 0.0),
+                x.dec,
+            )
         } else if c < 0.0 {
-            Interval::raw(lo_of(x.hi * c, x.hi == 0.0), hi_of(x.lo * c, x.lo == 0.0), x.dec)
+            Interval::raw(
+                lo_of(x.hi * c, x.hi == 0.0),
+                hi_of(x.lo * c, x.lo == 0.0),
+                x.dec,
+            )
         } else {
             Interval::raw(0.0, 0.0, x.dec)
         }
@@ -364,3 +395,268 @@ macro_rules! scalar_ops {
 
 scalar_ops!(f32, f64::from);
 scalar_ops!(f64, identity);
+
+#[cfg(test)]
+pub(super) mod tests {
+    use super::super::testutil::{assert_in, assert_sane, check_binary, point_in, samples, spicy};
+    use super::*;
+    use proptest::prelude::*;
+
+    const INF: f64 = f64::INFINITY;
+    const OD: Decoration = Decoration::OutsideDomain;
+
+    fn iv(a: f64, b: f64) -> Interval {
+        Interval::new(a, b)
+    }
+
+    #[test]
+    fn binary_ops_contain_every_sample() {
+        let r = spicy();
+        check_binary("add", &r, &r, 10, |x, y| x + y, |a, b| a + b);
+        check_binary("sub", &r, &r, 10, |x, y| x - y, |a, b| a - b);
+        check_binary("mul", &r, &r, 10, |x, y| x * y, |a, b| a * b);
+        check_binary("div", &r, &r, 10, |x, y| x / y, |a, b| a / b);
+    }
+
+    #[test]
+    fn negation_contains_every_sample() {
+        super::super::testutil::check_unary("neg", |x| -x, |a| -a);
+    }
+
+    /// Scalar operands on both sides, f32 and f64, finite and not.
+    #[test]
+    fn scalar_ops_contain_every_sample() {
+        let cs = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            3.0,
+            -2.5,
+            1e-300,
+            -1e-300,
+            1e300,
+            5e-324,
+            f64::MAX,
+            INF,
+            -INF,
+            f64::NAN,
+        ];
+        for x in spicy() {
+            for &c in &cs {
+                type Case = (&'static str, Interval, fn(f64, f64) -> f64);
+                let ops: [Case; 8] = [
+                    ("x+c", x + c, |a, c| a + c),
+                    ("c+x", c + x, |a, c| c + a),
+                    ("x-c", x - c, |a, c| a - c),
+                    ("c-x", c - x, |a, c| c - a),
+                    ("x*c", x * c, |a, c| a * c),
+                    ("c*x", c * x, |a, c| c * a),
+                    ("x/c", x / c, |a, c| a / c),
+                    ("c/x", c / x, |a, c| c / a),
+                ];
+                for (name, r, p) in ops {
+                    let what = || format!("{name} with x = {x:?}, c = {c:e}");
+                    assert_sane(r, &what);
+                    for s in samples(x, 20) {
+                        // An infinite constant is no real (it is lifted to [MAX, inf]
+                        // or [-inf, -MAX]); a NaN one must flag its NaN results.
+                        let v = p(s, c);
+                        if !c.is_infinite() {
+                            assert_in(r, v, 0.0, &|| format!("{} at {s:e}", what()));
+                        }
+                    }
+                }
+                let c32 = c as f32;
+                let (w, r32) = (f64::from(c32), x * c32 + c32 - c32 / x);
+                assert_sane(r32, &|| format!("f32 ops with {x:?}, {c32:e}"));
+                if w.is_finite() {
+                    for s in samples(x, 10) {
+                        assert_in(r32, s * w + w - w / s, 0.0, &|| {
+                            format!("x*c+c-c/x at {s:e}, c = {w:e}")
+                        });
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn compound_assignment_matches_the_operators() {
+        let (x, y) = (iv(1.0, 2.0), iv(-3.0, 0.5));
+        let mut z = x;
+        z += y;
+        z -= 1.0f32;
+        z *= y;
+        z /= 2.0f64;
+        assert_eq!(z, (x + y - 1.0f32) * y / 2.0f64);
+    }
+
+    #[test]
+    fn exact_zeros_stay_exact() {
+        assert_eq!((iv(-1.0, 1.0) + iv(1.0, 2.0)).lo(), 0.0);
+        assert_eq!((iv(0.0, 1.0) * iv(0.0, 1.0)).lo(), 0.0);
+        assert_eq!((iv(0.0, 1.0) / iv(1.0, 3.0)).lo(), 0.0);
+        assert_eq!((iv(-1.0, 0.0) * 3.0f64).hi(), 0.0);
+        let d = iv(2.0, 3.0) - iv(2.0, 3.0);
+        assert_eq!((d.lo().next_up(), d.hi().next_down()), (-1.0, 1.0));
+        // A product that underflows is bounded away from the wrong side only.
+        let p = iv(1e-200, 1e-200) * iv(1e-200, 1e-200);
+        assert!(p.lo() == 0.0 && p.hi() > 0.0);
+        let n = iv(-1e-200, -1e-200) * iv(1e-200, 1e-200);
+        assert!(n.lo() < 0.0 && n.hi() == 0.0);
+    }
+
+    #[test]
+    fn products_are_tight_to_an_ulp() {
+        let p = iv(1.0, 2.0) * iv(3.0, 4.0);
+        assert!(p.contains(3.0) && p.contains(8.0));
+        assert_eq!((p.lo().next_up(), p.hi().next_down()), (3.0, 8.0));
+        let q = iv(-2.0, 3.0) * iv(-5.0, 4.0);
+        assert_eq!((q.lo().next_up(), q.hi().next_down()), (-15.0, 12.0));
+    }
+
+    #[test]
+    fn infinities_never_make_nan() {
+        let e = Interval::entire();
+        let z = iv(0.0, 0.0);
+        assert_eq!(z * e, z);
+        assert_eq!(e * z, z);
+        assert_eq!(iv(0.0, 1.0) * iv(1.0, INF), iv(0.0, INF));
+        assert_eq!(iv(-1.0, 0.0) * iv(1.0, INF), iv(-INF, 0.0));
+        assert!((e * e).is_entire() && (e - e).is_entire() && (e + e).is_entire());
+        assert!((iv(1.0, INF) - iv(1.0, INF)).is_entire());
+        assert_eq!(iv(1.0, INF) / iv(1.0, INF), iv(0.0, INF));
+        assert_eq!(iv(-INF, -1.0) * iv(-INF, -1.0), iv(1.0f64.next_down(), INF));
+        assert_eq!(z * 0.0, z);
+        assert_eq!(e * 0.0f32, z);
+        assert!((e / 2.0f64).is_entire());
+    }
+
+    #[test]
+    fn division_by_ranges_holding_zero() {
+        let d = |x: Interval, y: Interval| {
+            let r = x / y;
+            (r.lo(), r.hi(), r.decoration())
+        };
+        assert_eq!(d(iv(1.0, 2.0), iv(0.0, 1.0)), (1.0f64.next_down(), INF, OD));
+        assert_eq!(
+            d(iv(-2.0, -1.0), iv(0.0, 1.0)),
+            (-INF, (-1.0f64).next_up(), OD)
+        );
+        let z = -0.0;
+        assert_eq!(
+            d(iv(1.0, 2.0), iv(-1.0, 0.0)),
+            (-INF, (-1.0f64).next_up(), OD)
+        );
+        assert_eq!(
+            d(iv(-2.0, -1.0), iv(-1.0, 0.0)),
+            (1.0f64.next_down(), INF, OD)
+        );
+        // The sign of a zero endpoint does not matter: both are the real 0.
+        assert_eq!(d(iv(1.0, 2.0), iv(-1.0, z)), d(iv(1.0, 2.0), iv(-1.0, 0.0)));
+        assert_eq!(d(iv(1.0, 2.0), iv(z, 1.0)), d(iv(1.0, 2.0), iv(0.0, 1.0)));
+        assert_eq!(d(iv(0.0, 2.0), iv(0.0, 1.0)), (0.0, INF, OD));
+        assert_eq!(d(iv(-1.0, 2.0), iv(0.0, 1.0)), (-INF, INF, OD));
+        assert_eq!(d(iv(1.0, 2.0), iv(-1.0, 1.0)), (-INF, INF, OD));
+        assert_eq!(d(iv(0.0, 0.0), iv(-1.0, 1.0)), (0.0, 0.0, OD));
+        assert_eq!(d(iv(1.0, 2.0), iv(0.0, 0.0)), (-INF, INF, OD));
+        assert_eq!(d(iv(1.0, 2.0), iv(-0.0, 0.0)), (-INF, INF, OD));
+        assert_eq!((iv(1.0, 2.0) / 0.0f64).decoration(), OD);
+        // A divisor away from zero is not decorated.
+        assert_eq!(
+            (iv(-1.0, 1.0) / iv(2.0, 4.0)).decoration(),
+            Decoration::Defined
+        );
+        let q = iv(-1.0, 1.0) / iv(-4.0, -2.0);
+        assert_eq!((q.lo().next_up(), q.hi().next_down()), (-0.5, 0.5));
+    }
+
+    #[test]
+    fn decorations_propagate() {
+        let bad = iv(1.0, 4.0).with_decoration(OD);
+        let good = iv(1.0, 2.0);
+        for r in [
+            bad + good,
+            good - bad,
+            bad * good,
+            good / bad,
+            -bad,
+            bad + 1.0,
+            2.0f32 * bad,
+            1.0 / bad,
+        ] {
+            assert_eq!(r.decoration(), OD);
+        }
+        assert_eq!(
+            (good * good + good / good).decoration(),
+            Decoration::Defined
+        );
+        assert_eq!((good + f64::NAN).decoration(), OD);
+    }
+
+    #[test]
+    fn one_count_per_operation() {
+        let (x, y) = (iv(1.0, 2.0), iv(3.0, 4.0));
+        let (_, n) = crate::counter::measure(|| x * y + x / 2.0f32 - -y);
+        assert_eq!(n.interval_ops, if crate::counter::ENABLED { 5 } else { 0 });
+    }
+
+    /// Not a timing test: a long chain of the hot operations stays sound
+    /// and only widens by the rounding it must (one ulp per endpoint per op).
+    #[test]
+    fn hot_path_chain_stays_sound_and_narrow() {
+        assert!(core::mem::size_of::<Interval>() <= 24);
+        // x -> c x + 0.25 with c near 1/2 contracts, so the width settles at a
+        // few ulps of rounding instead of growing.
+        let mut x = Interval::new(0.25, 0.75);
+        let mut p = 0.5f64;
+        for i in 0..10_000 {
+            let c = 0.5 + f64::from(i % 7) * 1e-3;
+            x = x * Interval::point(c) + Interval::point(0.125) + x * 0.125f64 - x / 8.0f32;
+            p = p * c + 0.125 + p * 0.125 - p / 8.0;
+            assert!(x.contains(p));
+        }
+        assert!(x.width() < 1e-14, "{x:?} around {p}");
+    }
+
+    fn arb_f64() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            3 => -10.0..10.0f64,
+            2 => proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO,
+            1 => prop_oneof![
+                Just(0.0), Just(-0.0), Just(1.0), Just(-1.0), Just(INF), Just(-INF),
+                Just(f64::MAX), Just(-f64::MAX), Just(5e-324), Just(1e-300), Just(1e300),
+            ],
+        ]
+    }
+
+    pub(in super::super) fn arb_interval() -> impl Strategy<Value = Interval> {
+        (arb_f64(), arb_f64()).prop_filter_map("no real in it", |(a, b)| {
+            Interval::try_new(a.min(b), a.max(b)).ok()
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn binary_ops_are_sound_on_random_intervals(
+            x in arb_interval(), y in arb_interval(),
+            us in proptest::collection::vec((0.0..=1.0f64, 0.0..=1.0f64), 16),
+        ) {
+            let rs = [(x + y, 0), (x - y, 1), (x * y, 2), (x / y, 3)];
+            for &(r, _) in &rs {
+                assert_sane(r, &|| format!("{x:?} op {y:?}"));
+            }
+            let mut pts: Vec<(f64, f64)> = us.iter().map(|&(u, v)| (point_in(x, u), point_in(y, v))).collect();
+            pts.push((point_in(x, 0.0), point_in(y, 1.0)));
+            pts.push((point_in(x, 1.0), point_in(y, 0.0)));
+            for (a, b) in pts {
+                for &(r, k) in &rs {
+                    let v = [a + b, a - b, a * b, a / b][k];
+                    assert_in(r, v, 0.0, &|| format!("op {k} on {x:?}, {y:?} at ({a:e}, {b:e})"));
+                }
+            }
+        }
+    }
+}

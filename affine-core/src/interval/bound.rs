@@ -22,14 +22,15 @@ use crate::round::{down, up, MIN_SUBNORMAL};
 pub(super) const PI_LO: f64 = core::f64::consts::PI;
 /// The smallest double above pi.
 pub(super) const PI_HI: f64 = f64::from_bits(0x4009_21FB_5444_2D19);
-/// A lower bound of pi/2 (halving is exact).
-pub(super) const HALF_PI_LO: f64 = PI_LO / 2.0;
-/// An upper bound of pi/2.
+/// An upper bound of pi/2 (halving is exact).
 pub(super) const HALF_PI_HI: f64 = PI_HI / 2.0;
 
 /// The entire line, decorated: the result of an input entirely outside the domain.
-pub(super) const ENTIRE_OD: Interval =
-    Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY, dec: Decoration::OutsideDomain };
+pub(super) const ENTIRE_OD: Interval = Interval {
+    lo: f64::NEG_INFINITY,
+    hi: f64::INFINITY,
+    dec: Decoration::OutsideDomain,
+};
 
 /// A lower bound of the exact value of one rounded `*`, `/` or sum whose
 /// rounded result is `r` (not NaN). `exact0`: the exact value is known to be
@@ -71,6 +72,30 @@ pub(super) fn quot_hi(n: f64, d: f64) -> f64 {
     hi_of(n / d, n == 0.0 || d.is_infinite())
 }
 
+/// Bounds of the exact `a - b`, tight to the rounding direction: Knuth's
+/// TwoSum gives the exact error `err` of `s = fl(a - b)` (round to nearest,
+/// no overflow), so `err = 0` is exact, `err > 0` means the exact value is
+/// above `s`, `err < 0` below. An overflow (or an infinite input) makes
+/// `err` NaN and falls back to stepping both ways. Six flops: used off the
+/// hot path, where exact differences are the common case (`x - floor(x)`,
+/// `x - e0` in smoothstep); the hot `-` steps every non-zero result.
+#[inline]
+pub(super) fn diff_bounds(a: f64, b: f64) -> (f64, f64) {
+    let c = -b;
+    let s = a + c;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (c - bb);
+    if err == 0.0 {
+        (s, s)
+    } else if err > 0.0 {
+        (s, up(s))
+    } else if err < 0.0 {
+        (down(s), s)
+    } else {
+        (lo_of(s, true), hi_of(s, true))
+    }
+}
+
 /// A uniform constant as an interval. A finite `c` is the point `[c, c]`. A
 /// non-finite one is not a real number: `+inf` (what an overflow produces)
 /// stands for the reals above `f64::MAX`, giving `[MAX, +inf]`, `-inf` gives
@@ -78,7 +103,11 @@ pub(super) fn quot_hi(n: f64, d: f64) -> f64 {
 #[inline]
 pub(super) fn lift(c: f64) -> Interval {
     if c.is_finite() {
-        Interval { lo: c, hi: c, dec: Decoration::Defined }
+        Interval {
+            lo: c,
+            hi: c,
+            dec: Decoration::Defined,
+        }
     } else {
         lift_nonfinite(c)
     }
@@ -105,7 +134,7 @@ mod tests {
         assert!(PI_LO < PI_HI && PI_LO.next_up() == PI_HI);
         assert_eq!(format!("{:.20}", PI_LO), "3.14159265358979311600");
         assert_eq!(format!("{:.20}", PI_HI), "3.14159265358979356009");
-        assert_eq!(HALF_PI_LO * 2.0, PI_LO);
+        assert_eq!(HALF_PI_HI * 2.0, PI_HI);
     }
 
     #[test]
@@ -119,8 +148,26 @@ mod tests {
         assert_eq!(hi_of(r, false), 0.0);
         // An exact zero stays exact on both sides.
         assert_eq!((lo_of(0.0, true), hi_of(-0.0, true)), (0.0, 0.0));
-        assert_eq!((quot_lo(5.0, f64::INFINITY), quot_hi(-5.0, f64::INFINITY)), (0.0, 0.0));
+        assert_eq!(
+            (quot_lo(5.0, f64::INFINITY), quot_hi(-5.0, f64::INFINITY)),
+            (0.0, 0.0)
+        );
         assert!(quot_hi(1e-300, 1e300) > 0.0);
+    }
+
+    #[test]
+    fn differences_round_only_the_way_they_must() {
+        assert_eq!(diff_bounds(-0.25, -1.0), (0.75, 0.75));
+        assert_eq!(diff_bounds(5.5, 5.0), (0.5, 0.5));
+        // 1 - 1e-20 rounds up to 1: the exact value is below.
+        assert_eq!(diff_bounds(1.0, 1e-20), (1.0f64.next_down(), 1.0));
+        let (l, h) = diff_bounds(0.1, -0.2);
+        assert!(l < h && l.next_up() == h);
+        assert_eq!(diff_bounds(f64::MAX, -f64::MAX), (f64::MAX, f64::INFINITY));
+        assert_eq!(
+            diff_bounds(f64::NEG_INFINITY, 1.0),
+            (f64::NEG_INFINITY, -f64::MAX)
+        );
     }
 
     #[test]

@@ -15,6 +15,7 @@
 
 use super::arith::{div, div_by_zero};
 use super::bound::{hi_of, lo_of, quot_hi, quot_lo, ENTIRE_OD};
+use super::set::hull;
 use super::{Decoration, Interval};
 use crate::counter::{count, Op};
 use crate::round::{libm_down, libm_up};
@@ -264,36 +265,92 @@ fn powr(x: Interval, e: f64) -> Interval {
 /// corners take the limits `0^y` for `y > 0`, `+inf` for `y < 0` and
 /// `0^0 = 1` (the limit of `x^0`), which is IEEE 1788's `0 * inf = 0` in the
 /// product `y ln x`. libm's `pow` gives all of these exactly.
+///
+/// Negative bases are outside IEEE 1788's domain (decorated), but C's `pow`,
+/// which the point types use, still gives `x^n` for integer `n`: the
+/// enclosure also holds those values ([`neg_base_pow`]), so that every point
+/// sample lies inside it, and `0^0 = 1` likewise.
 pub(super) fn pow(x: Interval, y: Interval) -> Interval {
     let dec = x.dec.combine(y.dec);
     if y.lo == y.hi {
-        // A point exponent (always finite): the uniform rules, which also
-        // accept negative bases for integer exponents, as `f32::powf` does.
+        // A point exponent (always finite): the uniform rules' enclosure,
+        // which also holds C's values for negative bases and integer
+        // exponents; the decoration still follows pow's domain.
         let r = powf(x, y.lo);
+        let outside = x.lo < 0.0 || (x.lo <= 0.0 && y.lo <= 0.0);
+        let dec = if outside { OD } else { dec };
         return r.with_decoration(r.dec.combine(dec));
     }
-    if x.hi < 0.0 {
-        return ENTIRE_OD;
+    let pos = if x.hi >= 0.0 {
+        nonneg_base_pow(x, y, dec)
+    } else {
+        None
+    };
+    let neg = if x.lo < 0.0 { neg_base_pow(x, y) } else { None };
+    match (pos, neg) {
+        (Some(p), None) => p,
+        (Some(p), Some(n)) => hull(p, n).with_decoration(OD),
+        (None, Some(n)) => n.with_decoration(OD),
+        (None, None) => ENTIRE_OD,
     }
+}
+
+/// `pow` over the part of `x` at or above 0 (`x.hi >= 0`), or `None` when
+/// none of it is in the domain.
+fn nonneg_base_pow(x: Interval, y: Interval, dec: Decoration) -> Option<Interval> {
     let mut dec = if x.lo < 0.0 { OD } else { dec };
     // +0.0, not -0.0: pow(-0.0, odd negative) would be -inf.
     let a = if x.lo <= 0.0 { 0.0 } else { x.lo };
     let b = x.hi;
     if b == 0.0 {
-        // Only x = 0 is left, in the domain for y > 0 only, where 0^y = 0.
-        if y.hi <= 0.0 {
-            return ENTIRE_OD;
-        }
-        let dec = if y.lo <= 0.0 { OD } else { dec };
-        return Interval::raw(0.0, 0.0, dec);
+        // Only x = 0 is left, in the domain for y > 0 only, where 0^y = 0;
+        // C's 0^0 = 1 and 0^-y = +inf join when y reaches 0 or below.
+        return if y.hi <= 0.0 {
+            None
+        } else if y.lo < 0.0 {
+            Some(Interval::raw(0.0, INF, OD))
+        } else if y.lo == 0.0 {
+            Some(Interval::raw(0.0, 1.0, OD))
+        } else {
+            Some(Interval::raw(0.0, 0.0, dec))
+        };
     }
     if a == 0.0 && y.lo <= 0.0 {
         dec = OD;
     }
-    let c = [pow_bounds(a, y.lo), pow_bounds(a, y.hi), pow_bounds(b, y.lo), pow_bounds(b, y.hi)];
+    let c = [
+        pow_bounds(a, y.lo),
+        pow_bounds(a, y.hi),
+        pow_bounds(b, y.lo),
+        pow_bounds(b, y.hi),
+    ];
     let lo = c[0].0.min(c[1].0).min(c[2].0.min(c[3].0));
     let hi = c[0].1.max(c[1].1).max(c[2].1.max(c[3].1));
-    Interval::raw(lo, hi, dec)
+    Some(Interval::raw(lo, hi, dec))
+}
+
+/// The values C's `pow` gives for the negative part of `x` (`x.lo < 0`):
+/// `x^n` at the integers `n` in `y`, `None` if there are none. One integer:
+/// [`powi`]'s enclosure. Several: both parities occur, so the hull is
+/// `[-M, M]` with `M` the largest `|x|^n`, which is at a corner of
+/// `|x| x [n_min, n_max]` because `|x|^n` is monotone in each (an infinite
+/// `n` stands for the limit of large integers).
+fn neg_base_pow(x: Interval, y: Interval) -> Option<Interval> {
+    let xn = Interval::raw(x.lo, x.hi.min(0.0), x.dec);
+    let (n0, n1) = (y.lo.ceil(), y.hi.floor());
+    if n0 > n1 {
+        None
+    } else if n0 == n1 {
+        Some(powf(xn, n0))
+    } else {
+        // |x| over the negative part; +0.0 for the small end (pow(-0.0, -1) = -inf).
+        let (big, small) = (-xn.lo, if xn.hi < 0.0 { -xn.hi } else { 0.0 });
+        let m = pow_bounds(big, n0)
+            .1
+            .max(pow_bounds(big, n1).1)
+            .max(pow_bounds(small, n0).1.max(pow_bounds(small, n1).1));
+        Some(Interval::raw(-m, m, OD))
+    }
 }
 
 impl Interval {
@@ -405,8 +462,11 @@ impl Interval {
     }
 
     /// `x^y` for a varying exponent (IEEE 1788 `pow`): domain `x > 0`, plus
-    /// `x = 0` with `y > 0`. A point exponent follows [`Interval::powf`]
-    /// instead, which accepts negative bases for integer exponents.
+    /// `x = 0` with `y > 0`; the rest is decorated `OutsideDomain`. The
+    /// finite values C's `pow` (and so the point types) gives outside that
+    /// domain are still enclosed: `0^0 = 1`, and `x^n` for `x < 0` and the
+    /// integers `n` in `y` (a point exponent gets [`Interval::powf`]'s
+    /// enclosure, with pow's decoration).
     ///
     /// ```
     /// use affine_core::{Decoration, Interval};
@@ -442,4 +502,227 @@ impl Interval {
         count(Op::Interval);
         powf(self, e.into())
     }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testutil::{
+        assert_in, assert_sane, check_binary, check_unary, point_in, samples, spicy,
+    };
+    use super::*;
+    use proptest::prelude::*;
+
+    fn iv(a: f64, b: f64) -> Interval {
+        Interval::new(a, b)
+    }
+
+    #[test]
+    fn unary_ops_contain_every_sample() {
+        check_unary("sqr", Interval::sqr, |a| a * a);
+        check_unary("recip", Interval::recip, |a| 1.0 / a);
+        check_unary("sqrt", Interval::sqrt, f64::sqrt);
+        check_unary("inversesqrt", Interval::inversesqrt, |a| 1.0 / a.sqrt());
+        check_unary("exp", Interval::exp, f64::exp);
+        check_unary("ln", Interval::ln, f64::ln);
+    }
+
+    #[test]
+    fn log_contains_every_sample() {
+        for base in [
+            2.0f32,
+            10.0,
+            0.5,
+            core::f32::consts::E,
+            1.0 + f32::EPSILON,
+            1e-30,
+            3e38,
+        ] {
+            let lb = f64::from(base).ln();
+            check_unary(&format!("log{base}"), |x| x.log(base), |a| a.ln() / lb);
+        }
+        for base in [1.0f32, 0.0, -2.0, f32::INFINITY, f32::NAN] {
+            for x in spicy() {
+                assert!(
+                    x.log(base).is_entire() && x.log(base).decoration() == OD,
+                    "log{base}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn powf_contains_every_sample() {
+        let es = [
+            0.0f32, 1.0, 2.0, 3.0, 4.0, 7.0, -1.0, -2.0, -3.0, -4.0, 0.5, -0.5, 1.5, 2.5, -2.5,
+            1e-3, 0.1, 33.0, -33.0, 1e10, 16777217.0, 3e38, -3e38,
+        ];
+        for e in es {
+            let ew = f64::from(e);
+            check_unary(&format!("powf({e})"), |x| x.powf(e), |a| a.powf(ew));
+        }
+        for e in [f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            assert!(iv(1.0, 2.0).powf(e).is_entire());
+        }
+    }
+
+    #[test]
+    fn pow_contains_every_sample() {
+        let r = spicy();
+        let ys: Vec<Interval> = r
+            .iter()
+            .copied()
+            .chain([
+                iv(-2.0, 3.0),
+                iv(0.5, 1.5),
+                iv(-0.5, 0.5),
+                iv(2.0, 2.0),
+                iv(-3.0, -3.0),
+                iv(0.5, 0.5),
+            ])
+            .collect();
+        check_binary("pow", &r, &ys, 10, Interval::pow, f64::powf);
+    }
+
+    #[test]
+    fn square_is_tight() {
+        let s = iv(-1.0, 2.0).sqr();
+        assert_eq!((s.lo(), s.hi().next_down()), (0.0, 4.0));
+        let s = iv(-3.0, -2.0).sqr();
+        assert_eq!((s.lo().next_up(), s.hi().next_down()), (4.0, 9.0));
+        assert_eq!(iv(0.0, 0.0).sqr(), iv(0.0, 0.0));
+        assert_eq!(Interval::entire().sqr(), iv(0.0, f64::INFINITY));
+        assert_eq!(iv(-1.0, 2.0).sqr().decoration(), Decoration::Defined);
+    }
+
+    #[test]
+    fn exact_points_stay_exact() {
+        assert_eq!(iv(0.0, 0.0).exp(), iv(1.0, 1.0));
+        assert_eq!(iv(1.0, 1.0).ln(), iv(0.0, 0.0));
+        assert_eq!(iv(0.0, 0.0).sqrt(), iv(0.0, 0.0));
+        assert_eq!(iv(1.0, 1.0).log(10.0), iv(0.0, 0.0));
+        assert_eq!(iv(1.0, 4.0).ln().lo(), 0.0);
+        assert_eq!(iv(f64::NEG_INFINITY, 0.0).exp(), iv(0.0, 1.0));
+        assert_eq!(iv(3.0, 5.0).powf(0.0), iv(1.0, 1.0));
+        assert_eq!(iv(0.0, 0.0).powf(2.5), iv(0.0, 0.0));
+        assert_eq!(iv(1.0, 1.0).pow(iv(-5.0, 5.0)), iv(1.0, 1.0));
+    }
+
+    #[test]
+    fn domains_are_clipped_and_decorated() {
+        let d = |r: Interval| (r.lo(), r.hi(), r.decoration());
+        let inf = f64::INFINITY;
+        assert_eq!(d(iv(-1.0, 4.0).sqrt()).0, 0.0);
+        assert_eq!(d(iv(-1.0, 4.0).sqrt()).2, OD);
+        assert_eq!(d(iv(-2.0, -1.0).sqrt()), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 1.0).sqrt()).2, Decoration::Defined);
+        assert_eq!(d(iv(-1.0, 0.0).sqrt()), (0.0, 0.0, OD));
+        assert_eq!(d(iv(0.0, 1.0).ln()).0, -inf);
+        assert_eq!(d(iv(0.0, 1.0).ln()).2, OD);
+        assert_eq!(d(iv(-1.0, 0.0).ln()), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 4.0).inversesqrt()).1, inf);
+        assert_eq!(d(iv(-4.0, 0.0).inversesqrt()), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 0.0).recip()), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 2.0).recip()), (0.5f64.next_down(), inf, OD));
+        assert_eq!(d(iv(-2.0, 0.0).recip()), (-inf, (-0.5f64).next_up(), OD));
+        // -0 and +0 are the same real.
+        assert_eq!(d(iv(-2.0, -0.0).recip()), d(iv(-2.0, 0.0).recip()));
+        assert_eq!(
+            d(iv(-0.0, 4.0).inversesqrt()),
+            d(iv(0.0, 4.0).inversesqrt())
+        );
+        assert_eq!(d(iv(2.0, 4.0).recip()).2, Decoration::Defined);
+    }
+
+    #[test]
+    fn integer_powers_handle_signs() {
+        let d = |r: Interval| (r.lo(), r.hi(), r.decoration());
+        let inf = f64::INFINITY;
+        let c = iv(-2.0, -1.0).powf(3.0);
+        assert!(c.contains(-8.0) && c.contains(-1.0) && c.hi() < 0.0 && c.lo() > -8.0001);
+        let r = iv(-2.0, -1.0).powf(-1.0);
+        assert!(r.contains(-1.0) && r.contains(-0.5) && r.hi() < 0.0);
+        let e = iv(-2.0, -1.0).powf(-2.0);
+        assert!(e.contains(0.25) && e.contains(1.0) && e.lo() > 0.24);
+        let (lo, hi, dec) = d(iv(-2.0, 1.0).powf(-2.0));
+        assert!(lo <= 0.25 && lo > 0.24 && hi == inf && dec == OD);
+        assert_eq!(d(iv(-1.0, 1.0).powf(-3.0)), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 0.0).powf(-3.0)), (-inf, inf, OD));
+        let (lo, hi, dec) = d(iv(-2.0, 0.0).powf(-3.0));
+        assert!(lo == -inf && hi < -0.124 && dec == OD);
+        let (lo, hi, dec) = d(iv(0.0, 2.0).powf(-3.0));
+        assert!(lo > 0.124 && lo <= 0.125 && hi == inf && dec == OD);
+        // A point exponent in pow: powf's values, pow's domain.
+        assert_eq!(
+            iv(-2.0, 3.0).pow(iv(0.0, 0.0)),
+            iv(1.0, 1.0).with_decoration(OD)
+        );
+        assert_eq!(iv(0.5, 3.0).pow(iv(0.0, 0.0)), iv(1.0, 1.0));
+        // 1e10 is even: the base's sign disappears.
+        let b = iv(-1.5, -1.0).powf(1e10);
+        assert!(b.lo() > 0.99 && b.hi() == inf && b.decoration() == Decoration::Defined);
+        // Non-integer exponents drop negative bases.
+        assert_eq!(d(iv(-8.0, -1.0).powf(1.0 / 3.0)), (-inf, inf, OD));
+        let (lo, _, dec) = d(iv(-8.0, 8.0).powf(0.25));
+        assert!(lo == 0.0 && dec == OD);
+    }
+
+    #[test]
+    fn pow_corner_cases() {
+        let d = |r: Interval| (r.lo(), r.hi(), r.decoration());
+        let inf = f64::INFINITY;
+        // A point exponent gets powf's enclosure (negative bases with
+        // integer exponents), decorated by pow's domain.
+        let c = iv(-2.0, -1.0).pow(iv(3.0, 3.0));
+        assert!(c.contains(-8.0) && c.hi() < 0.0 && c.decoration() == OD);
+        // 0^y needs y > 0.
+        assert_eq!(
+            d(iv(0.0, 0.0).pow(iv(1.0, 2.0))),
+            (0.0, 0.0, Decoration::Defined)
+        );
+        // C's 0^0 = 1 and 0^-1 = inf are kept, so point samples are inside.
+        assert_eq!(d(iv(0.0, 0.0).pow(iv(-1.0, 2.0))), (0.0, inf, OD));
+        assert_eq!(d(iv(0.0, 0.0).pow(iv(0.0, 2.0))), (0.0, 1.0, OD));
+        // Negative bases: C gives x^n at the integers n in y.
+        let n = iv(-2.0, -1.0).pow(iv(-1.5, -0.5));
+        assert!(n.contains(-1.0) && n.contains(-0.5) && n.hi() < 0.0 && n.decoration() == OD);
+        let n = iv(-2.0, -1.0).pow(iv(0.5, 2.5));
+        assert!(n.contains(-2.0) && n.contains(4.0) && n.decoration() == OD);
+        assert_eq!(d(iv(0.0, 0.0).pow(iv(-2.0, -1.0))), (-inf, inf, OD));
+        assert_eq!(d(iv(0.0, 1.0).pow(iv(-2.0, -1.0))), (1.0, inf, OD));
+        let n = iv(-3.0, -1.0).pow(iv(1.0, 2.0));
+        assert!(n.contains(-3.0) && n.contains(9.0) && n.hi() < 9.001 && n.decoration() == OD);
+        assert_eq!(d(iv(-3.0, -1.0).pow(iv(1.25, 1.75))), (-inf, inf, OD));
+        let (lo, hi, dec) = d(iv(0.5, 2.0).pow(iv(-1.0, 1.0)));
+        assert!(lo < 0.5 && lo > 0.4999 && hi > 2.0 && hi < 2.0001 && dec == Decoration::Defined);
+        assert_eq!(d(iv(2.0, inf).pow(iv(1.0, inf))).1, inf);
+        assert_eq!(d(iv(0.0, 0.5).pow(iv(1.0, inf))).0, 0.0);
+    }
+
+    fn arb_small_interval() -> impl Strategy<Value = Interval> {
+        prop_oneof![
+            super::super::arith::tests::arb_interval(),
+            (-50.0..50.0f64, 0.0..20.0f64).prop_map(|(a, w)| Interval::new(a, a + w)),
+        ]
+    }
+
+    proptest! {
+        #[test]
+        fn pow_is_sound_on_random_intervals(
+            x in arb_small_interval(), y in arb_small_interval(),
+            us in proptest::collection::vec((0.0..=1.0f64, 0.0..=1.0f64), 16),
+        ) {
+            let r = x.pow(y);
+            assert_sane(r, &|| format!("pow({x:?}, {y:?})"));
+            for (u, v) in us {
+                let (a, b) = (point_in(x, u), point_in(y, v));
+                assert_in(r, a.powf(b), 0.0, &|| format!("pow({x:?}, {y:?}) at ({a:e}, {b:e})"));
+            }
+            for a in samples(x, 4) {
+                assert_in(r, a.powf(y.lo()), 0.0, &|| format!("pow({x:?}, {y:?}) at ({a:e}, lo)"));
+                assert_in(r, a.powf(y.hi()), 0.0, &|| format!("pow({x:?}, {y:?}) at ({a:e}, hi)"));
+            }
+        }
+    }
+
+    const OD: Decoration = Decoration::OutsideDomain;
 }

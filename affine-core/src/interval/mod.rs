@@ -60,7 +60,9 @@ impl fmt::Display for IntervalError {
         match self {
             IntervalError::NaN => write!(f, "interval endpoint is NaN"),
             IntervalError::Reversed => write!(f, "interval lower endpoint is above the upper"),
-            IntervalError::NoReal => write!(f, "interval holds no real number (lo = +inf or hi = -inf)"),
+            IntervalError::NoReal => {
+                write!(f, "interval holds no real number (lo = +inf or hi = -inf)")
+            }
         }
     }
 }
@@ -110,7 +112,11 @@ impl Interval {
         } else if lo == f64::INFINITY || hi == f64::NEG_INFINITY {
             Err(IntervalError::NoReal)
         } else {
-            Ok(Interval { lo, hi, dec: Decoration::Defined })
+            Ok(Interval {
+                lo,
+                hi,
+                dec: Decoration::Defined,
+            })
         }
     }
 
@@ -120,13 +126,24 @@ impl Interval {
     /// If `x` is NaN or infinite.
     #[track_caller]
     pub fn point(x: f64) -> Interval {
-        assert!(x.is_finite(), "Interval::point({x}): the point must be finite");
-        Interval { lo: x, hi: x, dec: Decoration::Defined }
+        assert!(
+            x.is_finite(),
+            "Interval::point({x}): the point must be finite"
+        );
+        Interval {
+            lo: x,
+            hi: x,
+            dec: Decoration::Defined,
+        }
     }
 
     /// The whole real line `[-inf, inf]`.
     pub const fn entire() -> Interval {
-        Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY, dec: Decoration::Defined }
+        Interval {
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
+            dec: Decoration::Defined,
+        }
     }
 
     /// Internal constructor for results already known to satisfy the invariants.

@@ -3,10 +3,34 @@
 //! A [`Case`] is a range type together with the point type that is its oracle
 //! (f64 for `Interval` and `Affine`, `Deriv<f64>` for `Deriv<_>`, `Grad<f64>`
 //! for `Grad<_>`). `input(lo, hi)` makes a fresh, independent input over a
-//! range; `point(x, ...)` makes the matching point input; `check` says whether
-//! every finite component of a point result lies in the matching enclosure.
+//! range; `point(lo, hi, t)` makes the matching point input; `check` says
+//! whether every finite component of a point result lies in the matching
+//! enclosure.
 
 use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Scalar};
+
+/// What `check` may skip or forgive at one sample.
+#[derive(Clone, Copy, Debug)]
+pub struct Tolerance {
+    /// Per component (value, then the two others): whether its input lay inside
+    /// the operation's domain. Components outside are not checked.
+    pub in_domain: [bool; 3],
+    /// Whether an infinite oracle value must be reached by the enclosure (true
+    /// for one operation on finite inputs: the exact result overflowed).
+    pub strict_infinities: bool,
+    /// The oracle's own rounding error allowed, relative to `|value| + scale`
+    /// (0 for single correctly-rounded or libm operations).
+    pub relative: f64,
+    /// The magnitude of the inputs, for `relative`.
+    pub scale: f64,
+}
+
+impl Tolerance {
+    /// Every component checked, infinities strict, no oracle error.
+    pub fn strict() -> Tolerance {
+        Tolerance { in_domain: [true; 3], strict_infinities: true, relative: 0.0, scale: 0.0 }
+    }
+}
 
 /// A range type and its point oracle.
 pub trait Case: Scalar {
@@ -18,8 +42,13 @@ pub trait Case: Scalar {
     fn input(lo: f64, hi: f64) -> Self;
     /// The point input at position `t` in `[0, 1]` of the same range.
     fn point(lo: f64, hi: f64, t: f64) -> Self::Point;
-    /// `Ok` when every finite component of `p` lies inside the matching enclosure.
-    fn check(&self, p: &Self::Point, strict_infinities: bool) -> Result<(), String>;
+    /// The f64 input of each component at position `t` (for domain checks).
+    fn component_inputs(lo: f64, hi: f64, t: f64) -> [f64; 3] {
+        let x = at(lo, hi, t);
+        [x; 3]
+    }
+    /// `Ok` when every checked component of `p` lies inside the matching enclosure.
+    fn check(&self, p: &Self::Point, tol: &Tolerance) -> Result<(), String>;
     /// The decoration of the main value.
     fn decoration(&self) -> Decoration {
         self.bounds().decoration()
@@ -39,12 +68,9 @@ pub fn at(lo: f64, hi: f64, t: f64) -> f64 {
 
 /// Whether the enclosure `iv` is well formed and contains the oracle value `x`.
 ///
-/// NaN oracle values (outside the domain) are not checked here. An infinite
-/// oracle value from a single operation on finite inputs means the exact
-/// result overflowed (or sits at a pole), so the enclosure must reach that
-/// infinity; through a chain of operations an infinity may be an artefact of
-/// the oracle's own overflow and is skipped.
-pub fn encloses(iv: Interval, x: f64, strict_infinities: bool) -> Result<(), String> {
+/// NaN oracle values are not checked here (the caller checks decorations).
+/// An infinite oracle value is checked only when `strict` (see [`Tolerance`]).
+pub fn encloses(iv: Interval, x: f64, strict: bool, slack: f64) -> Result<(), String> {
     if iv.lo().is_nan() || iv.hi().is_nan() || iv.lo() > iv.hi() {
         return Err(format!("malformed enclosure {iv:?}"));
     }
@@ -53,17 +79,25 @@ pub fn encloses(iv: Interval, x: f64, strict_infinities: bool) -> Result<(), Str
     }
     if x.is_infinite() {
         let reached = if x > 0.0 { iv.hi() == f64::INFINITY } else { iv.lo() == f64::NEG_INFINITY };
-        return if reached || !strict_infinities {
+        return if reached || !strict {
             Ok(())
         } else {
             Err(format!("{x} not reached by {iv:?}"))
         };
     }
-    if iv.contains(x) {
+    if iv.contains(x) || (slack > 0.0 && iv.lo() - slack <= x && x <= iv.hi() + slack) {
         Ok(())
     } else {
         Err(format!("{x:e} outside {iv:?}"))
     }
+}
+
+fn check_component<S: Scalar>(r: &S, p: f64, k: usize, tol: &Tolerance) -> Result<(), String> {
+    if !tol.in_domain[k] {
+        return Ok(());
+    }
+    let slack = tol.relative * (p.abs() + tol.scale);
+    encloses(r.bounds(), p, tol.strict_infinities, slack)
 }
 
 /// A shift between the three points of a divided-difference triple.
@@ -90,8 +124,8 @@ impl Case for Interval {
     fn point(lo: f64, hi: f64, t: f64) -> f64 {
         at(lo, hi, t)
     }
-    fn check(&self, p: &f64, strict: bool) -> Result<(), String> {
-        encloses(*self, *p, strict)
+    fn check(&self, p: &f64, tol: &Tolerance) -> Result<(), String> {
+        check_component(self, *p, 0, tol)
     }
 }
 
@@ -104,8 +138,8 @@ impl Case for Affine {
     fn point(lo: f64, hi: f64, t: f64) -> f64 {
         at(lo, hi, t)
     }
-    fn check(&self, p: &f64, strict: bool) -> Result<(), String> {
-        encloses(self.bounds(), *p, strict)
+    fn check(&self, p: &f64, tol: &Tolerance) -> Result<(), String> {
+        check_component(self, *p, 0, tol)
     }
 }
 
@@ -121,21 +155,25 @@ impl<S: Case<Point = f64>> Case for Deriv<S> {
         Deriv::new(S::input(lo, hi), S::input(ulo, uhi), S::input(vlo, vhi))
     }
     fn point(lo: f64, hi: f64, t: f64) -> Deriv<f64> {
+        let [f, fu, fv] = Self::component_inputs(lo, hi, t);
+        Deriv::new(f, fu, fv)
+    }
+    fn component_inputs(lo: f64, hi: f64, t: f64) -> [f64; 3] {
         let (ulo, uhi) = shifted(lo, hi, 1.0);
         let (vlo, vhi) = shifted(lo, hi, -1.0);
-        Deriv::new(at(lo, hi, t), at(ulo, uhi, t), at(vlo, vhi, t))
+        [at(lo, hi, t), at(ulo, uhi, t), at(vlo, vhi, t)]
     }
-    fn check(&self, p: &Deriv<f64>, strict: bool) -> Result<(), String> {
-        self.f.check(&p.f, strict).map_err(|e| format!("f: {e}"))?;
-        self.fu.check(&p.fu, strict).map_err(|e| format!("fu: {e}"))?;
-        self.fv.check(&p.fv, strict).map_err(|e| format!("fv: {e}"))
+    fn check(&self, p: &Deriv<f64>, tol: &Tolerance) -> Result<(), String> {
+        check_component(&self.f, p.f, 0, tol).map_err(|e| format!("f: {e}"))?;
+        check_component(&self.fu, p.fu, 1, tol).map_err(|e| format!("fu: {e}"))?;
+        check_component(&self.fv, p.fv, 2, tol).map_err(|e| format!("fv: {e}"))
     }
 }
 
 /// Automatic differentiation: the input is the variable `u` (d/du = 1,
 /// d/dv = 0); every component must enclose `Grad<f64>` at the sampled point.
-/// Derivatives of a single operation may be infinite at poles and domain
-/// edges, so infinities are checked only on the value.
+/// The chain rule makes the oracle's partials composite computations, so they
+/// get a few ulps of slack; infinities are checked only on the value.
 impl<S: Case<Point = f64>> Case for Grad<S> {
     type Point = Grad<f64>;
     const NAME: &'static str = "Grad";
@@ -145,9 +183,15 @@ impl<S: Case<Point = f64>> Case for Grad<S> {
     fn point(lo: f64, hi: f64, t: f64) -> Grad<f64> {
         Grad::variable_u(at(lo, hi, t))
     }
-    fn check(&self, p: &Grad<f64>, strict: bool) -> Result<(), String> {
-        self.v.check(&p.v, strict).map_err(|e| format!("value: {e}"))?;
-        self.du.check(&p.du, false).map_err(|e| format!("d/du: {e}"))?;
-        self.dv.check(&p.dv, false).map_err(|e| format!("d/dv: {e}"))
+    fn check(&self, p: &Grad<f64>, tol: &Tolerance) -> Result<(), String> {
+        check_component(&self.f, p.f, 0, tol).map_err(|e| format!("value: {e}"))?;
+        let partial = Tolerance {
+            strict_infinities: false,
+            relative: tol.relative.max(64.0 * f64::EPSILON),
+            in_domain: [tol.in_domain[0]; 3],
+            ..*tol
+        };
+        check_component(&self.du, p.du, 1, &partial).map_err(|e| format!("d/du: {e}"))?;
+        check_component(&self.dv, p.dv, 2, &partial).map_err(|e| format!("d/dv: {e}"))
     }
 }

@@ -5,7 +5,7 @@ pub mod cases;
 pub mod ops;
 pub mod ranges;
 
-use cases::Case;
+use cases::{Case, Tolerance};
 use ops::{Bin, Tern, Un};
 
 /// One containment failure, for the report.
@@ -22,6 +22,20 @@ pub fn positions(n: usize) -> Vec<f64> {
     v
 }
 
+/// The largest finite magnitude among some values (the scale of an oracle's rounding).
+fn magnitude(xs: &[f64]) -> f64 {
+    xs.iter().filter(|x| x.is_finite()).fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Record that a result is not decorated although some sampled input left the domain.
+fn undecorated<S: Case>(r: &S, what: impl FnOnce() -> String, failures: &mut Vec<Failure>) {
+    if r.decoration() == affine_core::Decoration::Defined {
+        failures.push(Failure {
+            what: format!("{}: {}: a point left the domain but the result is not decorated", S::NAME, what()),
+        });
+    }
+}
+
 /// Check one unary operation on one range: endpoints, critical points and 64+ points inside.
 pub fn check_unary<S: Case>(op: Un, lo: f64, hi: f64, failures: &mut Vec<Failure>) {
     let x = S::input(lo, hi);
@@ -33,26 +47,21 @@ pub fn check_unary<S: Case>(op: Un, lo: f64, hi: f64, failures: &mut Vec<Failure
             ts.push((c - lo) / (hi - lo));
         }
     }
-    let mut saw_nan = false;
+    let mut left_domain = false;
     for t in ts {
+        let inputs = S::component_inputs(lo, hi, t);
+        let tol = Tolerance { in_domain: inputs.map(|x| op.in_domain(x)), ..Tolerance::strict() };
+        left_domain |= !tol.in_domain[0];
         let p = op.apply(&S::point(lo, hi, t));
-        if p.center().is_nan() {
-            saw_nan = true;
-        }
-        if let Err(e) = r.check(&p, true) {
+        if let Err(e) = r.check(&p, &tol) {
             failures.push(Failure {
                 what: format!("{}: {op:?} on [{lo:e}, {hi:e}] at t={t}: {e}", S::NAME),
             });
             return;
         }
     }
-    if saw_nan && r.decoration() == affine_core::Decoration::Defined {
-        failures.push(Failure {
-            what: format!(
-                "{}: {op:?} on [{lo:e}, {hi:e}]: a point left the domain but the result is not decorated",
-                S::NAME
-            ),
-        });
+    if left_domain {
+        undecorated(&r, || format!("{op:?} on [{lo:e}, {hi:e}]"), failures);
     }
 }
 
@@ -67,10 +76,15 @@ pub fn check_binary<S: Case>(
     let y = S::input(ylo, yhi);
     let r = op.apply(&x, &y);
     let ts = positions(16);
+    let mut left_domain = false;
     for &tx in &ts {
         for &ty in &ts {
+            let (xi, yi) = (S::component_inputs(xlo, xhi, tx), S::component_inputs(ylo, yhi, ty));
+            let in_domain = [0, 1, 2].map(|k| op.in_domain(xi[k], yi[k]));
+            left_domain |= !in_domain[0];
+            let tol = Tolerance { in_domain, ..Tolerance::strict() };
             let p = op.apply(&S::point(xlo, xhi, tx), &S::point(ylo, yhi, ty));
-            if let Err(e) = r.check(&p, true) {
+            if let Err(e) = r.check(&p, &tol) {
                 failures.push(Failure {
                     what: format!(
                         "{}: {op:?} on x=[{xlo:e}, {xhi:e}] y=[{ylo:e}, {yhi:e}] at ({tx}, {ty}): {e}",
@@ -81,6 +95,9 @@ pub fn check_binary<S: Case>(
             }
         }
     }
+    if left_domain {
+        undecorated(&r, || format!("{op:?} on x=[{xlo:e}, {xhi:e}] y=[{ylo:e}, {yhi:e}]"), failures);
+    }
 }
 
 /// Check one ternary operation on three independent ranges over a 9^3 grid.
@@ -89,6 +106,11 @@ pub fn check_ternary<S: Case>(op: Tern, r3: [(f64, f64); 3], failures: &mut Vec<
     let (a, b, c) = (S::input(alo, ahi), S::input(blo, bhi), S::input(clo, chi));
     let r = op.apply(&a, &b, &c);
     let ts = positions(8);
+    let tol = Tolerance {
+        relative: if op.composite() { 64.0 * f64::EPSILON } else { 0.0 },
+        scale: magnitude(&[alo, ahi, blo, bhi, clo, chi]),
+        ..Tolerance::strict()
+    };
     for &ta in &ts {
         for &tb in &ts {
             for &tc in &ts {
@@ -97,7 +119,7 @@ pub fn check_ternary<S: Case>(op: Tern, r3: [(f64, f64); 3], failures: &mut Vec<
                     &S::point(blo, bhi, tb),
                     &S::point(clo, chi, tc),
                 );
-                if let Err(e) = r.check(&p, true) {
+                if let Err(e) = r.check(&p, &tol) {
                     failures.push(Failure {
                         what: format!("{}: {op:?} on {r3:?} at ({ta}, {tb}, {tc}): {e}", S::NAME),
                     });

@@ -159,6 +159,28 @@ impl Un {
         }
     }
 
+    /// Whether `x` is inside this operation's domain (the contract of `Scalar`:
+    /// poles and domain edges excluded). Outside it a point value (NaN, an
+    /// infinity at a pole, or IEEE's `pow` of a negative base) is not a value
+    /// the enclosure must hold, but the result must be decorated.
+    pub fn in_domain(self, x: f64) -> bool {
+        match self {
+            Un::Recip | Un::RdivF(_) => x != 0.0,
+            Un::Sqrt => x >= 0.0,
+            Un::InverseSqrt | Un::Ln | Un::Log(_) => x > 0.0,
+            Un::Asin | Un::Acos => (-1.0..=1.0).contains(&x),
+            Un::Powf(e) if e.fract() != 0.0 => {
+                if e > 0.0 {
+                    x >= 0.0
+                } else {
+                    x > 0.0
+                }
+            }
+            Un::Powf(e) if e < 0.0 => x != 0.0,
+            _ => true,
+        }
+    }
+
     /// The points where this operation jumps, bends or peaks, inside `[lo, hi]`
     /// (sampled in addition to the regular grid).
     pub fn critical_points(self, lo: f64, hi: f64) -> Vec<f64> {
@@ -195,6 +217,16 @@ impl Un {
 }
 
 impl Bin {
+    /// Whether `(x, y)` is inside this operation's domain (see [`Un::in_domain`]).
+    pub fn in_domain(self, x: f64, y: f64) -> bool {
+        match self {
+            Bin::Div => y != 0.0,
+            // x^0 = 1 everywhere (IEEE and RenderMan), so a zero exponent is in the domain
+            Bin::Pow => x > 0.0 || (x == 0.0 && y > 0.0) || y == 0.0,
+            _ => true,
+        }
+    }
+
     /// Run this operation on any scalar.
     pub fn apply<T: Scalar>(self, x: &T, y: &T) -> T {
         match self {
@@ -212,6 +244,14 @@ impl Bin {
 }
 
 impl Tern {
+    /// Whether the point oracle computes this operation with several roundings:
+    /// `mix` and `smoothstep` do, so their oracle may be off by a few ulps of
+    /// the inputs' magnitude (the enclosure holds the exact value, not the
+    /// oracle's rounded one).
+    pub fn composite(self) -> bool {
+        matches!(self, Tern::Mix | Tern::Smoothstep)
+    }
+
     /// Run this operation on any scalar.
     pub fn apply<T: Scalar>(self, a: &T, b: &T, c: &T) -> T {
         match self {

@@ -69,8 +69,9 @@ impl Builtin {
         match self {
             Builtin::Diffuse | Builtin::Specular | Builtin::Phong => &[Global::P],
             Builtin::Faceforward if argc == 2 => &[Global::Ng],
-            Builtin::Du | Builtin::Calculatenormal | Builtin::Area => &[Global::Du, Global::Dv],
-            Builtin::Dv | Builtin::Deriv => &[Global::Du, Global::Dv],
+            Builtin::Du => &[Global::Du],
+            Builtin::Dv => &[Global::Dv],
+            Builtin::Deriv | Builtin::Calculatenormal | Builtin::Area => &[Global::Du, Global::Dv],
             _ => &[],
         }
     }
@@ -91,9 +92,16 @@ impl Builtin {
             if ok.contains(&n) {
                 Ok(())
             } else {
-                let want = ok.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(" or ");
+                let want = ok
+                    .iter()
+                    .map(|k| k.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" or ");
                 let s = if ok == [1] { "" } else { "s" };
-                Err(format!("`{}` takes {want} argument{s}, found {n}", self.name()))
+                Err(format!(
+                    "`{}` takes {want} argument{s}, found {n}",
+                    self.name()
+                ))
             }
         };
         let fixed = |want: &[Ty], ret: Ty| -> Result<Signature, String> {
@@ -108,12 +116,27 @@ impl Builtin {
                     ));
                 }
             }
-            Ok(Signature { args: want.to_vec(), ret })
+            Ok(Signature {
+                args: want.to_vec(),
+                ret,
+            })
         };
         match self {
-            Builtin::Abs | Builtin::Sign | Builtin::Floor | Builtin::Ceil | Builtin::Round
-            | Builtin::Fract | Builtin::Sqrt | Builtin::Inversesqrt | Builtin::Exp | Builtin::Sin
-            | Builtin::Cos | Builtin::Tan | Builtin::Asin | Builtin::Acos | Builtin::Radians
+            Builtin::Abs
+            | Builtin::Sign
+            | Builtin::Floor
+            | Builtin::Ceil
+            | Builtin::Round
+            | Builtin::Fract
+            | Builtin::Sqrt
+            | Builtin::Inversesqrt
+            | Builtin::Exp
+            | Builtin::Sin
+            | Builtin::Cos
+            | Builtin::Tan
+            | Builtin::Asin
+            | Builtin::Acos
+            | Builtin::Radians
             | Builtin::Degrees => {
                 arity(&[1])?;
                 fixed(&[Float], Float)
@@ -255,7 +278,9 @@ mod tests {
     #[test]
     fn arity_and_promotion() {
         assert!(Builtin::Sin.signature(&[Ty::Float, Ty::Float]).is_err());
-        let s = Builtin::Mix.signature(&[Ty::Float, Ty::Color, Ty::Float]).unwrap();
+        let s = Builtin::Mix
+            .signature(&[Ty::Float, Ty::Color, Ty::Float])
+            .unwrap();
         assert_eq!(s.ret, Ty::Color);
         assert!(Builtin::Normalize.signature(&[Ty::Color]).is_err());
         assert_eq!(Builtin::Color.signature(&[Ty::Int]).unwrap().ret, Ty::Color);
@@ -263,7 +288,13 @@ mod tests {
 
     #[test]
     fn suggestions() {
-        assert_eq!(suggest("normalise", Builtin::ALL.iter().map(|b| b.name())), Some("normalize"));
-        assert_eq!(suggest("zzzzzz", Builtin::ALL.iter().map(|b| b.name())), None);
+        assert_eq!(
+            suggest("normalise", Builtin::ALL.iter().map(|b| b.name())),
+            Some("normalize")
+        );
+        assert_eq!(
+            suggest("zzzzzz", Builtin::ALL.iter().map(|b| b.name())),
+            None
+        );
     }
 }

@@ -8,8 +8,19 @@
 
 use std::collections::HashMap;
 
-use proc_macro2::{Ident, Span};
-use syn::spanned::Spanned;
+use proc_macro2::Ident;
+use quote::ToTokens;
+
+/// The source range of any syntax node.
+trait SourceRange {
+    fn range(&self) -> Range;
+}
+
+impl<T: ToTokens> SourceRange for T {
+    fn range(&self) -> Range {
+        Range::of(self)
+    }
+}
 
 use crate::analyze::builtins::{join, promotes, suggest, Builtin};
 use crate::ast::*;
@@ -38,8 +49,10 @@ pub fn check_surface(
     c.constant = true;
     for p in &def.params {
         let mut pre = Vec::new();
-        let e = c.expr(&p.default, &mut pre).and_then(|e| c.coerce_to(e, p.ty, p.default.span()));
-        let e = e.unwrap_or_else(|| c.node(Ty::Float, p.default.span(), ExprKind::Float(0.0)));
+        let e = c
+            .expr(&p.default, &mut pre)
+            .and_then(|e| c.coerce_to(e, p.ty, p.default.range()));
+        let e = e.unwrap_or_else(|| c.node(Ty::Float, p.default.range(), ExprKind::Float(0.0)));
         defaults.push(e);
     }
     c.constant = false;
@@ -49,7 +62,10 @@ pub fn check_surface(
     let zero = c.node(Ty::Float, site, ExprKind::Float(0.0));
     let zero = c.convert(zero, Ty::Color);
     let ci = c.new_var("Ci", Ty::Color, true, VarKind::Output, site);
-    body.push(Stmt::Let { var: ci, init: zero });
+    body.push(Stmt::Let {
+        var: ci,
+        init: zero,
+    });
     let one = c.node(Ty::Float, site, ExprKind::Float(1.0));
     let one = c.convert(one, Ty::Color);
     let oi = c.new_var("Oi", Ty::Color, true, VarKind::Output, site);
@@ -63,6 +79,9 @@ pub fn check_surface(
         c.implicit.push(("N".into(), n));
     }
     c.stmts(&def.body.stmts, &mut body, false);
+    // Straight-line assignments made new versions: the outputs are the last ones.
+    let ci = c.implicit.iter().find(|(n, _)| n == "Ci").map_or(ci, |x| x.1);
+    let oi = c.implicit.iter().find(|(n, _)| n == "Oi").map_or(oi, |x| x.1);
     Shader {
         name: def.name.clone(),
         struct_name: Ident::new(&camel(&def.name.to_string()), def.name.span()),
@@ -80,7 +99,12 @@ pub fn check_surface(
 }
 
 fn clone_param(p: &ParamDef) -> ParamDef {
-    ParamDef { name: p.name.clone(), ty: p.ty, ty_span: p.ty_span, default: p.default.clone() }
+    ParamDef {
+        name: p.name.clone(),
+        ty: p.ty,
+        ty_span: p.ty_span,
+        default: p.default.clone(),
+    }
 }
 
 /// `screen_door` -> `ScreenDoor`.
@@ -161,9 +185,15 @@ struct Checker<'a> {
 }
 
 impl Checker<'_> {
-    fn node(&mut self, ty: Ty, span: Span, kind: ExprKind) -> Expr {
+    fn node(&mut self, ty: Ty, span: impl Into<Range>, kind: ExprKind) -> Expr {
+        let span = span.into();
         self.nodes += 1;
-        Expr { id: self.nodes - 1, ty, span, kind }
+        Expr {
+            id: self.nodes - 1,
+            ty,
+            span,
+            kind,
+        }
     }
 
     fn convert(&mut self, e: Expr, ty: Ty) -> Expr {
@@ -180,7 +210,7 @@ impl Checker<'_> {
         self.node(ty, span, ExprKind::Convert(Box::new(e)))
     }
 
-    fn coerce_to(&mut self, e: Expr, ty: Ty, span: Span) -> Option<Expr> {
+    fn coerce_to(&mut self, e: Expr, ty: Ty, span: impl Into<Range>) -> Option<Expr> {
         if promotes(e.ty, ty) {
             Some(self.convert(e, ty))
         } else {
@@ -192,7 +222,15 @@ impl Checker<'_> {
         }
     }
 
-    fn new_var(&mut self, name: &str, ty: Ty, mutable: bool, kind: VarKind, span: Span) -> VarId {
+    fn new_var(
+        &mut self,
+        name: &str,
+        ty: Ty,
+        mutable: bool,
+        kind: VarKind,
+        span: impl Into<Range>,
+    ) -> VarId {
+        let span = span.into().start;
         let id = self.vars.len();
         let base = if self.prefix.is_empty() {
             name.to_string()
@@ -220,14 +258,15 @@ impl Checker<'_> {
             ty,
             uniform_decl: false,
             mutable,
-            kind,
-            span,
         });
         id
     }
 
     fn bind(&mut self, name: &str, var: VarId) {
-        self.scopes.last_mut().expect("a scope is open").push((name.to_string(), var));
+        self.scopes
+            .last_mut()
+            .expect("a scope is open")
+            .push((name.to_string(), var));
     }
 
     fn lookup(&self, name: &str) -> Option<Name> {
@@ -254,8 +293,12 @@ impl Checker<'_> {
     }
 
     fn known_names(&self) -> Vec<String> {
-        let mut v: Vec<String> =
-            self.scopes.iter().flatten().map(|(n, _)| n.clone()).collect();
+        let mut v: Vec<String> = self
+            .scopes
+            .iter()
+            .flatten()
+            .map(|(n, _)| n.clone())
+            .collect();
         v.extend(self.implicit.iter().map(|(n, _)| n.clone()));
         v.extend(self.params.iter().map(|p| p.name.to_string()));
         v.extend(Global::ALL.iter().map(|g| g.name().to_string()));
@@ -263,8 +306,9 @@ impl Checker<'_> {
         v
     }
 
-    fn unsupported(&mut self, span: Span, what: &'static str, instead: &'static str) {
-        self.errors.report(span, Problem::Unsupported { what, instead });
+    fn unsupported(&mut self, span: impl Into<Range>, what: &'static str, instead: &'static str) {
+        self.errors
+            .report(span, Problem::Unsupported { what, instead });
     }
 
     // ----- statements -----
@@ -293,12 +337,12 @@ impl Checker<'_> {
         match s {
             syn::Stmt::Local(l) => self.local(l, out),
             syn::Stmt::Item(it) => self.unsupported(
-                it.span(),
+                it.range(),
                 "an item inside a shader body",
                 "move helper `fn`s to the top level of the `shader!` block",
             ),
             syn::Stmt::Macro(m) => self.unsupported(
-                m.span(),
+                m.range(),
                 "a macro call",
                 "shader bodies are plain expressions and statements; call a built-in instead",
             ),
@@ -312,7 +356,7 @@ impl Checker<'_> {
             p => (p, None),
         };
         let syn::Pat::Ident(pi) = pat else {
-            self.unsupported(l.pat.span(), "a pattern", "bind one name: `let x = ...;`");
+            self.unsupported(l.pat.range(), "a pattern", "bind one name: `let x = ...;`");
             return;
         };
         let name = pi.ident.to_string();
@@ -322,42 +366,68 @@ impl Checker<'_> {
             Some(t) => match local_type(t) {
                 Some(x) => (Some(x.0), x.1),
                 None => {
-                    self.errors.report(t.span(), Problem::BadParamType(quote::quote!(#t).to_string().replace(' ', "")));
+                    self.errors.report(
+                        t.range(),
+                        Problem::BadParamType(quote::quote!(#t).to_string().replace(' ', "")),
+                    );
                     return;
                 }
             },
         };
         let Some(init) = &l.init else {
-            self.errors.report(pi.ident.span(), Problem::LetWithoutValue(name));
+            self.errors.report(pi.ident.span(), Problem::LetWithoutValue(name.clone()));
+            // Bind it anyway so that its uses do not report more errors.
+            let ty = declared.unwrap_or(Ty::Float);
+            let v = self.new_var(&name, ty, true, VarKind::Local, pi.ident.span());
+            self.bind(&name, v);
             return;
         };
         if let Some((_, d)) = &init.diverge {
-            self.unsupported(d.span(), "`let ... else`", "write a plain `let x = ...;`");
+            self.unsupported(d.range(), "`let ... else`", "write a plain `let x = ...;`");
             return;
         }
         let Some(value) = self.expr(&init.expr, out) else {
             // Bind the name anyway so later uses do not cascade into "unknown variable".
-            let v = self.new_var(&name, declared.unwrap_or(Ty::Float), true, VarKind::Local, pi.ident.span());
+            let v = self.new_var(
+                &name,
+                declared.unwrap_or(Ty::Float),
+                true,
+                VarKind::Local,
+                pi.ident.span(),
+            );
             self.bind(&name, v);
             return;
         };
         // RenderMan has only floats: an integer initializer makes a float variable
         // unless `i32` is written.
-        let ty = declared.unwrap_or(if value.ty == Ty::Int { Ty::Float } else { value.ty });
-        let Some(value) = self.assign_value(value, ty, &name, init.expr.span()) else { return };
+        let ty = declared.unwrap_or(if value.ty == Ty::Int {
+            Ty::Float
+        } else {
+            value.ty
+        });
+        let Some(value) = self.assign_value(value, ty, &name, init.expr.range()) else {
+            return;
+        };
         let v = self.new_var(&name, ty, mutable, VarKind::Local, pi.ident.span());
         self.vars[v].uniform_decl = uniform;
-        out.push(Stmt::Let { var: v, init: value });
+        out.push(Stmt::Let {
+            var: v,
+            init: value,
+        });
         self.bind(&name, v);
     }
 
-    fn assign_value(&mut self, value: Expr, ty: Ty, name: &str, span: Span) -> Option<Expr> {
+    fn assign_value(&mut self, value: Expr, ty: Ty, name: &str, span: Range) -> Option<Expr> {
         if promotes(value.ty, ty) {
             Some(self.convert(value, ty))
         } else {
             self.errors.report(
                 span,
-                Problem::AssignType { name: name.to_string(), want: ty.name(), have: value.ty.name() },
+                Problem::AssignType {
+                    name: name.to_string(),
+                    want: ty.name(),
+                    have: value.ty.name(),
+                },
             );
             None
         }
@@ -365,9 +435,9 @@ impl Checker<'_> {
 
     fn expr_stmt(&mut self, e: &syn::Expr, _semi: bool, out: &mut Vec<Stmt>) {
         match e {
-            syn::Expr::Assign(a) => self.assign(&a.left, None, &a.right, a.span(), out),
+            syn::Expr::Assign(a) => self.assign(&a.left, None, &a.right, a.range(), out),
             syn::Expr::Binary(b) if compound(&b.op).is_some() => {
-                self.assign(&b.left, compound(&b.op), &b.right, b.span(), out)
+                self.assign(&b.left, compound(&b.op), &b.right, b.range(), out)
             }
             syn::Expr::If(i) => self.if_stmt(i, out),
             syn::Expr::ForLoop(f) => self.for_loop(f, out),
@@ -381,7 +451,7 @@ impl Checker<'_> {
                 // Check it for its own errors, then say that it does nothing.
                 let mut pre = Vec::new();
                 if self.expr(other, &mut pre).is_some() {
-                    self.errors.report(other.span(), Problem::UselessStatement);
+                    self.errors.report(other.range(), Problem::UselessStatement);
                 }
             }
         }
@@ -392,7 +462,7 @@ impl Checker<'_> {
         left: &syn::Expr,
         op: Option<BinOp>,
         right: &syn::Expr,
-        span: Span,
+        span: Range,
         out: &mut Vec<Stmt>,
     ) {
         let (base, field) = match left {
@@ -400,11 +470,15 @@ impl Checker<'_> {
             other => (other, None),
         };
         let syn::Expr::Path(p) = base else {
-            self.unsupported(left.span(), "this assignment target", "assign a variable, `Ci`, `Oi`, `N`, or a component such as `c.r`");
+            self.unsupported(
+                left.range(),
+                "this assignment target",
+                "assign a variable, `Ci`, `Oi`, `N`, or a component such as `c.r`",
+            );
             return;
         };
         let Some(id) = p.path.get_ident() else {
-            self.unsupported(left.span(), "a path", "use a plain name");
+            self.unsupported(left.range(), "a path", "use a plain name");
             return;
         };
         let name = id.to_string();
@@ -421,7 +495,8 @@ impl Checker<'_> {
             None => {
                 let suggestion = suggest(&name, self.known_names().iter().map(|s| s.as_str()))
                     .map(str::to_string);
-                self.errors.report(id.span(), Problem::UnknownName { name, suggestion });
+                self.errors
+                    .report(id.span(), Problem::UnknownName { name, suggestion });
                 return;
             }
         };
@@ -438,13 +513,15 @@ impl Checker<'_> {
             },
         };
         let target_ty = if comp.is_some() { Ty::Float } else { vty };
-        let Some(rhs) = self.expr(right, out) else { return };
+        let Some(rhs) = self.expr(right, out) else {
+            return;
+        };
         let value = match op {
             None => rhs,
             Some(op) => {
                 let cur = self.node(vty, id.span(), ExprKind::Var(var));
                 let cur = match comp {
-                    Some(c) => self.node(Ty::Float, left.span(), ExprKind::Field(Box::new(cur), c)),
+                    Some(c) => self.node(Ty::Float, left.range(), ExprKind::Field(Box::new(cur), c)),
                     None => cur,
                 };
                 match self.arith(op, cur, rhs, span) {
@@ -457,8 +534,49 @@ impl Checker<'_> {
             Some(m) => format!("{name}.{}", quote::quote!(#m)),
             None => name,
         };
-        let Some(value) = self.assign_value(value, target_ty, &shown, right.span()) else { return };
-        out.push(Stmt::Assign { var, field: comp, value, span });
+        let Some(value) = self.assign_value(value, target_ty, &shown, right.range()) else {
+            return;
+        };
+        if comp.is_none() && self.declared_here(var) {
+            // A whole assignment in the block that declares the variable starts a new
+            // version (single assignment): `N = calculatenormal(P + N * h)` reads the old
+            // `N`, writes a new one, and each version gets its own level and cone.
+            let old = self.vars[var].clone();
+            let new = self.new_var(&old.name, old.ty, true, VarKind::Local, id.span());
+            self.vars[new].uniform_decl = old.uniform_decl;
+            out.push(Stmt::Let { var: new, init: value });
+            self.rebind(var, new);
+            return;
+        }
+        out.push(Stmt::Assign {
+            var,
+            field: comp,
+            value,
+            span,
+        });
+    }
+
+    /// Whether `var` is bound in the innermost scope (so no branch or loop lies between
+    /// its declaration and here).
+    fn declared_here(&self, var: VarId) -> bool {
+        if self.implicit.iter().any(|(_, v)| *v == var) {
+            return self.stack.is_empty() && self.scopes.len() == 1;
+        }
+        self.scopes.last().is_some_and(|s| s.iter().any(|(_, v)| *v == var))
+    }
+
+    fn rebind(&mut self, old: VarId, new: VarId) {
+        for (_, v) in self.implicit.iter_mut() {
+            if *v == old {
+                *v = new;
+            }
+        }
+        if let Some(scope) = self.scopes.last_mut() {
+            if let Some(pos) = scope.iter().position(|(_, v)| *v == old) {
+                let name = scope[pos].0.clone();
+                scope.push((name, new));
+            }
+        }
     }
 
     fn component(&mut self, m: &syn::Member, ty: Ty) -> Option<u8> {
@@ -473,7 +591,13 @@ impl Checker<'_> {
             _ => None,
         };
         if c.is_none() {
-            self.errors.report(m.span(), Problem::BadField { field: name, ty: ty.name() });
+            self.errors.report(
+                m.range(),
+                Problem::BadField {
+                    field: name,
+                    ty: ty.name(),
+                },
+            );
         }
         c
     }
@@ -481,7 +605,8 @@ impl Checker<'_> {
     fn cond(&mut self, e: &syn::Expr, pre: &mut Vec<Stmt>) -> Option<Expr> {
         let c = self.expr(e, pre)?;
         if c.ty != Ty::Bool {
-            self.errors.report(e.span(), Problem::NotACondition(c.ty.name()));
+            self.errors
+                .report(e.range(), Problem::NotACondition(c.ty.name()));
             return None;
         }
         Some(c)
@@ -502,63 +627,100 @@ impl Checker<'_> {
                     Block { stmts: v }
                 }
                 other => {
-                    self.unsupported(other.span(), "this else branch", "write `else { ... }`");
+                    self.unsupported(other.range(), "this else branch", "write `else { ... }`");
                     Block::default()
                 }
             },
         };
         if let Some(cond) = cond {
-            out.push(Stmt::If { cond, then, els, span: i.if_token.span });
+            out.push(Stmt::If {
+                cond,
+                then,
+                els,
+                span: i.if_token.span,
+            });
         }
     }
 
     fn for_loop(&mut self, f: &syn::ExprForLoop, out: &mut Vec<Stmt>) {
         if let Some(l) = &f.label {
-            self.unsupported(l.span(), "a loop label", "remove the label; `break` is not supported");
+            self.unsupported(
+                l.range(),
+                "a loop label",
+                "remove the label; `break` is not supported",
+            );
         }
         let syn::Pat::Ident(pi) = &*f.pat else {
-            self.unsupported(f.pat.span(), "a pattern", "name the index: `for i in 0..n`");
+            self.unsupported(f.pat.range(), "a pattern", "name the index: `for i in 0..n`");
             return;
         };
         let syn::Expr::Range(r) = &*f.expr else {
-            self.errors.report(f.expr.span(), Problem::BadForRange);
+            self.errors.report(f.expr.range(), Problem::BadForRange);
             return;
         };
         let (Some(lo), Some(hi)) = (&r.start, &r.end) else {
-            self.errors.report(r.span(), Problem::BadForRange);
+            self.errors.report(r.range(), Problem::BadForRange);
             return;
         };
         let lo_e = self.expr(lo, out);
         let hi_e = self.expr(hi, out);
-        let (Some(lo_e), Some(mut hi_e)) = (lo_e, hi_e) else { return };
+        let (Some(lo_e), Some(mut hi_e)) = (lo_e, hi_e) else {
+            return;
+        };
         if lo_e.ty != Ty::Int || hi_e.ty != Ty::Int {
-            self.errors.report(
-                r.span(),
-                Problem::TypeMismatch("the bounds of a `for` loop must be integers".into()),
-            );
+            let at = if lo_e.ty != Ty::Int {
+                lo.range()
+            } else {
+                hi.range()
+            };
+            self.errors.report(at, Problem::VaryingForBounds);
             return;
         }
         if matches!(r.limits, syn::RangeLimits::Closed(_)) {
-            let one = self.node(Ty::Int, hi.span(), ExprKind::Int(1));
-            hi_e = self.node(Ty::Int, hi.span(), ExprKind::Binary(BinOp::Add, Box::new(hi_e), Box::new(one)));
+            let one = self.node(Ty::Int, hi.range(), ExprKind::Int(1));
+            hi_e = self.node(
+                Ty::Int,
+                hi.range(),
+                ExprKind::Binary(BinOp::Add, Box::new(hi_e), Box::new(one)),
+            );
         }
         self.scopes.push(Vec::new());
-        let var = self.new_var(&pi.ident.to_string(), Ty::Int, false, VarKind::Index, pi.ident.span());
+        let var = self.new_var(
+            &pi.ident.to_string(),
+            Ty::Int,
+            false,
+            VarKind::Index,
+            pi.ident.span(),
+        );
         self.bind(&pi.ident.to_string(), var);
         let body = self.block(&f.body);
         self.scopes.pop();
-        out.push(Stmt::For { var, lo: lo_e, hi: hi_e, body });
+        out.push(Stmt::For {
+            var,
+            lo: lo_e,
+            hi: hi_e,
+            body,
+        });
     }
 
     fn while_loop(&mut self, w: &syn::ExprWhile, out: &mut Vec<Stmt>) {
         if let Some(l) = &w.label {
-            self.unsupported(l.span(), "a loop label", "remove the label; `break` is not supported");
+            self.unsupported(
+                l.range(),
+                "a loop label",
+                "remove the label; `break` is not supported",
+            );
         }
         let mut pre = Vec::new();
         let cond = self.cond(&w.cond, &mut pre);
         let body = self.block(&w.body);
         if let Some(cond) = cond {
-            out.push(Stmt::While { pre, cond, body, span: w.while_token.span });
+            out.push(Stmt::While {
+                pre,
+                cond,
+                body,
+                span: w.while_token.span,
+            });
         }
     }
 
@@ -566,14 +728,18 @@ impl Checker<'_> {
 
     fn expr(&mut self, e: &syn::Expr, pre: &mut Vec<Stmt>) -> Option<Expr> {
         use syn::Expr as E;
-        let span = e.span();
+        let span = e.range();
         match e {
             E::Lit(l) => self.lit(&l.lit),
             E::Paren(p) => self.expr(&p.expr, pre),
             E::Group(g) => self.expr(&g.expr, pre),
             E::Path(p) => {
                 let Some(id) = p.path.get_ident() else {
-                    self.unsupported(span, "a path", "use a plain name; the globals and built-ins need no prefix");
+                    self.unsupported(
+                        span,
+                        "a path",
+                        "use a plain name; the globals and built-ins need no prefix",
+                    );
                     return None;
                 };
                 self.name(id)
@@ -583,14 +749,18 @@ impl Checker<'_> {
                 match u.op {
                     syn::UnOp::Neg(_) => {
                         if matches!(x.ty, Ty::Bool | Ty::Str) {
-                            self.errors.report(span, Problem::TypeMismatch(format!("cannot negate a {}", x.ty.name())));
+                            self.errors.report(
+                                span,
+                                Problem::TypeMismatch(format!("cannot negate a {}", x.ty.name())),
+                            );
                             return None;
                         }
                         Some(self.node(x.ty, span, ExprKind::Unary(UnOp::Neg, Box::new(x))))
                     }
                     syn::UnOp::Not(_) => {
                         if x.ty != Ty::Bool {
-                            self.errors.report(u.expr.span(), Problem::NotACondition(x.ty.name()));
+                            self.errors
+                                .report(u.expr.range(), Problem::NotACondition(x.ty.name()));
                             return None;
                         }
                         Some(self.node(Ty::Bool, span, ExprKind::Unary(UnOp::Not, Box::new(x))))
@@ -611,11 +781,19 @@ impl Checker<'_> {
             E::If(i) => self.if_expr(i, pre),
             E::Block(b) if b.label.is_none() => self.block_expr(&b.block, pre),
             E::Assign(_) => {
-                self.unsupported(span, "an assignment inside an expression", "assign in its own statement: `x = ...;`");
+                self.unsupported(
+                    span,
+                    "an assignment inside an expression",
+                    "assign in its own statement: `x = ...;`",
+                );
                 None
             }
             E::Match(m) => {
-                self.unsupported(m.match_token.span, "`match`", "use `if` / `else if` / `else`");
+                self.unsupported(
+                    m.match_token.span,
+                    "`match`",
+                    "use `if` / `else if` / `else`",
+                );
                 None
             }
             E::Return(r) => {
@@ -623,31 +801,55 @@ impl Checker<'_> {
                 None
             }
             E::Closure(c) => {
-                self.unsupported(c.or1_token.span, "a closure", "define a helper `fn` at the top level of the `shader!` block");
+                self.unsupported(
+                    c.or1_token.span,
+                    "a closure",
+                    "define a helper `fn` at the top level of the `shader!` block",
+                );
                 None
             }
             E::Loop(l) => {
-                self.unsupported(l.loop_token.span, "`loop`", "use `while cond { ... }` or `for i in 0..n { ... }`");
+                self.unsupported(
+                    l.loop_token.span,
+                    "`loop`",
+                    "use `while cond { ... }` or `for i in 0..n { ... }`",
+                );
                 None
             }
             E::Break(b) => {
-                self.unsupported(b.break_token.span, "`break`", "put the exit test in the `while` condition");
+                self.unsupported(
+                    b.break_token.span,
+                    "`break`",
+                    "put the exit test in the `while` condition",
+                );
                 None
             }
             E::Continue(c) => {
-                self.unsupported(c.continue_token.span, "`continue`", "wrap the rest of the body in an `if`");
+                self.unsupported(
+                    c.continue_token.span,
+                    "`continue`",
+                    "wrap the rest of the body in an `if`",
+                );
                 None
             }
             E::MethodCall(m) => {
-                self.unsupported(m.method.span(), "a method call", "call the built-in as a function: `normalize(v)`, `sin(x)`");
+                self.unsupported(
+                    m.method.span(),
+                    "a method call",
+                    "call the built-in as a function: `normalize(v)`, `sin(x)`",
+                );
                 None
             }
             E::Macro(m) => {
-                self.unsupported(m.span(), "a macro call", "call a built-in instead");
+                self.unsupported(m.range(), "a macro call", "call a built-in instead");
                 None
             }
             E::Index(i) => {
-                self.unsupported(i.bracket_token.span.join(), "indexing", "use the components `.x .y .z` / `.r .g .b`");
+                self.unsupported(
+                    i.bracket_token.span.join(),
+                    "indexing",
+                    "use the components `.x .y .z` / `.r .g .b`",
+                );
                 None
             }
             E::Cast(c) => {
@@ -655,19 +857,35 @@ impl Checker<'_> {
                 None
             }
             E::Reference(r) => {
-                self.unsupported(r.and_token.span, "a reference", "values are passed directly");
+                self.unsupported(
+                    r.and_token.span,
+                    "a reference",
+                    "values are passed directly",
+                );
                 None
             }
             E::Range(_) => {
-                self.unsupported(span, "a range outside a `for` loop", "write `for i in 0..n { ... }`");
+                self.unsupported(
+                    span,
+                    "a range outside a `for` loop",
+                    "write `for i in 0..n { ... }`",
+                );
                 None
             }
             E::Tuple(_) | E::Array(_) | E::Struct(_) | E::Repeat(_) => {
-                self.unsupported(span, "a compound value", "use `color(r, g, b)` or `point(x, y, z)`");
+                self.unsupported(
+                    span,
+                    "a compound value",
+                    "use `color(r, g, b)` or `point(x, y, z)`",
+                );
                 None
             }
             E::ForLoop(_) | E::While(_) => {
-                self.unsupported(span, "a loop used as a value", "write the loop as a statement");
+                self.unsupported(
+                    span,
+                    "a loop used as a value",
+                    "write the loop as a statement",
+                );
                 None
             }
             _ => {
@@ -678,27 +896,43 @@ impl Checker<'_> {
     }
 
     fn lit(&mut self, l: &syn::Lit) -> Option<Expr> {
-        let span = l.span();
+        let span = l.range();
         match l {
             syn::Lit::Float(f) => match f.base10_parse::<f32>() {
-                Ok(x) if x.is_finite() && (f.suffix().is_empty() || f.suffix() == "f32") => Some(self.node(Ty::Float, span, ExprKind::Float(x))),
+                Ok(x) if x.is_finite() && (f.suffix().is_empty() || f.suffix() == "f32") => {
+                    Some(self.node(Ty::Float, span, ExprKind::Float(x)))
+                }
                 _ => {
-                    self.errors.report(span, Problem::TypeMismatch("float literals are finite `f32`s".into()));
+                    self.errors.report(
+                        span,
+                        Problem::TypeMismatch("float literals are finite `f32`s".into()),
+                    );
                     None
                 }
             },
             syn::Lit::Int(i) => match i.base10_parse::<i64>() {
-                Ok(x) if i.suffix().is_empty() || i.suffix() == "i32" => Some(self.node(Ty::Int, span, ExprKind::Int(x))),
-                Ok(x) if i.suffix() == "f32" => Some(self.node(Ty::Float, span, ExprKind::Float(x as f32))),
+                Ok(x) if i.suffix().is_empty() || i.suffix() == "i32" => {
+                    Some(self.node(Ty::Int, span, ExprKind::Int(x)))
+                }
+                Ok(x) if i.suffix() == "f32" => {
+                    Some(self.node(Ty::Float, span, ExprKind::Float(x as f32)))
+                }
                 _ => {
-                    self.errors.report(span, Problem::TypeMismatch("integer literals are `i32`".into()));
+                    self.errors.report(
+                        span,
+                        Problem::TypeMismatch("integer literals are `i32`".into()),
+                    );
                     None
                 }
             },
             syn::Lit::Bool(b) => Some(self.node(Ty::Bool, span, ExprKind::Bool(b.value))),
             syn::Lit::Str(s) => Some(self.node(Ty::Str, span, ExprKind::Str(s.value()))),
             _ => {
-                self.unsupported(span, "this literal", "use float, integer or boolean literals");
+                self.unsupported(
+                    span,
+                    "this literal",
+                    "use float, integer or boolean literals",
+                );
                 None
             }
         }
@@ -716,13 +950,16 @@ impl Checker<'_> {
             Some(Name::Var(v)) => Some(self.node(self.vars[v].ty, span, ExprKind::Var(v))),
             Some(Name::Param(i)) => Some(self.node(self.params[i].ty, span, ExprKind::Param(i))),
             Some(Name::Global(g)) => Some(self.node(g.ty(), span, ExprKind::Global(g))),
-            Some(Name::Pi) => Some(self.node(Ty::Float, span, ExprKind::Float(std::f32::consts::PI))),
+            Some(Name::Pi) => {
+                Some(self.node(Ty::Float, span, ExprKind::Float(std::f32::consts::PI)))
+            }
             None => {
-                let suggestion = if self.stack.is_empty() {
-                    suggest(&name, self.known_names().iter().map(|s| s.as_str())).map(str::to_string)
-                } else {
-                    Some(format!("{name}` (helpers see only their own parameters and the globals; pass `{name}` as an argument"))
-                };
+                if !self.stack.is_empty() {
+                    self.errors.report(span, Problem::HelperScope(name));
+                    return None;
+                }
+                let suggestion = suggest(&name, self.known_names().iter().map(|s| s.as_str()))
+                    .map(str::to_string);
                 self.errors.report(span, Problem::UnknownName { name, suggestion });
                 None
             }
@@ -731,18 +968,33 @@ impl Checker<'_> {
 
     fn binary(&mut self, b: &syn::ExprBinary, pre: &mut Vec<Stmt>) -> Option<Expr> {
         use syn::BinOp as B;
-        let span = b.span();
-        let op_span = b.op.span();
+        let span = b.range();
+        let op_span = b.op.range();
         if compound(&b.op).is_some() {
-            self.unsupported(op_span, "a compound assignment inside an expression", "write it as its own statement: `x += 1.0;`");
+            self.unsupported(
+                op_span,
+                "a compound assignment inside an expression",
+                "write it as its own statement: `x += 1.0;`",
+            );
             return None;
         }
         if let B::Rem(_) = b.op {
-            self.unsupported(op_span, "`%`", "use `modulo(a, b)` (RenderMan's `mod`, a floor modulo)");
+            self.unsupported(
+                op_span,
+                "`%`",
+                "use `modulo(a, b)` (RenderMan's `mod`, a floor modulo)",
+            );
             return None;
         }
-        if matches!(b.op, B::BitAnd(_) | B::BitOr(_) | B::BitXor(_) | B::Shl(_) | B::Shr(_)) {
-            self.unsupported(op_span, "a bitwise operator", "use `&&`, `||`, `!` on conditions");
+        if matches!(
+            b.op,
+            B::BitAnd(_) | B::BitOr(_) | B::BitXor(_) | B::Shl(_) | B::Shr(_)
+        ) {
+            self.unsupported(
+                op_span,
+                "a bitwise operator",
+                "use `&&`, `||`, `!` on conditions",
+            );
             return None;
         }
         let l = self.expr(&b.left, pre);
@@ -756,12 +1008,21 @@ impl Checker<'_> {
             B::And(_) | B::Or(_) => {
                 for x in [&l, &r] {
                     if x.ty != Ty::Bool {
-                        self.errors.report(x.span, Problem::NotACondition(x.ty.name()));
+                        self.errors
+                            .report(x.span, Problem::NotACondition(x.ty.name()));
                         return None;
                     }
                 }
-                let op = if matches!(b.op, B::And(_)) { LogicOp::And } else { LogicOp::Or };
-                Some(self.node(Ty::Bool, span, ExprKind::Logic(op, Box::new(l), Box::new(r))))
+                let op = if matches!(b.op, B::And(_)) {
+                    LogicOp::And
+                } else {
+                    LogicOp::Or
+                };
+                Some(self.node(
+                    Ty::Bool,
+                    span,
+                    ExprKind::Logic(op, Box::new(l), Box::new(r)),
+                ))
             }
             B::Lt(_) | B::Le(_) | B::Gt(_) | B::Ge(_) | B::Eq(_) | B::Ne(_) => {
                 let op = match b.op {
@@ -774,11 +1035,17 @@ impl Checker<'_> {
                 };
                 let numeric = |t: Ty| matches!(t, Ty::Float | Ty::Int);
                 let ok = (numeric(l.ty) && numeric(r.ty))
-                    || (matches!(op, CmpOp::Eq | CmpOp::Ne) && l.ty == Ty::Bool && r.ty == Ty::Bool);
+                    || (matches!(op, CmpOp::Eq | CmpOp::Ne)
+                        && l.ty == Ty::Bool
+                        && r.ty == Ty::Bool);
                 if !ok {
                     self.errors.report(
                         op_span,
-                        Problem::TypeMismatch(format!("cannot compare a {} with a {}", l.ty.name(), r.ty.name())),
+                        Problem::TypeMismatch(format!(
+                            "cannot compare a {} with a {}",
+                            l.ty.name(),
+                            r.ty.name()
+                        )),
                     );
                     return None;
                 }
@@ -787,7 +1054,11 @@ impl Checker<'_> {
                 } else {
                     (l, r)
                 };
-                Some(self.node(Ty::Bool, op_span, ExprKind::Cmp(op, Box::new(l), Box::new(r))))
+                Some(self.node(
+                    Ty::Bool,
+                    op_span,
+                    ExprKind::Cmp(op, Box::new(l), Box::new(r)),
+                ))
             }
             _ => {
                 self.unsupported(op_span, "this operator", "use + - * / < <= > >= && || !");
@@ -796,25 +1067,40 @@ impl Checker<'_> {
         }
     }
 
-    fn arith(&mut self, op: BinOp, l: Expr, r: Expr, span: Span) -> Option<Expr> {
+    fn arith(&mut self, op: BinOp, l: Expr, r: Expr, span: Range) -> Option<Expr> {
         let bad = |t: Ty| matches!(t, Ty::Bool | Ty::Str | Ty::Void);
         if bad(l.ty) || bad(r.ty) {
             let t = if bad(l.ty) { l.ty } else { r.ty };
-            self.errors.report(span, Problem::TypeMismatch(format!("cannot do arithmetic on a {}", t.name())));
+            self.errors.report(
+                span,
+                Problem::TypeMismatch(format!("cannot do arithmetic on a {}", t.name())),
+            );
             return None;
         }
         let Some(ty) = join(l.ty, r.ty) else {
             self.errors.report(
                 span,
-                Problem::TypeMismatch(format!("cannot combine a {} and a {}", l.ty.name(), r.ty.name())),
+                Problem::TypeMismatch(format!(
+                    "cannot combine a {} and a {}",
+                    l.ty.name(),
+                    r.ty.name()
+                )),
             );
             return None;
         };
         // A float scales a colour or point: keep it a float for `*` and `/`.
         let scale = matches!(op, BinOp::Mul | BinOp::Div) && ty != Ty::Float && ty != Ty::Int;
         let (l, r) = if scale {
-            let l = if matches!(l.ty, Ty::Int) { self.convert(l, Ty::Float) } else { l };
-            let r = if matches!(r.ty, Ty::Int) { self.convert(r, Ty::Float) } else { r };
+            let l = if matches!(l.ty, Ty::Int) {
+                self.convert(l, Ty::Float)
+            } else {
+                l
+            };
+            let r = if matches!(r.ty, Ty::Int) {
+                self.convert(r, Ty::Float)
+            } else {
+                r
+            };
             (l, r)
         } else {
             (self.convert(l, ty), self.convert(r, ty))
@@ -823,13 +1109,21 @@ impl Checker<'_> {
     }
 
     fn call(&mut self, c: &syn::ExprCall, pre: &mut Vec<Stmt>) -> Option<Expr> {
-        let span = c.span();
+        let span = c.range();
         let syn::Expr::Path(p) = &*c.func else {
-            self.unsupported(c.func.span(), "calling this", "call a built-in or a helper by name");
+            self.unsupported(
+                c.func.range(),
+                "calling this",
+                "call a built-in or a helper by name",
+            );
             return None;
         };
         let Some(id) = p.path.get_ident() else {
-            self.unsupported(c.func.span(), "a path", "call a built-in or a helper by name");
+            self.unsupported(
+                c.func.range(),
+                "a path",
+                "call a built-in or a helper by name",
+            );
             return None;
         };
         let name = id.to_string();
@@ -854,7 +1148,8 @@ impl Checker<'_> {
             if name == "mod" {
                 suggestion = Some("modulo".into());
             }
-            self.errors.report(id.span(), Problem::UnknownFunction { name, suggestion });
+            self.errors
+                .report(id.span(), Problem::UnknownFunction { name, suggestion });
             return None;
         };
         if self.constant && (b.is_derivative() || b.is_lighting() || b == Builtin::Ambient) {
@@ -869,11 +1164,21 @@ impl Checker<'_> {
                 return None;
             }
         };
-        let args = args.into_iter().zip(sig.args).map(|(a, t)| self.convert(a, t)).collect();
+        let args = args
+            .into_iter()
+            .zip(sig.args)
+            .map(|(a, t)| self.convert(a, t))
+            .collect();
         Some(self.node(sig.ret, span, ExprKind::Call(b, args)))
     }
 
-    fn inline(&mut self, h: &HelperDef, id: &Ident, args: Vec<Expr>, pre: &mut Vec<Stmt>) -> Option<Expr> {
+    fn inline(
+        &mut self,
+        h: &HelperDef,
+        id: &Ident,
+        args: Vec<Expr>,
+        pre: &mut Vec<Stmt>,
+    ) -> Option<Expr> {
         let name = h.name.to_string();
         if self.stack.contains(&name) {
             self.errors.report(id.span(), Problem::Recursion(name));
@@ -883,7 +1188,11 @@ impl Checker<'_> {
             let s = if h.params.len() == 1 { "" } else { "s" };
             self.errors.report(
                 id.span(),
-                Problem::BadCall(format!("`{name}` takes {} argument{s}, found {}", h.params.len(), args.len())),
+                Problem::BadCall(format!(
+                    "`{name}` takes {} argument{s}, found {}",
+                    h.params.len(),
+                    args.len()
+                )),
             );
             return None;
         }
@@ -892,7 +1201,12 @@ impl Checker<'_> {
             if !promotes(a.ty, *t) {
                 self.errors.report(
                     a.span,
-                    Problem::BadCall(format!("argument {} of `{name}` must be a {}, found a {}", i + 1, t.name(), a.ty.name())),
+                    Problem::BadCall(format!(
+                        "argument {} of `{name}` must be a {}, found a {}",
+                        i + 1,
+                        t.name(),
+                        a.ty.name()
+                    )),
                 );
                 return None;
             }
@@ -910,21 +1224,24 @@ impl Checker<'_> {
         }
         self.stmts(&h.body.stmts, pre, true);
         let result = match h.body.stmts.last() {
-            Some(syn::Stmt::Expr(e, None)) => {
-                self.expr(e, pre).and_then(|r| {
-                    if promotes(r.ty, h.ret) && h.ret != Ty::Void {
-                        Some(self.convert(r, h.ret))
-                    } else {
-                        self.errors.report(
-                            e.span(),
-                            Problem::TypeMismatch(format!("`{name}` must return a {}, found a {}", h.ret.name(), r.ty.name())),
-                        );
-                        None
-                    }
-                })
-            }
+            Some(syn::Stmt::Expr(e, None)) => self.expr(e, pre).and_then(|r| {
+                if promotes(r.ty, h.ret) && h.ret != Ty::Void {
+                    Some(self.convert(r, h.ret))
+                } else {
+                    self.errors.report(
+                        e.range(),
+                        Problem::TypeMismatch(format!(
+                            "`{name}` must return a {}, found a {}",
+                            h.ret.name(),
+                            r.ty.name()
+                        )),
+                    );
+                    None
+                }
+            }),
             _ => {
-                self.errors.report(h.name.span(), Problem::MissingResult(name));
+                self.errors
+                    .report(h.name.span(), Problem::MissingResult(name));
                 None
             }
         };
@@ -932,7 +1249,7 @@ impl Checker<'_> {
         self.prefix = saved_prefix;
         self.scopes = saved_scopes;
         result.map(|mut r| {
-            r.span = id.span();
+            r.span = id.span().into();
             r
         })
     }
@@ -943,7 +1260,10 @@ impl Checker<'_> {
         let r = match b.stmts.last() {
             Some(syn::Stmt::Expr(e, None)) => self.expr(e, pre),
             _ => {
-                self.errors.report(b.span(), Problem::TypeMismatch("this block has no value".into()));
+                self.errors.report(
+                    b.range(),
+                    Problem::TypeMismatch("this block has no value".into()),
+                );
                 None
             }
         };
@@ -953,9 +1273,12 @@ impl Checker<'_> {
 
     /// `if c { a } else { b }` as a value: a temporary assigned in both branches.
     fn if_expr(&mut self, i: &syn::ExprIf, pre: &mut Vec<Stmt>) -> Option<Expr> {
-        let span = i.span();
+        let span = i.range();
         let Some((_, els)) = &i.else_branch else {
-            self.errors.report(span, Problem::TypeMismatch("an `if` used as a value needs an `else`".into()));
+            self.errors.report(
+                span,
+                Problem::TypeMismatch("an `if` used as a value needs an `else`".into()),
+            );
             return None;
         };
         let cond = self.cond(&i.cond, pre);
@@ -975,7 +1298,11 @@ impl Checker<'_> {
         let Some(ty) = join(a.ty, b.ty) else {
             self.errors.report(
                 span,
-                Problem::TypeMismatch(format!("the branches give a {} and a {}", a.ty.name(), b.ty.name())),
+                Problem::TypeMismatch(format!(
+                    "the branches give a {} and a {}",
+                    a.ty.name(),
+                    b.ty.name()
+                )),
             );
             return None;
         };
@@ -991,8 +1318,18 @@ impl Checker<'_> {
         pre.push(Stmt::Let { var: t, init });
         let a = self.convert(a, ty);
         let b = self.convert(b, ty);
-        then_stmts.push(Stmt::Assign { var: t, field: None, value: a, span });
-        else_stmts.push(Stmt::Assign { var: t, field: None, value: b, span });
+        then_stmts.push(Stmt::Assign {
+            var: t,
+            field: None,
+            value: a,
+            span,
+        });
+        else_stmts.push(Stmt::Assign {
+            var: t,
+            field: None,
+            value: b,
+            span,
+        });
         pre.push(Stmt::If {
             cond,
             then: Block { stmts: then_stmts },

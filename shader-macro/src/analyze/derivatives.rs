@@ -10,7 +10,7 @@
 //! surface with their derivatives.
 
 use crate::analyze::uniformity::Uniformity;
-use crate::ast::{Expr, ExprKind, Shader, Stmt, VarId};
+use crate::ast::{Expr, ExprKind, Range, Shader, Stmt, VarId};
 use crate::report::{Errors, Problem};
 
 /// Which nodes and variables live on the derivative carrier.
@@ -38,9 +38,20 @@ pub fn analyze(sh: &Shader, uni: &Uniformity, errors: &mut Errors) -> Cone {
     let mut defs: Vec<Vec<Def>> = (0..sh.vars.len()).map(|_| Vec::new()).collect();
     let mut seeds = Vec::new();
     collect(&sh.body.stmts, &mut Vec::new(), uni, &mut defs, &mut seeds);
-    let mut cone = Cone { node: vec![false; sh.nodes], var: vec![false; sh.vars.len()] };
-    let mut st = State { uni, defs: &defs, cone: &mut cone, errors, reported: false };
+    let mut cone = Cone {
+        node: vec![false; sh.nodes],
+        var: vec![false; sh.vars.len()],
+    };
+    let mut st = State {
+        uni,
+        defs: &defs,
+        cone: &mut cone,
+        errors,
+        reported: false,
+        seed: sh.name.span().into(),
+    };
     for (b, arg) in seeds {
+        st.seed = arg.span;
         st.mark_expr(arg, b);
     }
     cone
@@ -57,9 +68,14 @@ fn collect<'a>(
         match s {
             Stmt::Let { var, init: value } | Stmt::Assign { var, value, .. } => {
                 find_seeds(value, seeds);
-                defs[*var].push(Def { value, conds: conds.clone() });
+                defs[*var].push(Def {
+                    value,
+                    conds: conds.clone(),
+                });
             }
-            Stmt::If { cond, then, els, .. } => {
+            Stmt::If {
+                cond, then, els, ..
+            } => {
                 find_seeds(cond, seeds);
                 let pushed = uni.varying(cond);
                 if pushed {
@@ -76,7 +92,9 @@ fn collect<'a>(
                 find_seeds(hi, seeds);
                 collect(&body.stmts, conds, uni, defs, seeds);
             }
-            Stmt::While { pre, cond, body, .. } => {
+            Stmt::While {
+                pre, cond, body, ..
+            } => {
                 find_seeds(cond, seeds);
                 let pushed = uni.varying(cond);
                 if pushed {
@@ -111,6 +129,8 @@ struct State<'a, 'b> {
     cone: &'b mut Cone,
     errors: &'b mut Errors,
     reported: bool,
+    /// The argument of the derivative being closed (where a nested one is reported).
+    seed: Range,
 }
 
 impl State<'_, '_> {
@@ -124,7 +144,7 @@ impl State<'_, '_> {
             ExprKind::Call(b, _) if b.is_derivative() => {
                 if !self.reported {
                     self.reported = true;
-                    self.errors.report(e.span, Problem::NestedDerivative(under));
+                    self.errors.report(self.seed, Problem::NestedDerivative(under));
                 }
                 return;
             }
@@ -182,7 +202,10 @@ mod tests {
         });
         let name = |n: &str| a.shader.vars.iter().position(|v| v.name == n).unwrap();
         assert!(a.cone.var[name("f")]);
-        assert!(a.cone.var[name("c")], "the condition's inputs are in the cone");
+        assert!(
+            a.cone.var[name("c")],
+            "the condition's inputs are in the cone"
+        );
     }
 
     #[test]

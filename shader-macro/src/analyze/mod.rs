@@ -62,7 +62,12 @@ pub fn analyze(input: &Input, errors: &mut Errors) -> Vec<Outcome> {
             out.push(Outcome::Failed(Box::new(shader)));
             continue;
         }
-        out.push(Outcome::Ok(Box::new(Analyzed { shader, uni, cone, needs })));
+        out.push(Outcome::Ok(Box::new(Analyzed {
+            shader,
+            uni,
+            cone,
+            needs,
+        })));
     }
     out
 }
@@ -77,7 +82,11 @@ pub(crate) mod tests {
         let mut errors = Errors::new();
         let input = crate::parse::parse(src, &mut errors).expect("parses");
         let mut outs = analyze(&input, &mut errors);
-        assert!(errors.is_empty(), "{:?}", errors.finish().unwrap_err().to_compile_error().to_string());
+        assert!(
+            errors.is_empty(),
+            "{:?}",
+            errors.finish().unwrap_err().to_compile_error().to_string()
+        );
         match outs.remove(0) {
             Outcome::Ok(a) => (a.shader, a.uni, Errors::new()),
             Outcome::Failed(_) => unreachable!("no errors were reported"),
@@ -89,7 +98,11 @@ pub(crate) mod tests {
         let mut errors = Errors::new();
         let input = crate::parse::parse(src, &mut errors).expect("parses");
         let mut outs = analyze(&input, &mut errors);
-        assert!(errors.is_empty(), "{}", errors.finish().unwrap_err().to_compile_error());
+        assert!(
+            errors.is_empty(),
+            "{}",
+            errors.finish().unwrap_err().to_compile_error()
+        );
         match outs.remove(0) {
             Outcome::Ok(a) => *a,
             Outcome::Failed(_) => unreachable!("no errors were reported"),

@@ -50,7 +50,9 @@ fn visit(stmts: &[Stmt], f: &mut dyn FnMut(&Expr)) {
     for s in stmts {
         match s {
             Stmt::Let { init: e, .. } | Stmt::Assign { value: e, .. } => e.walk(f),
-            Stmt::If { cond, then, els, .. } => {
+            Stmt::If {
+                cond, then, els, ..
+            } => {
                 cond.walk(f);
                 visit(&then.stmts, f);
                 visit(&els.stmts, f);
@@ -60,7 +62,9 @@ fn visit(stmts: &[Stmt], f: &mut dyn FnMut(&Expr)) {
                 hi.walk(f);
                 visit(&body.stmts, f);
             }
-            Stmt::While { pre, cond, body, .. } => {
+            Stmt::While {
+                pre, cond, body, ..
+            } => {
                 visit(pre, f);
                 cond.walk(f);
                 visit(&body.stmts, f);
@@ -79,7 +83,10 @@ mod tests {
         let a = analyzed(quote::quote! {
             surface a() { Ci = color(s, t, 0.0) * modulo(s * 4.0, 1.0); }
         });
-        assert_eq!(a.needs.read.iter().copied().collect::<Vec<_>>(), vec![Global::S, Global::T]);
+        assert_eq!(
+            a.needs.read.iter().copied().collect::<Vec<_>>(),
+            vec![Global::S, Global::T]
+        );
         assert!(a.needs.deriv.is_empty());
     }
 

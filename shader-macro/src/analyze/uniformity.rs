@@ -29,7 +29,10 @@ impl Uniformity {
 
 /// Run the analysis and report the uniformity errors.
 pub fn analyze(sh: &Shader, errors: &mut Errors) -> Uniformity {
-    let mut u = Uniformity { node: vec![false; sh.nodes], var: vec![false; sh.vars.len()] };
+    let mut u = Uniformity {
+        node: vec![false; sh.nodes],
+        var: vec![false; sh.vars.len()],
+    };
     loop {
         let mut changed = false;
         walk(sh, &sh.body, false, &mut u, &mut changed);
@@ -52,7 +55,9 @@ fn expr(e: &Expr, u: &mut Uniformity) -> bool {
     let v = match &e.kind {
         ExprKind::Global(_) => true,
         ExprKind::Var(v) => u.var[*v],
-        ExprKind::Call(b, _) => any || b.is_lighting() || b.is_derivative(),
+        ExprKind::Call(b, args) => {
+            any || b.is_lighting() || b.is_derivative() || !b.implicit_reads(args.len()).is_empty()
+        }
         ExprKind::Float(_) | ExprKind::Int(_) | ExprKind::Bool(_) | ExprKind::Str(_) => false,
         ExprKind::Param(_) => false,
         _ => any,
@@ -85,7 +90,9 @@ fn walk_stmts(sh: &Shader, stmts: &[Stmt], ctrl: bool, u: &mut Uniformity, chang
                 let v = expr(value, u) || ctrl;
                 set_var(sh, *var, v, u, changed);
             }
-            Stmt::If { cond, then, els, .. } => {
+            Stmt::If {
+                cond, then, els, ..
+            } => {
                 let c = expr(cond, u) || ctrl;
                 walk(sh, then, c, u, changed);
                 walk(sh, els, c, u, changed);
@@ -94,7 +101,9 @@ fn walk_stmts(sh: &Shader, stmts: &[Stmt], ctrl: bool, u: &mut Uniformity, chang
                 let c = expr(lo, u) | expr(hi, u) || ctrl;
                 walk(sh, body, c, u, changed);
             }
-            Stmt::While { pre, cond, body, .. } => {
+            Stmt::While {
+                pre, cond, body, ..
+            } => {
                 let c = expr(cond, u) || ctrl;
                 walk_stmts(sh, pre, c, u, changed);
                 walk(sh, body, c, u, changed);
@@ -114,10 +123,15 @@ fn report_stmts(sh: &Shader, stmts: &[Stmt], ctrl: bool, u: &Uniformity, errors:
                 report_expr(init, u, errors);
                 let int = sh.vars[*var].ty == crate::ast::Ty::Int;
                 if (sh.vars[*var].uniform_decl || int) && (u.varying(init) || ctrl) {
-                    errors.report(init.span, Problem::VaryingIntoUniform(sh.vars[*var].name.clone()));
+                    errors.report(
+                        init.span,
+                        Problem::VaryingIntoUniform(sh.vars[*var].name.clone()),
+                    );
                 }
             }
-            Stmt::Assign { var, value, span, .. } => {
+            Stmt::Assign {
+                var, value, span, ..
+            } => {
                 report_expr(value, u, errors);
                 let int = sh.vars[*var].ty == crate::ast::Ty::Int;
                 if (sh.vars[*var].uniform_decl || int) && (u.varying(value) || ctrl) {
@@ -125,7 +139,9 @@ fn report_stmts(sh: &Shader, stmts: &[Stmt], ctrl: bool, u: &Uniformity, errors:
                     errors.report(at, Problem::VaryingIntoUniform(sh.vars[*var].name.clone()));
                 }
             }
-            Stmt::If { cond, then, els, .. } => {
+            Stmt::If {
+                cond, then, els, ..
+            } => {
                 report_expr(cond, u, errors);
                 let c = u.varying(cond) || ctrl;
                 report(sh, then, c, u, errors);
@@ -141,7 +157,9 @@ fn report_stmts(sh: &Shader, stmts: &[Stmt], ctrl: bool, u: &Uniformity, errors:
                 }
                 report(sh, body, ctrl, u, errors);
             }
-            Stmt::While { pre, cond, body, .. } => {
+            Stmt::While {
+                pre, cond, body, ..
+            } => {
                 report_expr(cond, u, errors);
                 let c = u.varying(cond) || ctrl;
                 report_stmts(sh, pre, c, u, errors);
@@ -162,12 +180,22 @@ fn report_expr(e: &Expr, u: &Uniformity, errors: &mut Errors) {
             for &i in b.uniform_args() {
                 if let Some(a) = args.get(i) {
                     if u.varying(a) {
-                        errors.report(a.span, Problem::VaryingArgument { func: b.name(), index: i + 1 });
+                        errors.report(
+                            a.span,
+                            Problem::VaryingArgument {
+                                func: b.name(),
+                                index: i + 1,
+                            },
+                        );
                     }
                 }
             }
             if b.is_derivative() {
-                let checked: &[Expr] = if *b == Builtin::Deriv { args } else { &args[..1] };
+                let checked: &[Expr] = if *b == Builtin::Deriv {
+                    args
+                } else {
+                    &args[..1]
+                };
                 for a in checked {
                     if !u.varying(a) {
                         errors.report(a.span, Problem::UniformDerivative(b.name()));
@@ -218,10 +246,19 @@ mod tests {
     #[test]
     fn uniform_errors() {
         for (src, msg) in [
-            (quote::quote! { surface a() { let k: Uniform<f32> = s; } }, "declared `Uniform`"),
-            (quote::quote! { surface a() { if s == 0.5 { Ci = 1.0; } } }, "`==` and `!=`"),
+            (
+                quote::quote! { surface a() { let k: Uniform<f32> = s; } },
+                "must stay uniform",
+            ),
+            (
+                quote::quote! { surface a() { if s == 0.5 { Ci = 1.0; } } },
+                "`==` and `!=`",
+            ),
             (quote::quote! { surface a() { let n = floor(s); } }, ""),
-            (quote::quote! { surface a() { let d = Du(2.0); } }, "always zero"),
+            (
+                quote::quote! { surface a() { let d = Du(2.0); } },
+                "always zero",
+            ),
         ] {
             let e = crate::analyze::tests::errors_of(src);
             if msg.is_empty() {

@@ -41,7 +41,10 @@ pub struct Cse {
 impl Cse {
     /// An empty cache with one open scope.
     pub fn new() -> Self {
-        Cse { scopes: vec![Vec::new()], enabled: true }
+        Cse {
+            scopes: vec![Vec::new()],
+            enabled: true,
+        }
     }
 
     /// The temporary holding `key`, if one is live.
@@ -49,12 +52,20 @@ impl Cse {
         if !self.enabled {
             return None;
         }
-        self.scopes.iter().rev().flatten().find(|e| e.key == key).map(|e| e.ident.clone())
+        self.scopes
+            .iter()
+            .rev()
+            .flatten()
+            .find(|e| e.key == key)
+            .map(|e| e.ident.clone())
     }
 
     /// Remember that `ident` holds `key`, which reads the variables `reads`.
     pub fn insert(&mut self, key: String, ident: Ident, reads: Vec<VarId>) {
-        self.scopes.last_mut().expect("a scope is open").push(Entry { key, ident, reads });
+        self.scopes
+            .last_mut()
+            .expect("a scope is open")
+            .push(Entry { key, ident, reads });
     }
 
     /// Enter a block.

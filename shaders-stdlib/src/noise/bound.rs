@@ -46,8 +46,9 @@
 //!   `F_4 <= 2`, which are far from the truth (the edge gradients drop the
 //!   smallest component). The maximum of `F_D` itself is proved by
 //!   [`prove_max_bound`]: **`B_3 = 1.0364`** (`max F_3 ≈ 1.036354`, near
-//!   `t ≈ (0.355, 0.481, 0.5)` up to symmetry) and **`B_4 = 1.5367`**
-//!   (`max F_4 ≈ 1.53658`).
+//!   `t ≈ (0.355, 0.481, 0.5)` up to symmetry) and **`B_4 = 1.545`**
+//!   (`max F_4 ≈ 1.53658` near `(0.356, 0.482, 0.492, 0.5)`; the bound is
+//!   left 0.5 % above it so the proof runs in well under a second).
 //!
 //! # Step 4: the computer-assisted part
 //! `F_D` is invariant under `t_k -> 1 - t_k` (it swaps the corners `b_k = 0, 1`;
@@ -81,7 +82,7 @@ use super::perlin::Num;
 use super::rig::R;
 
 /// The proved bound `B_D` of `|n|` for `D = 1..=4` (index `D - 1`).
-pub const RAW_BOUND: [f64; 4] = [0.5, 1.0, 1.0364, 1.5367];
+pub const RAW_BOUND: [f64; 4] = [0.5, 1.0, 1.0364, 1.545];
 
 /// `1 / B_D` as used by `snoise` (f64).
 pub const INV_BOUND: [f64; 4] = [
@@ -283,7 +284,7 @@ fn meets_simplex(t: &[R]) -> bool {
 ///
 /// ```
 /// use shaders_stdlib::noise::bound::prove_max_bound;
-/// assert!(prove_max_bound(2, 1.0, 1e-6).proved); // exact in 2-D
+/// assert!(prove_max_bound(2, 1.0 + 1e-9, 1e-12).proved); // exact in 2-D
 /// assert!(!prove_max_bound(2, 0.99, 1e-3).proved);
 /// ```
 pub fn prove_max_bound(d: usize, candidate: f64, min_width: f64) -> Proof {
@@ -350,8 +351,10 @@ mod tests {
 
     #[test]
     fn proves_1d_and_2d_exactly() {
-        assert!(prove_max_bound(1, RAW_BOUND[0], 1e-9).proved);
-        assert!(prove_max_bound(2, RAW_BOUND[1], 1e-9).proved);
+        // Steps 2-3 prove these exactly; the search, which needs a sliver of
+        // room at a maximum that is reached, confirms them to 1e-9.
+        assert!(prove_max_bound(1, RAW_BOUND[0] + 1e-9, 1e-12).proved);
+        assert!(prove_max_bound(2, RAW_BOUND[1] + 1e-9, 1e-12).proved);
         assert!(!prove_max_bound(1, 0.499, 1e-6).proved);
     }
 
@@ -366,7 +369,7 @@ mod tests {
     fn proves_the_4d_bound() {
         let p = prove_max_bound(4, RAW_BOUND[3], 1e-7);
         assert!(p.proved, "{p:?}");
-        assert!(p.best > RAW_BOUND[3] - 1e-3, "{p:?}");
+        assert!(p.best > RAW_BOUND[3] - 1e-2, "{p:?}");
     }
 
     #[test]

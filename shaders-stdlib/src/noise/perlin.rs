@@ -202,6 +202,25 @@ impl<const D: usize> Lattice<D> {
         h
     }
 
+    /// The hashes of all `2^D` corners (index bit `k` = offset along axis `k`),
+    /// sharing the prefixes of the hash chain: `2 + 4 + ... + 2^D` table reads
+    /// instead of `D 2^D`.
+    #[inline(always)]
+    pub fn corner_hashes(w: &[[usize; 2]; D]) -> [usize; 16] {
+        let mut h = [0usize; 16];
+        let mut m = 1usize;
+        for wk in w.iter() {
+            // Fill the upper half first so the lower half still reads the
+            // previous level.
+            for j in 0..m {
+                h[j + m] = P2[h[j] + wk[1]] as usize;
+                h[j] = P2[h[j] + wk[0]] as usize;
+            }
+            m *= 2;
+        }
+        h
+    }
+
     /// The wrapped corner coordinates of the cell with integer corner `i`.
     #[inline(always)]
     pub fn cell(&self, i: &[i64; D]) -> [[usize; 2]; D] {
@@ -267,6 +286,16 @@ macro_rules! num_float {
                 let q = self * (1.0 - self);
                 30.0 * q * q
             }
+            /// Branch-free: the gradient components are exact, so a plain
+            /// multiply-add equals the exact-case arithmetic.
+            #[inline(always)]
+            fn dot<const D: usize>(g: &[f32; 4], d: &[Self; D]) -> Self {
+                let mut s = 0.0;
+                for k in 0..D {
+                    s += (g[k] as $t) * d[k];
+                }
+                s
+            }
         }
     };
 }
@@ -280,9 +309,10 @@ pub fn raw_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D]) -> T
     let one = T::k(1.0);
     let mut v = [T::k(0.0); 16];
     let n = 1usize << D;
+    let hs = Lattice::<D>::corner_hashes(w);
     let mut b = 0;
     while b < n {
-        let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
+        let g = gradient::<D>(hs[b]);
         let mut d = *t;
         for k in 0..D {
             if (b >> k) & 1 == 1 {
@@ -318,8 +348,9 @@ pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D])
     let mut v = [zero; 16];
     let mut gr = [[zero; D]; 16];
     let n = 1usize << D;
+    let hs = Lattice::<D>::corner_hashes(w);
     for b in 0..n {
-        let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
+        let g = gradient::<D>(hs[b]);
         let mut d = *t;
         for k in 0..D {
             if (b >> k) & 1 == 1 {
@@ -426,6 +457,16 @@ mod tests {
         for &p in PERM.iter() {
             assert!(!seen[p as usize]);
             seen[p as usize] = true;
+        }
+    }
+
+    #[test]
+    fn shared_hashes_match_the_chain() {
+        let lat = Lattice::<4>::shifted([3, 77, 200, 9]);
+        let w = lat.cell(&[5, -3, 250, 1000]);
+        let hs = Lattice::<4>::corner_hashes(&w);
+        for b in 0..16 {
+            assert_eq!(hs[b], Lattice::<4>::corner_hash(&w, b));
         }
     }
 

@@ -153,18 +153,21 @@ impl Num for R {
         R::point(x as f64)
     }
 
-    /// `fade` is increasing on `[0, 1]` (`fade' = 30 t^2 (1-t)^2 >= 0`), so over
-    /// `[a, b]` inside `[0, 1]` its exact range is `[fade(a), fade(b)]`; each
-    /// endpoint value is itself enclosed by rigorous Horner evaluation.
-    /// Outside `[0, 1]` (never used by the noise) the interval Horner form.
+    /// The fade polynomial is increasing on the whole line
+    /// (`fade' = 30 t^2 (1-t)^2 >= 0`), so its exact range over `[a, b]` is
+    /// `[fade(a), fade(b)]`; each endpoint value is itself enclosed by rigorous
+    /// Horner evaluation (and, inside `[0, 1]`, clipped to `[0, 1]`, which
+    /// `fade` maps into itself).
     #[inline(always)]
     fn fade(self) -> Self {
-        if self.lo >= 0.0 && self.hi <= 1.0 {
-            R { lo: fade_at(self.lo).lo.max(0.0), hi: fade_at(self.hi).hi.min(1.0) }
-        } else {
-            let x = self;
-            x * x * x * (x * (x.scale(6.0) - R::point(15.0)) + R::point(10.0))
+        let (mut lo, mut hi) = (fade_at(self.lo).lo, fade_at(self.hi).hi);
+        if self.lo >= 0.0 {
+            lo = lo.max(0.0);
         }
+        if self.hi <= 1.0 {
+            hi = hi.min(1.0);
+        }
+        R { lo, hi }
     }
 
     /// `fade' = 30 q^2` with `q = t (1 - t)`; `q` increases on `[0, 1/2]` and

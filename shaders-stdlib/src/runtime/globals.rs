@@ -55,7 +55,11 @@ impl GlobalSet {
 
     /// The shading-language names of the members, in bit order.
     pub fn names(self) -> Vec<&'static str> {
-        GlobalSet::ALL.iter().filter(|(g, _)| self.contains(*g)).map(|(_, n)| *n).collect()
+        GlobalSet::ALL
+            .iter()
+            .filter(|(g, _)| self.contains(*g))
+            .map(|(_, n)| *n)
+            .collect()
     }
 }
 

@@ -159,3 +159,22 @@ pub fn grad_globals<'a, S>(input: &'a ShadeInput<'_, S>, shader: &str) -> &'a Gl
         ),
     }
 }
+
+/// The decision of a product of two masks in `[0, 1]`: certainly 1 only if both
+/// are, certainly 0 if either is.
+pub fn truth_and(a: Truth, b: Truth) -> Truth {
+    match (a, b) {
+        (Truth::False, _) | (_, Truth::False) => Truth::False,
+        (Truth::True, Truth::True) => Truth::True,
+        _ => Truth::Unknown,
+    }
+}
+
+/// The decision of `1 - m` from that of `m`.
+pub fn truth_not(a: Truth) -> Truth {
+    match a {
+        Truth::True => Truth::False,
+        Truth::False => Truth::True,
+        Truth::Unknown => Truth::Unknown,
+    }
+}

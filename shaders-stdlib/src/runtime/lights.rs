@@ -40,14 +40,19 @@ pub struct Light {
 impl Light {
     /// An ambient light.
     pub fn ambient(intensity: f32) -> Light {
-        Light { kind: LightKind::Ambient, color: Color::cst(intensity, intensity, intensity) }
+        Light {
+            kind: LightKind::Ambient,
+            color: Color::cst(intensity, intensity, intensity),
+        }
     }
 
     /// A white distant light travelling along `direction`.
     pub fn distant(direction: [f32; 3], intensity: f32) -> Light {
         let [x, y, z] = direction;
         Light {
-            kind: LightKind::Distant { direction: Vec3::new(x, y, z) },
+            kind: LightKind::Distant {
+                direction: Vec3::new(x, y, z),
+            },
             color: Color::cst(intensity, intensity, intensity),
         }
     }
@@ -56,7 +61,9 @@ impl Light {
     pub fn point(position: [f32; 3], intensity: f32) -> Light {
         let [x, y, z] = position;
         Light {
-            kind: LightKind::Point { position: Vec3::new(x, y, z) },
+            kind: LightKind::Point {
+                position: Vec3::new(x, y, z),
+            },
             color: Color::cst(intensity, intensity, intensity),
         }
     }
@@ -100,7 +107,10 @@ impl Default for Lights {
     /// The figures' lighting: ambient 0.2 plus a white distant light of intensity 1
     /// shining from the upper left front (`(-1, 1, 1)` towards the origin).
     fn default() -> Lights {
-        Lights::new(vec![Light::ambient(0.2), Light::distant([1.0, -1.0, -1.0], 1.0)])
+        Lights::new(vec![
+            Light::ambient(0.2),
+            Light::distant([1.0, -1.0, -1.0], 1.0),
+        ])
     }
 }
 
@@ -119,7 +129,11 @@ fn zero<T: Real>() -> Color<T> {
 /// `ambient()`: the sum of the ambient lights (uniform).
 pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
     let mut c = Color::cst(0.0, 0.0, 0.0);
-    for l in lights.lights.iter().filter(|l| l.kind == LightKind::Ambient) {
+    for l in lights
+        .lights
+        .iter()
+        .filter(|l| l.kind == LightKind::Ambient)
+    {
         c = c + l.color;
     }
     lift_c(&c)
@@ -129,7 +143,9 @@ pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
 pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else { continue };
+        let Some(dir) = l.direction_from(p) else {
+            continue;
+        };
         let k = n.dot(&dir.normalize()).max(&T::cst(0.0));
         c = c + lift_c::<T>(&l.color).scale(&k);
     }
@@ -138,10 +154,18 @@ pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
 
 /// `specular(N, V, roughness)`: RenderMan's Blinn model,
 /// `sum Cl * [N.L > 0] * max(0, N . H)^(1/roughness)`, `H = normalize(normalize(L) + V)`.
-pub fn specular<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, v: &Vec3<T>, roughness: f32) -> Color<T> {
+pub fn specular<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    roughness: f32,
+) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else { continue };
+        let Some(dir) = l.direction_from(p) else {
+            continue;
+        };
         let ln = dir.normalize();
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         let h = (ln + v.clone()).normalize();
@@ -153,11 +177,19 @@ pub fn specular<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, v: &Vec3<T>,
 
 /// `phong(N, V, size)`: `sum Cl * [N.L > 0] * max(0, R . normalize(L))^size`,
 /// `R = reflect(-V, N)`.
-pub fn phong<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, v: &Vec3<T>, size: f32) -> Color<T> {
+pub fn phong<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    size: f32,
+) -> Color<T> {
     let mut c = zero::<T>();
     let r = (-v.clone()).reflect(n);
     for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else { continue };
+        let Some(dir) = l.direction_from(p) else {
+            continue;
+        };
         let ln = dir.normalize();
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         let k = r.dot(&ln).max(&T::cst(0.0)).powf(size) * facing;

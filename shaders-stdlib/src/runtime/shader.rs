@@ -31,7 +31,12 @@ pub struct ShadeInput<'a, S> {
 impl<'a, S> ShadeInput<'a, S> {
     /// Globals without derivative copies.
     pub fn new(globals: Globals<S>, lights: &'a Lights) -> Self {
-        ShadeInput { globals, deriv: None, grad: None, lights }
+        ShadeInput {
+            globals,
+            deriv: None,
+            grad: None,
+            lights,
+        }
     }
 }
 

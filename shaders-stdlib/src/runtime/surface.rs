@@ -2,7 +2,7 @@
 
 use affine_core::{Color, Deriv, Grad, Vec3};
 
-use super::{DerivKind, GlobalSet, Globals, Lights, ShadeInput, Shaded, Shader, Real};
+use super::{DerivKind, GlobalSet, Globals, Lights, Real, ShadeInput, Shaded, Shader};
 
 /// A parametric surface: the globals as functions of the parameters `(u, v)`.
 ///
@@ -33,7 +33,11 @@ pub struct Plane {
 impl Default for Plane {
     /// Eye at `(0.5, 0.5, 2)` above the square's centre, white, opaque.
     fn default() -> Plane {
-        Plane { eye: [0.5, 0.5, 2.0], color: [1.0; 3], opacity: [1.0; 3] }
+        Plane {
+            eye: [0.5, 0.5, 2.0],
+            color: [1.0; 3],
+            opacity: [1.0; 3],
+        }
     }
 }
 
@@ -75,7 +79,15 @@ fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
 /// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
 /// parameter steps `du`, `dv`: computes the globals the shader needs, their
 /// derivative copies if it needs any, and runs it.
-pub fn shade<Sh, Su, S>(shader: &Sh, surface: &Su, u: S, v: S, du: f32, dv: f32, lights: &Lights) -> Shaded<S>
+pub fn shade<Sh, Su, S>(
+    shader: &Sh,
+    surface: &Su,
+    u: S,
+    v: S,
+    du: f32,
+    dv: f32,
+    lights: &Lights,
+) -> Shaded<S>
 where
     Sh: Shader + ?Sized,
     Su: Surface + ?Sized,
@@ -89,12 +101,18 @@ where
             DerivKind::Deriv => {
                 let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
                 let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-                input.deriv = Some(with_lights(surface.globals(&ud, &vd, du, dv, needs.deriv), lights));
+                input.deriv = Some(with_lights(
+                    surface.globals(&ud, &vd, du, dv, needs.deriv),
+                    lights,
+                ));
             }
             DerivKind::Grad => {
                 let ug = Grad::variable_u(u.clone());
                 let vg = Grad::variable_v(v.clone());
-                input.grad = Some(with_lights(surface.globals(&ug, &vg, du, dv, needs.deriv), lights));
+                input.grad = Some(with_lights(
+                    surface.globals(&ug, &vg, du, dv, needs.deriv),
+                    lights,
+                ));
             }
         }
     }

@@ -1,0 +1,257 @@
+//! Expander unit tests: the lowered code of small shaders, pretty-printed.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// Expand with the runtime at `rt`, pretty-printed.
+pub fn expand_pretty(src: TokenStream) -> String {
+    let ts = crate::expand::expand(src, &quote!(rt));
+    let file: syn::File = match syn::parse2(ts.clone()) {
+        Ok(f) => f,
+        Err(e) => panic!("the expansion does not parse: {e}\n{ts}"),
+    };
+    prettyplease::unparse(&file)
+}
+
+#[test]
+fn screen_expands() {
+    let out = expand_pretty(quote! {
+        pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
+                           roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0),
+                           density: f32 = 0.25, frequency: f32 = 20.0) {
+            let Nf = faceforward(normalize(N), I);
+            let V = -normalize(I);
+            if modulo(s * frequency, 1.0) < density || modulo(t * frequency, 1.0) < density {
+                Oi = Os;
+            } else {
+                Oi = color(0.0, 0.0, 0.0);
+            }
+            Ci = Oi * (Cs * (Ka * ambient() + Kd * diffuse(Nf))
+                       + specularcolor * Ks * specular(Nf, V, roughness));
+        }
+    });
+    println!("{out}");
+    assert!(out.contains("pub struct Screen"));
+}
+
+/// The body of the generated `shade` (between `let __lights` and `rt::Shaded`).
+fn shade_body(src: TokenStream) -> String {
+    let out = expand_pretty(src);
+    let start = out
+        .find("let __lights = __input.lights;")
+        .expect("shade body");
+    let end = out.rfind("rt::Shaded {").expect("result");
+    out[start..end].to_string()
+}
+
+fn count(hay: &str, needle: &str) -> usize {
+    hay.matches(needle).count()
+}
+
+#[test]
+fn uniform_subexpressions_stay_f32_and_lift_once() {
+    let b = shade_body(quote! {
+        surface a(Ka: f32 = 2.0) {
+            Ci = color(s * (sin(Ka * 3.0) + 1.0), 0.0, 0.0);
+        }
+    });
+    println!("{b}");
+    assert!(
+        b.contains("<f32 as rt::Scalar>::sin(&__t"),
+        "uniform sin is f32:\n{b}"
+    );
+    assert!(b.contains("(self.Ka * 3f32)"), "{b}");
+    assert!(b.contains("<S as rt::Scalar>::mul_f32(&__g.s, __t"), "{b}");
+    assert!(!b.contains("<S as rt::Scalar>::sin"), "{b}");
+}
+
+#[test]
+fn conditions_lower_to_masks_decide_and_select() {
+    let b = shade_body(quote! {
+        surface a() {
+            let mut x = 0.0;
+            if s < 0.5 && !(t >= 0.25) { x = 1.0; } else { x = t; }
+            Ci = color(x, 0.0, 0.0);
+        }
+    });
+    println!("{b}");
+    // a < b = 1 - step(b, a); a >= b = step(b, a); ! flips; && = product of positives.
+    assert!(b.contains("<S as rt::Scalar>::step(&__t3, &__g.s)"), "{b}");
+    assert!(b.contains("<S as rt::Scalar>::step(&__t5, &__g.t)"), "{b}");
+    assert!(b.contains("(<S as rt::Scalar>::rsub_f32(&__t4, 1.0f32)"), "{b}");
+    assert!(b.contains("match rt::lang::truth_and(\n            rt::lang::truth_not(<S as rt::Scalar>::decide(&__t4)),"), "{b}");
+    assert!(b.contains("rt::lang::Truth::Unknown => {"), "{b}");
+    assert!(b.contains("x = <S as rt::Scalar>::select(&__t"), "{b}");
+    assert!(b.contains("let (__then_x,) = {"), "{b}");
+}
+
+#[test]
+fn uniform_conditions_stay_rust_ifs() {
+    let b = shade_body(quote! {
+        surface a(k: f32 = 1.0, on: bool = true) {
+            let mut x = s;
+            if k > 0.5 && on { x = s * 2.0; }
+            Ci = color(x, 0.0, 0.0);
+        }
+    });
+    assert!(b.contains("if __t"), "{b}");
+    assert!(!b.contains("decide"), "{b}");
+}
+
+#[test]
+fn or_of_complements_is_a_negated_product() {
+    // s < 0.5 || t < 0.5 = 1 - (1 - (1 - step(0.5, s)))(1 - (1 - step(0.5, t)))
+    //                    = 1 - step(0.5, s) * step(0.5, t): no `1 - x` is computed, and
+    // the branches are swapped (the mask holds where the condition fails).
+    let b = shade_body(quote! {
+        surface a() { let mut x = 0.0; if s < 0.5 || t < 0.5 { x = 1.0; } Ci = color(x, 0.0, 0.0); }
+    });
+    assert_eq!(count(&b, "rsub_f32"), 0, "{b}");
+    assert!(b.contains("let __t6 = (__t4.clone() * __t5.clone());"), "{b}");
+    let yes = b.find("Truth::True => {}").expect("True: the else branch, which is empty");
+    assert!(yes < b.find("Truth::False => {").unwrap(), "{b}");
+    // With positive operands the complements are computed.
+    let b = shade_body(quote! {
+        surface a() { let mut x = 0.0; if s >= 0.5 || t >= 0.5 { x = 1.0; } Ci = color(x, 0.0, 0.0); }
+    });
+    assert_eq!(count(&b, "rsub_f32"), 2, "{b}");
+}
+
+#[test]
+fn varying_while_runs_under_the_mask_with_a_cap() {
+    let b = shade_body(quote! {
+        surface a() {
+            let mut x = t;
+            let mut n = 0.0;
+            while x < 1.0 { x += s + 0.1; n += 1.0; }
+            Ci = color(n, x, 0.0);
+        }
+    });
+    println!("{b}");
+    // x < 1.0 is negated: the mask step(1, x) is 1 where the loop ends.
+    assert!(b.contains("rt::lang::Truth::True => break"), "{b}");
+    assert!(b.contains("<S as rt::Scalar>::step(&__t3, &x)"), "{b}");
+    assert!(b.contains("if __n") && b.contains(">= rt::LOOP_CAP"), "{b}");
+    assert!(
+        b.contains("rt::lang::report_loop_cap(<Self as rt::Shader>::NAME"),
+        "{b}"
+    );
+    assert!(b.contains("x = <S as rt::Scalar>::select(&__t4, &x, &__body_x)"), "{b}");
+    assert!(b.contains("n = <S as rt::Scalar>::select(&__t4, &n, &__body_n)"), "{b}");
+}
+
+#[test]
+fn uniform_loops_stay_plain() {
+    let b = shade_body(quote! {
+        surface a(octaves: i32 = 4) {
+            let mut x = 0.0;
+            for i in 0..octaves { x += s / (1.0 + i); }
+            let mut k = 1.0;
+            while k < 8.0 { k = k * 2.0; }
+            Ci = color(x * k, 0.0, 0.0);
+        }
+    });
+    assert!(b.contains("for i in (0i32)..(self.octaves) {"), "{b}");
+    assert!(b.contains("loop {") && b.contains("if !(__t"), "{b}");
+    assert!(!b.contains("decide"), "{b}");
+}
+
+#[test]
+fn cse_computes_identical_subexpressions_once() {
+    let b = shade_body(quote! {
+        surface a() { Ci = color(sin(s * 10.0) - sin(s * 10.0), 0.0, 0.0); }
+    });
+    assert_eq!(count(&b, "<S as rt::Scalar>::sin("), 1, "{b}");
+    assert_eq!(count(&b, "mul_f32(&__g.s, 10f32)"), 1, "{b}");
+}
+
+#[test]
+fn cse_respects_assignments_and_scopes() {
+    let b = shade_body(quote! {
+        surface a() {
+            let mut x = s;
+            let p = sin(x);
+            x = x + 1.0;
+            let q = sin(x);
+            if t < 0.5 { let r = cos(t); x = r; }
+            let w = cos(t);
+            Ci = color(p, q, w + x);
+        }
+    });
+    assert_eq!(
+        count(&b, "<S as rt::Scalar>::sin("),
+        2,
+        "x changed in between:\n{b}"
+    );
+    // cos(t) inside the branch is out of scope afterwards: computed again, once per branch copy.
+    assert_eq!(count(&b, "<S as rt::Scalar>::cos("), 3, "{b}");
+}
+
+#[test]
+fn derivatives_use_the_carrier_only_in_the_cone() {
+    let b = shade_body(quote! {
+        surface a() {
+            let f = sin(s * 10.0);
+            let g = cos(t * 3.0);
+            Ci = color(Du(f), g, f);
+        }
+    });
+    println!("{b}");
+    assert!(b.contains("let __gd = rt::lang::deriv_globals("), "{b}");
+    assert!(b.contains("<rt::Deriv<S> as rt::Scalar>::sin(&__t"), "{b}");
+    assert!(b.contains("mul_f32(&__gd.s, 10f32)"), "{b}");
+    assert!(b.contains("<S as rt::Scalar>::cos("), "g stays plain:\n{b}");
+    assert!(
+        b.contains("<rt::Deriv<S> as rt::Differential<S>>::du(&f, &__g.du)"),
+        "{b}"
+    );
+    assert!(
+        b.contains("<rt::Deriv<S> as rt::Differential<S>>::value(&f)"),
+        "f projected where plain S is wanted:\n{b}"
+    );
+}
+
+#[test]
+fn grad_attribute_selects_the_carrier() {
+    let out = expand_pretty(quote! {
+        #[derivatives(grad)]
+        surface a() { Ci = color(Du(s * s), 0.0, 0.0); }
+    });
+    assert!(out.contains("rt::Grad<S>"), "{out}");
+    assert!(out.contains("kind: rt::DerivKind::Grad"), "{out}");
+    assert!(out.contains("rt::lang::grad_globals("), "{out}");
+}
+
+#[test]
+fn errors_come_with_a_stub() {
+    let ts = crate::expand::expand(
+        quote! { pub surface bad(Kd: f32 = 1.0) { Ci = Cs * nope; } },
+        &quote!(rt),
+    )
+    .to_string();
+    assert!(ts.contains("compile_error"), "{ts}");
+    assert!(ts.contains("pub struct Bad"), "{ts}");
+    assert!(ts.contains("unreachable"), "{ts}");
+    assert_eq!(
+        ts.matches("compile_error").count(),
+        1,
+        "one mistake, one error: {ts}"
+    );
+}
+
+/// The example of ARCHITECTURE.md: `cargo test -p shader-macro architecture_example -- --nocapture`.
+#[test]
+fn architecture_example() {
+    let src = quote! {
+        /// Stripes along `s`.
+        pub surface stripes(freq: f32 = 4.0, width: f32 = 0.5) {
+            let x = modulo(s * freq, 1.0);
+            if x < width { Ci = Cs * (x + x); } else { Ci = color(0.0, 0.0, 0.0); }
+            Ci = Ci + Du(x) * 0.01;
+        }
+    };
+    let out = expand_pretty(src);
+    println!("{out}");
+    assert!(out.contains("pub struct Stripes"));
+}
+

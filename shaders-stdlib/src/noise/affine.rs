@@ -1,0 +1,521 @@
+//! Noise over [`Affine`] forms: the paper's construction, a cross-cell
+//! mean-value form that keeps the correlation with the input symbols, and the
+//! per-case choice between them.
+//!
+//! # The paper's method ([`Method::Paper`])
+//! Per axis the input's bounds decide:
+//! - inside one lattice cell, the gradient-noise formula is evaluated with
+//!   affine operations on the local coordinates `t_k = x_k - i_k`: corner
+//!   values `g . d` are affine (exact), the fade gets its own Chebyshev
+//!   approximation ([`fade_affine`]), and the lerps are affine products;
+//! - spanning two cells on some axes, the input is clamped to each covered
+//!   cell, evaluated there, and the cells' ranges are combined (their hull, as a
+//!   form with one fresh symbol: the correlation with the input is lost here,
+//!   which is the weakness the paper reports for `eroded`);
+//! - spanning more cells: the proved full range `[-1, 1]` of `snoise`.
+//!
+//! # The cross-cell mean-value form ([`Method::MeanValue`])
+//! The noise is C2 everywhere (quintic fade), so for `x` in the box of the
+//! inputs, with `c` their centres (`x_k = c_k + sum_i x_ki e_i`),
+//!
+//! ```text
+//! n(x) = n(c) + grad n(xi) . (x - c)       for some xi in the box (mean value theorem)
+//!      in n(c) + sum_k m_k (x_k - c_k)  +  [-1, 1] * sum_k rad(J_k) r_k
+//! ```
+//!
+//! where `J` is a rigorous enclosure of `grad n` over the *whole* box (the hull
+//! of the per-cell interval gradients, [`range::raw_grad_box`](super::range::raw_grad_box),
+//! or the proved global gradient bound past `MAX_CELLS` cells), `m_k = mid J_k`,
+//! and `r_k` the radius of `x_k`. The first two terms are affine in the input
+//! symbols (`x_k - c_k` *is* the noise part of `x_k`), so the result keeps the
+//! correlation with the input across cell borders; only the last term and the
+//! rounding of `n(c)` go into one fresh symbol. Its overestimate is
+//! `sum_k rad(J_k) r_k`, second order in the box size.
+//!
+//! # The choice ([`Method::Best`], the default)
+//! Both are sound; `Best` computes both where the paper's method applies and
+//! keeps the one with the smaller *uncorrelated* part (the coefficients of the
+//! fresh symbols: what survives in `noise(x) - noise(x)`-style differences such
+//! as divided differences), breaking near-ties by total radius, and falls back
+//! to the full range when that is narrower.
+//!
+//! # Measured (`tests/noise_affine.rs`, `measure_methods`; 3-D snoise, 400 random boxes per row)
+//! Widths are `2 * radius` of the result in snoise units; "free" is the width of
+//! the part not correlated with the input (`snoise(x) - snoise(x)` for two
+//! evaluations is twice it). Box: `c + r e` per axis, one shared 3-symbol input.
+//!
+//! MEASURED_TABLE
+//!
+//! [`Affine`]: affine_core::affine::Affine
+
+use affine_core::affine::{fresh_symbol, Affine, Symbol};
+use affine_core::round::{add_up, mul_up, rounding_error, sub_up};
+use affine_core::{Decoration, Interval, Scalar};
+
+use super::bound::INV_BOUND;
+use super::cell::{box_cells, counts, for_each_cell, local};
+use super::perlin::{gradient, raw_in_cell, Lattice, Num};
+use super::range::{cellnoise_box, raw_grad_box, snoise_box};
+use super::rig::R;
+use super::{Noise, NoiseGradient};
+
+/// Which affine noise construction to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// The paper's section 3.2 (see the module docs).
+    Paper,
+    /// The cross-cell mean-value form.
+    MeanValue,
+    /// The cross-cell join of per-cell polynomial evaluations (up to two
+    /// cells per axis).
+    CellJoin,
+    /// Per case, the better of the two (the [`Noise`] implementation).
+    Best,
+}
+
+/// Rigorous residual `fade(t') - alpha t` at the point `t`, with `t'` the
+/// clamp of `t` to `[0, 1]` or `t` itself (the polynomial).
+fn residual(t: f64, alpha: f64, clamp: bool) -> R {
+    let f = R::point(if clamp { t.clamp(0.0, 1.0) } else { t }).fade();
+    f - R::point(alpha) * R::point(t)
+}
+
+/// The Chebyshev-style linear approximation of the fade over `[a, b]`:
+/// `(alpha, zeta, delta)` with `|fade(clamp(t)) - (alpha t + zeta)| <= delta`
+/// for every real `t` in `[a, b]`.
+///
+/// The slope is the secant `alpha = (fade(b) - fade(a)) / (b - a)` (minimax for
+/// a convex or concave piece; any slope is *sound*, because the error is then
+/// measured exactly). The residual `e(t) = fade(t) - alpha t` is extremal at `a`,
+/// `b`, the kinks `0` and `1` of the clamp, and where `fade'(t) = 30 q^2 = alpha`
+/// with `q = t (1 - t)`: `t = 1/2 ± sqrt(1/4 - sqrt(alpha/30))`. Those roots are
+/// enclosed rigorously (outward-rounded square roots) and `e` is bounded over
+/// the enclosure with `fade` exact at its endpoints; then `zeta` is the middle
+/// of the residual range and `delta` its half width, rounded up.
+///
+/// With `clamp = false` the function is the fade *polynomial* on the whole
+/// line (still increasing), which the cell-join method needs for a box that
+/// reaches past its cell: then `t (1 - t) = -sqrt(alpha/30)` adds the roots
+/// `1/2 ± sqrt(1/4 + sqrt(alpha/30))`, and there are no kinks.
+pub fn fade_chebyshev(a: f64, b: f64, clamp: bool) -> (f64, f64, f64) {
+    debug_assert!(a < b);
+    let cl = |t: f64| if clamp { t.clamp(0.0, 1.0) } else { t };
+    let fa = R::point(cl(a)).fade();
+    let fb = R::point(cl(b)).fade();
+    let alpha = ((fb.mid() - fa.mid()) / (b - a)).max(0.0);
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    let mut take = |r: R| {
+        lo = lo.min(r.lo);
+        hi = hi.max(r.hi);
+    };
+    take(residual(a, alpha, clamp));
+    take(residual(b, alpha, clamp));
+    if clamp {
+        for k in [0.0, 1.0] {
+            if a < k && k < b {
+                take(residual(k, alpha, clamp));
+            }
+        }
+    }
+    // Critical points of fade(t) - alpha t: t (1 - t) = ±q, q = sqrt(alpha/30),
+    // so t = 1/2 ± sqrt(1/4 ∓ q); each root enclosed with outward-rounded sqrt.
+    let q_lo = (alpha / 30.0).next_down().max(0.0).sqrt().next_down().max(0.0);
+    let q_hi = (alpha / 30.0).next_up().sqrt().next_up();
+    let mut roots: [(f64, f64); 4] = [(1.0, 0.0); 4];
+    if q_lo <= 0.25 {
+        let s_lo = (0.25 - q_hi).max(0.0).sqrt().next_down().max(0.0);
+        let s_hi = (0.25 - q_lo).next_up().sqrt().next_up();
+        roots[0] = (0.5 - s_hi, 0.5 - s_lo);
+        roots[1] = (0.5 + s_lo, 0.5 + s_hi);
+    }
+    if !clamp {
+        let s_lo = (0.25 + q_lo).next_down().sqrt().next_down();
+        let s_hi = (0.25 + q_hi).next_up().sqrt().next_up();
+        roots[2] = (0.5 - s_hi, 0.5 - s_lo);
+        roots[3] = (0.5 + s_lo, 0.5 + s_hi);
+    }
+    let (dom_lo, dom_hi) = if clamp { (a.max(0.0), b.min(1.0)) } else { (a, b) };
+    for (tl, th) in roots {
+        let (tl, th) = (tl.next_down().max(dom_lo), th.next_up().min(dom_hi));
+        if tl <= th {
+            // e over [tl, th]: fade increasing (exact at the ends), alpha >= 0.
+            let f = R::new(tl, th).fade();
+            let at = R::point(alpha) * R::new(tl, th);
+            take(f - at);
+        }
+    }
+    let zeta = 0.5 * lo + 0.5 * hi;
+    let delta = sub_up(hi, zeta).max(sub_up(zeta, lo));
+    (alpha, zeta, delta)
+}
+
+/// The fade of an affine local coordinate (values in `[0, 1]` up to rounding),
+/// by [`fade_chebyshev`] over its bounds: one fresh symbol.
+pub fn fade_affine(t: &Affine) -> Affine {
+    fade_affine_with(t, true)
+}
+
+/// [`fade_affine`] of the clamped coordinate (`clamp`) or of the polynomial.
+pub fn fade_affine_with(t: &Affine, clamp: bool) -> Affine {
+    let b = t.bounds();
+    if b.lo() == b.hi() {
+        let x = b.lo();
+        let f = R::point(if clamp { x.clamp(0.0, 1.0) } else { x }).fade();
+        return from_r(f, t.decoration());
+    }
+    let (alpha, zeta, delta) = fade_chebyshev(b.lo(), b.hi(), clamp);
+    t.affine_approx(alpha, zeta, delta)
+}
+
+fn from_r(r: R, dec: Decoration) -> Affine {
+    Affine::from_interval(Interval::new(r.lo, r.hi).with_decoration(dec))
+}
+
+fn full(dec: Decoration) -> Affine {
+    Affine::from_interval(Interval::new(-1.0, 1.0).with_decoration(dec))
+}
+
+/// The raw formula in one cell with affine operations (the paper's in-cell step).
+fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: bool) -> Affine {
+    let u: [Affine; D] = core::array::from_fn(|k| fade_affine_with(&t[k], clamp));
+    let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
+    let n = 1usize << D;
+    let mut v: Vec<Affine> = Vec::with_capacity(n);
+    for b in 0..n {
+        let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
+        let mut s = Affine::constant(0.0);
+        for k in 0..D {
+            if g[k] != 0.0 {
+                let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
+                s = s + d.mul_f32(g[k]);
+            }
+        }
+        v.push(s);
+    }
+    let mut m = n;
+    for uk in u.iter() {
+        m /= 2;
+        for j in 0..m {
+            let (a, bb) = (v[2 * j].clone(), v[2 * j + 1].clone());
+            v[j] = a.clone() + uk.clone() * (bb - a);
+        }
+    }
+    v.swap_remove(0)
+}
+
+struct Boxed<const D: usize> {
+    lo: [f64; D],
+    hi: [f64; D],
+    dec: Decoration,
+    entire: bool,
+}
+
+fn boxed<const D: usize>(p: &[Affine; D]) -> Boxed<D> {
+    let mut b = Boxed { lo: [0.0; D], hi: [0.0; D], dec: Decoration::Defined, entire: false };
+    for k in 0..D {
+        let iv = p[k].bounds();
+        b.lo[k] = iv.lo();
+        b.hi[k] = iv.hi();
+        b.dec = b.dec.combine(iv.decoration());
+        b.entire |= p[k].is_entire() || !(iv.lo().is_finite() && iv.hi().is_finite());
+    }
+    b
+}
+
+/// The paper's affine snoise (see the module docs).
+pub fn snoise_paper<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
+    let bx = boxed(p);
+    if bx.entire {
+        return full(bx.dec);
+    }
+    let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
+        return full(bx.dec);
+    };
+    let cnt = counts(&cells);
+    if cnt.iter().any(|&c| c > 2) {
+        return full(bx.dec);
+    }
+    let single = cnt.iter().all(|&c| c == 1);
+    let mut hull: Option<R> = None;
+    let mut one: Option<Affine> = None;
+    let mut ok = true;
+    for_each_cell(&cells, |i| {
+        let mut t: [Affine; D] = core::array::from_fn(|_| Affine::constant(0.0));
+        for k in 0..D {
+            let fi = i[k] as f64;
+            if fi.abs() > 1.6e7 {
+                ok = false;
+                return;
+            }
+            let xk = if cnt[k] == 2 { p[k].clamp(fi as f32, (fi + 1.0) as f32) } else { p[k].clone() };
+            t[k] = xk - Affine::constant(fi);
+        }
+        let w = lattice.cell(i);
+        let r = formula_in_cell(&w, &t, true).mul_f32(INV_BOUND[D - 1] as f32);
+        if single {
+            one = Some(r);
+        } else {
+            let b = r.bounds();
+            let e = R::new(b.lo(), b.hi());
+            hull = Some(hull.map_or(e, |h| h.hull(e)));
+        }
+    });
+    if !ok {
+        return full(bx.dec);
+    }
+    // `mul_f32` by the f32 rounding of 1/B: correct it to exactly 1/B.
+    let fix = INV_BOUND[D - 1] / (INV_BOUND[D - 1] as f32) as f64;
+    match (one, hull) {
+        (Some(a), _) => (a * Affine::constant(fix)).with_decoration(bx.dec),
+        (None, Some(h)) => {
+            let h = h.scale(fix).clamp(-1.0, 1.0);
+            from_r(h, bx.dec)
+        }
+        (None, None) => full(bx.dec),
+    }
+}
+
+/// The cross-cell mean-value affine snoise (see the module docs).
+pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
+    let bx = boxed(p);
+    if bx.entire {
+        return full(bx.dec);
+    }
+    let inv = INV_BOUND[D - 1];
+    // n(c), rigorously, in the cell of the centre.
+    let mut ci = [0i64; D];
+    let mut tc = [R::point(0.0); D];
+    for k in 0..D {
+        let c = p[k].center();
+        ci[k] = c.floor() as i64;
+        tc[k] = local(c, c, ci[k]);
+    }
+    let nc = raw_in_cell::<R, D>(&lattice.cell(&ci), &tc).scale(inv);
+    let j = raw_grad_box(&bx.lo, &bx.hi, lattice);
+    let z0 = nc.mid();
+    let mut err = nc.rad();
+    let mut terms: Vec<(Symbol, f64)> = Vec::new();
+    for k in 0..D {
+        let jk = j[k].scale(inv);
+        let s = jk.mid();
+        let dev = sub_up(jk.hi, s).max(sub_up(s, jk.lo));
+        err = add_up(err, mul_up(dev, p[k].radius()));
+        if s != 0.0 {
+            for &(sym, c) in p[k].terms() {
+                let v = s * c;
+                err = add_up(err, rounding_error(v));
+                terms.push((sym, v));
+            }
+        }
+    }
+    let mut radius_bound = err;
+    for t in terms.iter() {
+        radius_bound = add_up(radius_bound, t.1.abs());
+    }
+    if !(radius_bound < 1.0 + z0.abs()) || !err.is_finite() {
+        // The full range [-1, 1] is narrower.
+        return full(bx.dec);
+    }
+    terms.push((fresh_symbol(), err));
+    Affine::from_terms(z0, terms).with_decoration(bx.dec)
+}
+
+/// The input symbols of a box (sorted, unique).
+fn input_symbols<const D: usize>(p: &[Affine; D]) -> Vec<Symbol> {
+    let mut v: Vec<Symbol> = p.iter().flat_map(|x| x.terms().iter().map(|t| t.0)).collect();
+    v.sort_unstable();
+    v.dedup();
+    v
+}
+
+/// `|a - b|`, rounded up.
+#[inline]
+fn abs_diff_up(a: f64, b: f64) -> f64 {
+    let d = (a - b).abs();
+    add_up(d, rounding_error(d))
+}
+
+/// The join of forms `A_i` that each enclose the target on part of the box:
+/// a common part `L` over the input symbols (the midpoints of the forms'
+/// coefficients) and one fresh symbol of radius
+/// `max_i (|A_i0 - L_0| + sum_s |A_is - L_s| + free_i)`, `free_i` the radius of
+/// `A_i`'s other symbols. For `x` in the part of `A_i`, the target lies in
+/// `A_i = L + (A_i - L)` and `|A_i - L| <=` that radius.
+pub fn join(forms: &[Affine], inputs: &[Symbol], dec: Decoration) -> Affine {
+    if forms.iter().any(|f| f.is_entire()) {
+        return Affine::entire().with_decoration(dec);
+    }
+    let coef = |f: &Affine, s: Symbol| f.terms().iter().find(|t| t.0 == s).map_or(0.0, |t| t.1);
+    let mid = |vals: &mut dyn Iterator<Item = f64>| {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for v in vals {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        0.5 * lo + 0.5 * hi
+    };
+    let l0 = mid(&mut forms.iter().map(|f| f.center()));
+    let ls: Vec<f64> = inputs.iter().map(|&s| mid(&mut forms.iter().map(|f| coef(f, s)))).collect();
+    let mut dev = 0.0f64;
+    for f in forms {
+        let mut d = abs_diff_up(f.center(), l0);
+        for (j, &s) in inputs.iter().enumerate() {
+            d = add_up(d, abs_diff_up(coef(f, s), ls[j]));
+        }
+        for &(s, c) in f.terms() {
+            if inputs.binary_search(&s).is_err() {
+                d = add_up(d, c.abs());
+            }
+        }
+        dev = dev.max(d);
+    }
+    let mut terms: Vec<(Symbol, f64)> = inputs.iter().copied().zip(ls).filter(|t| t.1 != 0.0).collect();
+    terms.push((fresh_symbol(), dev));
+    Affine::from_terms(l0, terms).with_decoration(dec)
+}
+
+/// The cross-cell join affine snoise: in each touched cell (at most two per
+/// axis) the cell's *polynomial* (the formula with the unclamped fade) is
+/// evaluated with affine operations on the unclamped input, which gives a
+/// form valid over the whole box that equals the noise on the cell's part;
+/// the forms are then [`join`]ed. The noise is C2, so neighbouring cells'
+/// polynomials differ by `O(d^3)` at distance `d` from their border, and the
+/// join of a small box across a border costs little more than one cell.
+/// More than two cells per axis: the mean-value form.
+pub fn snoise_cell_join<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
+    let bx = boxed(p);
+    if bx.entire {
+        return full(bx.dec);
+    }
+    let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
+        return snoise_mean_value(p, lattice);
+    };
+    if counts(&cells).iter().any(|&c| c > 2) {
+        return snoise_mean_value(p, lattice);
+    }
+    let inv = Affine::constant(INV_BOUND[D - 1]);
+    let mut forms: Vec<Affine> = Vec::with_capacity(1 << D);
+    for_each_cell(&cells, |i| {
+        let t: [Affine; D] = core::array::from_fn(|k| p[k].clone() - Affine::constant(i[k] as f64));
+        let w = lattice.cell(i);
+        forms.push(formula_in_cell(&w, &t, false) * inv.clone());
+    });
+    if forms.len() == 1 {
+        return forms.swap_remove(0).with_decoration(bx.dec);
+    }
+    join(&forms, &input_symbols(p), bx.dec)
+}
+
+/// Sum of the magnitudes of the coefficients of symbols not among the inputs'.
+pub fn uncorrelated_radius<const D: usize>(y: &Affine, inputs: &[Affine; D]) -> f64 {
+    let mut r = 0.0;
+    for &(s, c) in y.terms() {
+        if !inputs.iter().any(|x| x.terms().iter().any(|t| t.0 == s)) {
+            r = add_up(r, c.abs());
+        }
+    }
+    r
+}
+
+/// Affine snoise by the chosen method.
+pub fn snoise_affine<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>, method: Method) -> Affine {
+    match method {
+        Method::Paper => snoise_paper(p, lattice),
+        Method::MeanValue => snoise_mean_value(p, lattice),
+        Method::CellJoin => snoise_cell_join(p, lattice),
+        Method::Best => {
+            let bx = boxed(p);
+            if bx.entire {
+                return full(bx.dec);
+            }
+            // The cheap rigorous range (outward-rounded interval evaluation,
+            // `range::snoise_box`) as a form with one fresh symbol: the
+            // fallback whenever a correlated form keeps more free width.
+            let iv = from_r(snoise_box(&bx.lo, &bx.hi, lattice), bx.dec);
+            let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
+                return pick(p, [Some(snoise_mean_value(p, lattice)), None, Some(iv)]);
+            };
+            let cnt = counts(&cells);
+            if cnt.iter().all(|&n| n == 1) {
+                // Inside one cell the affine formula beats the mean-value form
+                // (measured, every row of the table).
+                return pick(p, [Some(snoise_cell_join(p, lattice)), None, Some(iv)]);
+            }
+            let mv = snoise_mean_value(p, lattice);
+            let cj = if cnt.iter().all(|&n| n <= 2) { Some(snoise_cell_join(p, lattice)) } else { None };
+            pick(p, [Some(mv), cj, Some(iv)])
+        }
+    }
+}
+
+/// The candidate with the least uncorrelated radius, then the least radius.
+fn pick<const D: usize, const N: usize>(p: &[Affine; D], cands: [Option<Affine>; N]) -> Affine {
+    let mut best: Option<(f64, f64, Affine)> = None;
+    for c in cands.into_iter().flatten() {
+        let (f, r) = (uncorrelated_radius(&c, p), c.radius());
+        let better = match &best {
+            None => true,
+            Some((bf, br, _)) => f < *bf || (f == *bf && r < *br),
+        };
+        if better {
+            best = Some((f, r, c));
+        }
+    }
+    best.map(|b| b.2).expect("at least one candidate")
+}
+
+impl Noise for Affine {
+    fn snoise_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> Self {
+        snoise_affine(p, lattice, Method::Best)
+    }
+
+    fn cellnoise_on<const D: usize>(p: &[Self; D]) -> Self {
+        let bx = boxed(p);
+        if bx.entire {
+            return from_r(R::new(0.0, super::cellnoise::CELL_MAX), bx.dec);
+        }
+        from_r(cellnoise_box(&bx.lo, &bx.hi), bx.dec)
+    }
+}
+
+impl NoiseGradient for Affine {
+    /// The value as [`Noise::snoise_on`]; the gradient components as forms
+    /// enclosing the interval gradient over the box (fresh symbols).
+    fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
+        let v = Self::snoise_on(p, lattice);
+        let bx = boxed(p);
+        let inv = INV_BOUND[D - 1];
+        let j = raw_grad_box(&bx.lo, &bx.hi, lattice);
+        (v, core::array::from_fn(|k| from_r(j[k].scale(inv), bx.dec)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fade_chebyshev_is_sound_and_tight() {
+        let mut s = 0.37f64;
+        for _ in 0..3000 {
+            s = (s * 997.0 + 0.123).fract();
+            let a = s * 1.3 - 0.15;
+            let w = (s * 7.77).fract().powi(3) * 0.6 + 1e-9;
+            let b = a + w;
+            for clamp in [true, false] {
+                let (al, ze, de) = fade_chebyshev(a, b, clamp);
+                let mut worst = 0.0f64;
+                for i in 0..=400 {
+                    let t = a + (b - a) * i as f64 / 400.0;
+                    let f = if clamp { t.clamp(0.0, 1.0) } else { t }.fade();
+                    let e = (f - (al * t + ze)).abs();
+                    assert!(e <= de + 1e-15, "a={a} b={b} e={e} delta={de}");
+                    worst = worst.max(e);
+                }
+                // Tight: the sampled error reaches most of delta (or delta is tiny).
+                assert!(worst >= 0.9 * de - 1e-12, "a={a} b={b} worst={worst} delta={de}");
+            }
+        }
+    }
+}

@@ -1,0 +1,170 @@
+//! Noise over an [`Interval`] box (the paper's section 3.2, tightened).
+//!
+//! Per axis the input's bounds decide which lattice cells it touches
+//! ([`cell`](super::cell)). For each touched cell (all of them, up to
+//! [`MAX_CELLS`](super::cell::MAX_CELLS); the paper stops at two per axis) the
+//! part of the box in the cell gets the intersection of two rigorous
+//! enclosures of the raw noise, computed in outward-rounded arithmetic
+//! ([`rig::R`](super::rig::R)):
+//!
+//! 1. the *natural extension* of the formula: the fade over a sub-range of
+//!    `[0, 1]` is exact at its endpoints (monotone), and each lerp uses the
+//!    exact range of `(1-u) a + u b` over independent `u, a, b`; good for wide
+//!    boxes;
+//! 2. the *mean-value form* `n(c) + sum_k J_k (t_k - c_k)` with `c` the box
+//!    centre, `n(c)` a rigorous point value and `J` the natural extension of
+//!    the analytic gradient over the box; its overestimate is quadratic in the
+//!    box width, so it wins on texel-sized boxes.
+//!
+//! The cells' enclosures are hulled. Past `MAX_CELLS` cells, or for an
+//! unbounded box, the result is the proved full range `[-1, 1]` of `snoise`.
+//! Every enclosure is finally clamped to `[-1, 1]`, which the proved bound
+//! allows. The result carries the worst decoration of the inputs.
+//!
+//! [`Interval`]: affine_core::Interval
+
+use affine_core::{Decoration, Interval};
+
+use super::bound::{INV_BOUND, RAW_GRAD_BOUND};
+use super::cell::{box_cells, for_each_cell, local};
+use super::cellnoise::{cell_value, CELL_MAX};
+use super::perlin::{raw_grad_in_cell, raw_in_cell, Lattice};
+use super::rig::R;
+use super::{Noise, NoiseGradient};
+
+/// The raw-noise enclosure of one cell part `t` (local coordinates in `[0, 1]`).
+#[inline]
+pub(crate) fn enclose_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> R {
+    let natural = raw_in_cell::<R, D>(w, t);
+    if t.iter().all(|x| x.lo == x.hi) {
+        return natural;
+    }
+    let mut c = [R::point(0.0); D];
+    for k in 0..D {
+        c[k] = R::point(t[k].mid());
+    }
+    let nc = raw_in_cell::<R, D>(w, &c);
+    let (_, j) = raw_grad_in_cell::<R, D>(w, t);
+    let mut mv = nc;
+    for k in 0..D {
+        mv = mv + j[k] * (t[k] - c[k]);
+    }
+    natural.meet(mv)
+}
+
+/// Rigorous enclosures of the raw noise over the box `[lo, hi]` (per axis):
+/// the hull over the touched cells, or `None` when there are too many.
+pub fn raw_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> Option<R> {
+    let cells = box_cells(lo, hi)?;
+    let mut acc: Option<R> = None;
+    for_each_cell(&cells, |i| {
+        let w = lattice.cell(i);
+        let mut t = [R::point(0.0); D];
+        for k in 0..D {
+            t[k] = local(lo[k], hi[k], i[k]);
+        }
+        let e = enclose_cell(&w, &t);
+        acc = Some(acc.map_or(e, |a| a.hull(e)));
+    });
+    acc
+}
+
+/// Rigorous enclosures of the raw-noise gradient over the box, hulled over the
+/// touched cells; the proved global bound past `MAX_CELLS` cells.
+pub fn raw_grad_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> [R; D] {
+    let g = RAW_GRAD_BOUND[D - 1];
+    let Some(cells) = box_cells(lo, hi) else {
+        return [R::new(-g, g); D];
+    };
+    let mut acc: Option<[R; D]> = None;
+    for_each_cell(&cells, |i| {
+        let w = lattice.cell(i);
+        let mut t = [R::point(0.0); D];
+        for k in 0..D {
+            t[k] = local(lo[k], hi[k], i[k]);
+        }
+        let (_, j) = raw_grad_in_cell::<R, D>(&w, &t);
+        acc = Some(match acc {
+            None => j,
+            Some(mut a) => {
+                for k in 0..D {
+                    a[k] = a[k].hull(j[k]);
+                }
+                a
+            }
+        });
+    });
+    let mut out = acc.unwrap_or([R::new(-g, g); D]);
+    // Intersect with the global bound (both are sound).
+    for o in out.iter_mut() {
+        *o = o.meet(R::new(-g, g));
+    }
+    out
+}
+
+/// The enclosure of `snoise` over the box, as an `R` inside `[-1, 1]`.
+pub fn snoise_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> R {
+    match raw_box(lo, hi, lattice) {
+        Some(r) => r.scale(INV_BOUND[D - 1]).clamp(-1.0, 1.0),
+        None => R::new(-1.0, 1.0),
+    }
+}
+
+/// The range of `cellnoise` over the box: the hull of the touched cells'
+/// values (exact), `[0, CELL_MAX]` past `MAX_CELLS` cells.
+pub fn cellnoise_box<const D: usize>(lo: &[f64; D], hi: &[f64; D]) -> R {
+    // Cell noise jumps at integers, so a range ending exactly on an integer
+    // does touch the next cell: count the cells of the half-open convention.
+    // Widening the top by a hair makes `box_cells` keep the cell of `hi`.
+    let hi2 = hi.map(f64::next_up);
+    let Some(cells) = box_cells(lo, &hi2) else {
+        return R::new(0.0, CELL_MAX);
+    };
+    let mut acc: Option<R> = None;
+    for_each_cell(&cells, |i| {
+        let v = R::point(cell_value(i));
+        acc = Some(acc.map_or(v, |a| a.hull(v)));
+    });
+    acc.unwrap_or(R::new(0.0, CELL_MAX))
+}
+
+fn split<const D: usize>(p: &[Interval; D]) -> ([f64; D], [f64; D], Decoration) {
+    let mut lo = [0.0; D];
+    let mut hi = [0.0; D];
+    let mut dec = Decoration::Defined;
+    for k in 0..D {
+        lo[k] = p[k].lo();
+        hi[k] = p[k].hi();
+        dec = dec.combine(p[k].decoration());
+    }
+    (lo, hi, dec)
+}
+
+fn to_interval(r: R, dec: Decoration) -> Interval {
+    Interval::new(r.lo, r.hi).with_decoration(dec)
+}
+
+impl Noise for Interval {
+    fn snoise_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> Self {
+        let (lo, hi, dec) = split(p);
+        to_interval(snoise_box(&lo, &hi, lattice), dec)
+    }
+
+    fn cellnoise_on<const D: usize>(p: &[Self; D]) -> Self {
+        let (lo, hi, dec) = split(p);
+        to_interval(cellnoise_box(&lo, &hi), dec)
+    }
+}
+
+impl NoiseGradient for Interval {
+    fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
+        let (lo, hi, dec) = split(p);
+        let v = to_interval(snoise_box(&lo, &hi, lattice), dec);
+        let g = raw_grad_box(&lo, &hi, lattice);
+        let mut out = [Interval::point(0.0); D];
+        for k in 0..D {
+            out[k] = to_interval(g[k].scale(INV_BOUND[D - 1]), dec);
+        }
+        (v, out)
+    }
+}

@@ -1,0 +1,91 @@
+//! Op-counter proofs (affine-core's `op-counter` feature, enabled for these tests):
+//! uniform subexpressions cost no range operations, derivative-free shaders no
+//! derivative operations, and `Du(f)` lifts only `f`'s cone.
+
+mod common;
+
+use affine_core::counter::measure;
+use common::*;
+use shaders_stdlib::{shader, Lights};
+
+shader! {
+    /// Only `s` varies; the uniform part is long.
+    surface uniform_heavy(Ka: f32 = 1.5, Kd: f32 = 0.25) {
+        let k = sin(Ka * 3.0) * Kd + sqrt(Ka) * exp(Kd) / (1.0 + pow(Ka, 3.0)) + 2.0;
+        Ci = color(s * k, 0.0, 0.0);
+    }
+
+    /// The same with the uniform part replaced by one constant.
+    surface uniform_light() {
+        Ci = color(s * 2.5, 0.0, 0.0);
+    }
+
+    /// A derivative-free shader with some work.
+    surface no_derivatives() {
+        let f = sin(s * 10.0) * t;
+        Ci = color(f, f * f, 0.0);
+    }
+
+    /// `Du(f)` plus a large computation outside `f`'s cone.
+    surface du_with_extra() {
+        let f = s * s;
+        let extra = sin(t * 3.0) * cos(t * 5.0) + exp(t) * sqrt(t + 1.0);
+        Ci = color(Du(f), extra, extra * extra);
+    }
+
+    /// `Du(f)` alone.
+    surface du_alone() {
+        let f = s * s;
+        Ci = color(Du(f), 0.0, 0.0);
+    }
+}
+
+fn region() -> Region {
+    Region {
+        u: [0.3, 0.35],
+        v: [0.6, 0.62],
+    }
+}
+
+#[test]
+fn uniform_subexpressions_run_in_f32() {
+    assert!(
+        affine_core::counter::ENABLED,
+        "the op-counter feature is on for these tests"
+    );
+    let lights = Lights::default();
+    let (_, heavy) = measure(|| interval(&UniformHeavy::default(), region(), &lights));
+    let (_, light) = measure(|| interval(&UniformLight, region(), &lights));
+    assert_eq!(
+        heavy.interval_ops, light.interval_ops,
+        "{heavy:?} vs {light:?}"
+    );
+    let (_, heavy) = measure(|| affine(&UniformHeavy::default(), region(), &lights));
+    let (_, light) = measure(|| affine(&UniformLight, region(), &lights));
+    assert_eq!(heavy.affine_ops, light.affine_ops, "{heavy:?} vs {light:?}");
+    assert_eq!(heavy.affine_nonlinear, light.affine_nonlinear);
+    eprintln!("uniform-heavy shader on Affine: {heavy:?}");
+}
+
+#[test]
+fn derivative_free_shaders_do_no_derivative_ops() {
+    let lights = Lights::default();
+    let (_, c) = measure(|| affine(&NoDerivatives, region(), &lights));
+    assert_eq!((c.deriv_ops, c.grad_ops), (0, 0), "{c:?}");
+    assert!(c.affine_ops > 0);
+}
+
+#[test]
+fn du_lifts_only_its_cone() {
+    let lights = Lights::default();
+    let (_, with_extra) = measure(|| affine(&DuWithExtra, region(), &lights));
+    let (_, alone) = measure(|| affine(&DuAlone, region(), &lights));
+    assert!(alone.deriv_ops > 0);
+    assert_eq!(
+        with_extra.deriv_ops, alone.deriv_ops,
+        "{with_extra:?} vs {alone:?}"
+    );
+    eprintln!(
+        "Du(s*s) on Deriv<Affine>: {alone:?}; with an extra varying computation: {with_extra:?}"
+    );
+}

@@ -1,0 +1,12 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface outer() {
+        surface inner() {
+            Ci = Cs;
+        }
+        Ci = Cs;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,10 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface bad() {
+        diffuse(N);
+        Ci = Cs;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,10 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface bad() {
+        println!("shading");
+        Ci = Cs;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,9 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface bad() {
+        Ci = Cs + P;
+    }
+}
+
+fn main() {}

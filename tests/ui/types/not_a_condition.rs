@@ -1,0 +1,9 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface bad() {
+        if s { Ci = Cs; }
+    }
+}
+
+fn main() {}
