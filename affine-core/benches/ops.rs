@@ -23,9 +23,15 @@ fn chain<S: Scalar>(x: &S, y: &S) -> S {
 
 fn bench_type<S: Scalar>(c: &mut Criterion, name: &str, x: S, y: S) {
     let mut g = c.benchmark_group(name);
-    g.bench_function("add", |b| b.iter(|| black_box(x.clone()) + black_box(y.clone())));
-    g.bench_function("mul", |b| b.iter(|| black_box(x.clone()) * black_box(y.clone())));
-    g.bench_function("div", |b| b.iter(|| black_box(x.clone()) / black_box(y.add_f32(4.0))));
+    g.bench_function("add", |b| {
+        b.iter(|| black_box(x.clone()) + black_box(y.clone()))
+    });
+    g.bench_function("mul", |b| {
+        b.iter(|| black_box(x.clone()) * black_box(y.clone()))
+    });
+    g.bench_function("div", |b| {
+        b.iter(|| black_box(x.clone()) / black_box(y.add_f32(4.0)))
+    });
     g.bench_function("sqrt", |b| b.iter(|| black_box(x.add_f32(2.0)).sqrt()));
     g.bench_function("exp", |b| b.iter(|| black_box(x.clone()).exp()));
     g.bench_function("sin", |b| b.iter(|| black_box(x.clone()).sin()));
@@ -41,8 +47,8 @@ fn affine_pair(n: usize) -> (Affine, Affine) {
     let mut x = Affine::constant(0.6);
     let mut y = Affine::constant(0.4);
     for (k, s) in syms.iter().enumerate() {
-        x = x + s.mul_f32(0.2 / (k + 1) as f32);
-        y = y + s.mul_f32(-0.1 / (k + 2) as f32);
+        x += s.mul_f32(0.2 / (k + 1) as f32);
+        y += s.mul_f32(-0.1 / (k + 2) as f32);
     }
     (x, y)
 }
@@ -51,7 +57,12 @@ fn ops(c: &mut Criterion) {
     affine::set_max_terms(64);
     bench_type(c, "f32", 0.6f32, 0.4f32);
     bench_type(c, "f64", 0.6f64, 0.4f64);
-    bench_type(c, "Interval", Interval::new(0.55, 0.65), Interval::new(0.35, 0.45));
+    bench_type(
+        c,
+        "Interval",
+        Interval::new(0.55, 0.65),
+        Interval::new(0.35, 0.45),
+    );
     for n in [2, 8, 16, 32] {
         let (x, y) = affine_pair(n);
         bench_type(c, &format!("Affine{n}"), x, y);

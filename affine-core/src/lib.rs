@@ -31,11 +31,11 @@ pub mod interval;
 mod point;
 mod vec3;
 
-pub use scalar::{Scalar, Truth};
-pub use interval::{Decoration, Interval, IntervalError};
-pub use interval::Overlap;
 pub use affine::Affine;
+pub use color::Color;
 pub use deriv::{Deriv, Differential};
 pub use grad::Grad;
+pub use interval::Overlap;
+pub use interval::{Decoration, Interval, IntervalError};
+pub use scalar::{Scalar, Truth};
 pub use vec3::Vec3;
-pub use color::Color;

@@ -57,6 +57,31 @@ pub fn sub_down(a: f64, b: f64) -> f64 {
 pub fn sub_up(a: f64, b: f64) -> f64 {
     up(a - b)
 }
+/// The rounding error of `a + b`: `s = fl(a + b)` and `e` with `a + b = s + e`
+/// exactly (Knuth's TwoSum; valid when `s` is finite).
+#[inline]
+pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    (s, e)
+}
+
+/// Upper bound of `a - b` that is exact whenever the difference is representable
+/// (one step up only when the rounded difference fell below the exact one).
+#[inline]
+pub fn sub_up_tight(a: f64, b: f64) -> f64 {
+    let (s, e) = two_sum(a, -b);
+    if !s.is_finite() {
+        return up(s);
+    }
+    if e > 0.0 {
+        up(s)
+    } else {
+        s
+    }
+}
+
 /// Lower bound of `a * b`.
 #[inline]
 pub fn mul_down(a: f64, b: f64) -> f64 {
@@ -83,7 +108,7 @@ pub const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
 
 /// The smallest positive subnormal: the absolute error floor of one rounding
 /// (underflow can lose up to this much even when the relative bound fails).
-pub const MIN_SUBNORMAL: f64 = 4.9406564584124654e-324;
+pub const MIN_SUBNORMAL: f64 = f64::from_bits(1);
 
 /// An upper bound on the rounding error of one round-to-nearest operation whose
 /// computed result is `r`: `|r| * 2^-53` plus the underflow floor, rounded up.
@@ -107,6 +132,17 @@ mod tests {
     fn overflow_keeps_a_valid_lower_bound() {
         assert_eq!(add_down(f64::MAX, f64::MAX), f64::MAX);
         assert_eq!(add_up(f64::MAX, f64::MAX), f64::INFINITY);
+    }
+
+    #[test]
+    fn tight_difference_is_exact_when_representable() {
+        assert_eq!(sub_up_tight(0.0, 0.0), 0.0);
+        assert_eq!(sub_up_tight(3.0, 1.0), 2.0);
+        // 1 - 1e-17 rounds to 1, which is above the exact difference: no step needed
+        assert_eq!(sub_up_tight(1.0, 1e-17), 1.0);
+        // 1 + 1e-17 rounds to 1, below the exact sum: one step up
+        assert_eq!(sub_up_tight(1.0, -1e-17), 1.0f64.next_up());
+        assert_eq!(sub_up_tight(f64::MAX, -f64::MAX), f64::INFINITY);
     }
 
     #[test]

@@ -40,7 +40,15 @@ fn binary_table<S: Case>() {
 }
 
 fn ternary_table<S: Case>() {
-    let ranges = [(0.0, 0.0), (0.0, 1.0), (-1.0, 0.5), (0.2, 0.3), (1.0, 1.0), (0.9, 2.0), (-5.0, 5.0)];
+    let ranges = [
+        (0.0, 0.0),
+        (0.0, 1.0),
+        (-1.0, 0.5),
+        (0.2, 0.3),
+        (1.0, 1.0),
+        (0.9, 2.0),
+        (-5.0, 5.0),
+    ];
     let mut failures = Vec::new();
     let mut n = 0;
     for &op in TERNARY {

@@ -58,9 +58,11 @@ impl Expr {
                 }
                 op.apply(&a, &b)
             }
-            Expr::Tern(op, a, b, c) => {
-                op.apply(&a.eval_point(x, y)?, &b.eval_point(x, y)?, &c.eval_point(x, y)?)
-            }
+            Expr::Tern(op, a, b, c) => op.apply(
+                &a.eval_point(x, y)?,
+                &b.eval_point(x, y)?,
+                &c.eval_point(x, y)?,
+            ),
         })
     }
 }
@@ -108,8 +110,9 @@ fn contains_samples<S: Case>(e: &Expr, x: (f64, f64), y: (f64, f64)) -> Result<(
                 relative: 1e-12,
                 scale: 1.0,
             };
-            r.check(&p, &tol)
-                .map_err(|m| format!("{}: {e:?} on x={x:?} y={y:?} at ({tx}, {ty}): {m}", S::NAME))?;
+            r.check(&p, &tol).map_err(|m| {
+                format!("{}: {e:?} on x={x:?} y={y:?} at ({tx}, {ty}): {m}", S::NAME)
+            })?;
         }
     }
     Ok(())

@@ -43,7 +43,7 @@ fn allocations() -> usize {
 fn form(n: usize, scale: f64) -> Affine {
     let mut x = Affine::constant(0.5 * scale);
     for k in 0..n {
-        x = x + Affine::from_range(0.0, scale / (k + 1) as f64);
+        x += Affine::from_range(0.0, scale / (k + 1) as f64);
     }
     x
 }

@@ -23,11 +23,17 @@ fn affine_is_strictly_narrower_on_dependency_heavy_expressions() {
         // (x + 1) * (x - 1)
         let wi = width(&((i + 1.0) * (i - 1.0)));
         let wa = width(&(a.add_f32(1.0) * a.sub_f32(1.0)));
-        assert!(wa < wi, "(x+1)(x-1) on [{lo}, {hi}]: affine {wa} vs interval {wi}");
+        assert!(
+            wa < wi,
+            "(x+1)(x-1) on [{lo}, {hi}]: affine {wa} vs interval {wi}"
+        );
         // x * (1 - x)
         let wi = width(&(i * i.rsub_f32(1.0)));
         let wa = width(&(a.clone() * a.rsub_f32(1.0)));
-        assert!(wa < wi, "x(1-x) on [{lo}, {hi}]: affine {wa} vs interval {wi}");
+        assert!(
+            wa < wi,
+            "x(1-x) on [{lo}, {hi}]: affine {wa} vs interval {wi}"
+        );
     }
     // sin(x)^2 + cos(x)^2, over ranges narrow enough for linear approximations
     // of sin and cos to beat their ranges (on [-2, 2] they do not)
@@ -35,7 +41,10 @@ fn affine_is_strictly_narrower_on_dependency_heavy_expressions() {
         let (i, a) = (Interval::new(lo, hi), Affine::from_range(lo, hi));
         let wi = width(&(i.sin().sqr() + i.cos().sqr()));
         let wa = width(&(a.sin().sqr() + a.cos().sqr()));
-        assert!(wa < wi, "sin^2+cos^2 on [{lo}, {hi}]: affine {wa} vs interval {wi}");
+        assert!(
+            wa < wi,
+            "sin^2+cos^2 on [{lo}, {hi}]: affine {wa} vs interval {wi}"
+        );
     }
 }
 
@@ -51,14 +60,36 @@ fn reciprocal_matches_the_papers_worked_example() {
     let lin = r.terms().iter().find(|(s, _)| *s == sym).unwrap().1;
     assert!((lin + 0.75).abs() < 1e-12, "linear coefficient {lin}");
     let b = r.bounds();
-    assert!((b.lo() - 0.0).abs() < 1e-12 && (b.hi() - 2.0).abs() < 1e-12, "{b:?}");
+    assert!(
+        (b.lo() - 0.0).abs() < 1e-12 && (b.hi() - 2.0).abs() < 1e-12,
+        "{b:?}"
+    );
     assert!(b.lo() <= 0.5 && b.hi() >= 2.0);
 }
 
 #[test]
-fn sqr_is_tighter_than_the_product() {
-    let x = Affine::from_range(-1.0, 2.0);
-    let (s, p) = (x.sqr(), x.clone() * x.clone());
-    assert!(width(&s) < width(&p), "sqr {:?} vs x*x {:?}", s.bounds(), p.bounds());
-    assert!(s.bounds().lo() >= -1e-12 || s.bounds().lo() >= p.bounds().lo());
+fn sqr_is_tighter_than_the_papers_product() {
+    for (lo, hi) in [(-1.0, 2.0), (0.5, 3.0), (-4.0, -1.0)] {
+        let x = Affine::from_range(lo, hi);
+        let s = x.sqr();
+        let paper = x.mul_trivial(&x);
+        let better = x.clone() * x.clone();
+        assert!(
+            width(&s) < width(&paper),
+            "[{lo}, {hi}]: sqr {:?} vs paper x*x {:?}",
+            s.bounds(),
+            paper.bounds()
+        );
+        assert!(
+            width(&s) <= width(&better) * (1.0 + 1e-12),
+            "[{lo}, {hi}]: sqr {:?} vs x*x {:?}",
+            s.bounds(),
+            better.bounds()
+        );
+        // and it is sound
+        for k in 0..=64 {
+            let v = lo + (hi - lo) * k as f64 / 64.0;
+            assert!(s.bounds().contains(v * v));
+        }
+    }
 }

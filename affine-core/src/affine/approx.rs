@@ -116,7 +116,13 @@ impl Piece {
     pub(crate) fn new(curve: &impl Curve, lo: f64, hi: f64, shape: Shape) -> Piece {
         let f_lo = curve.eval(lo);
         let f_hi = if hi == lo { f_lo } else { curve.eval(hi) };
-        Piece { lo, hi, shape, f_lo, f_hi }
+        Piece {
+            lo,
+            hi,
+            shape,
+            f_lo,
+            f_hi,
+        }
     }
 }
 
@@ -124,7 +130,13 @@ impl Piece {
 /// containing one inflection point, in increasing order) into pieces that
 /// alternate in shape, starting with `first`. Brackets of width zero (an
 /// exact inflection) make no sliver.
-pub(crate) fn split(curve: &impl Curve, a: f64, b: f64, first: Shape, cuts: &[(f64, f64)]) -> Pieces {
+pub(crate) fn split(
+    curve: &impl Curve,
+    a: f64,
+    b: f64,
+    first: Shape,
+    cuts: &[(f64, f64)],
+) -> Pieces {
     let mut out = Pieces::new();
     let mut shape = first;
     let mut start = a;
@@ -170,7 +182,11 @@ fn prod_range(dl: f64, dh: f64, sl: f64, sh: f64) -> (f64, f64) {
     let mut hi = f64::NEG_INFINITY;
     for d in [dl, dh] {
         for s in [sl, sh] {
-            let (pl, ph) = if d == 0.0 || s == 0.0 { (0.0, 0.0) } else { (mul_down(d, s), mul_up(d, s)) };
+            let (pl, ph) = if d == 0.0 || s == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (mul_down(d, s), mul_up(d, s))
+            };
             lo = lo.min(pl);
             hi = hi.max(ph);
         }
@@ -234,7 +250,11 @@ fn g_range(curve: &impl Curve, piece: &Piece, alpha: f64) -> (f64, f64) {
             // |g(t) - g(lo)| <= (sup |f'| + |alpha|) (hi - lo).
             let m = add_hi(curve.slope_bound(piece.lo, piece.hi), alpha.abs());
             let spread = mul_up(m, sub_hi(piece.hi, piece.lo));
-            let spread = if spread.is_nan() { f64::INFINITY } else { spread };
+            let spread = if spread.is_nan() {
+                f64::INFINITY
+            } else {
+                spread
+            };
             (sub_lo(ends_lo, spread), add_hi(ends_hi, spread))
         }
     }
@@ -251,7 +271,11 @@ pub(crate) struct Approx {
 impl Approx {
     /// The width of the range of the approximation over `[a, b]`.
     pub(crate) fn width(&self, a: f64, b: f64) -> f64 {
-        let slope = if self.alpha == 0.0 { 0.0 } else { mul_up(self.alpha.abs(), sub_hi(b, a)) };
+        let slope = if self.alpha == 0.0 {
+            0.0
+        } else {
+            mul_up(self.alpha.abs(), sub_hi(b, a))
+        };
         add_hi(slope, mul_up(self.delta, 2.0))
     }
 }
@@ -355,7 +379,10 @@ mod tests {
         }
         fn deriv(&self, x: f64) -> (f64, f64) {
             let (l, h) = mul_lh(x, x);
-            (-super::super::eft::div_lh(1.0, l).1, -super::super::eft::div_lh(1.0, h).0)
+            (
+                -super::super::eft::div_lh(1.0, l).1,
+                -super::super::eft::div_lh(1.0, h).0,
+            )
         }
         fn tangent(&self, alpha: f64, _: &Piece) -> f64 {
             (-1.0 / alpha).sqrt()
@@ -388,7 +415,10 @@ mod tests {
         let mr = min_range(&Inv, &p).unwrap();
         let lo = mr.alpha * 10.0 + mr.zeta - mr.delta;
         let hi = mr.alpha * 0.1 + mr.zeta + mr.delta;
-        assert!(lo <= 0.1 && lo > 0.0999999 && hi >= 10.0 && hi < 10.00001, "{mr:?}");
+        assert!(
+            (0.0999999..=0.1).contains(&lo) && (10.0..10.00001).contains(&hi),
+            "{mr:?}"
+        );
     }
 
     #[test]
@@ -413,9 +443,18 @@ mod tests {
 
     #[test]
     fn split_alternates_and_covers() {
-        let ps = split(&Inv, 1.0, 5.0, Shape::Convex, &[(2.0, 2.0), (3.0, 3.0 + 1e-9), (9.0, 9.5)]);
+        let ps = split(
+            &Inv,
+            1.0,
+            5.0,
+            Shape::Convex,
+            &[(2.0, 2.0), (3.0, 3.0 + 1e-9), (9.0, 9.5)],
+        );
         let shapes: Vec<_> = ps.iter().map(|p| p.shape).collect();
-        assert_eq!(shapes, [Shape::Convex, Shape::Concave, Shape::Sliver, Shape::Convex]);
+        assert_eq!(
+            shapes,
+            [Shape::Convex, Shape::Concave, Shape::Sliver, Shape::Convex]
+        );
         assert_eq!(ps[0].lo, 1.0);
         assert_eq!(ps[ps.len() - 1].hi, 5.0);
         assert!(ps.windows(2).all(|w| w[0].hi == w[1].lo));

@@ -126,11 +126,17 @@ pub(crate) fn shift_interval(x: &Affine, lo: f64, hi: f64) -> Affine {
     let rad = sub_hi(hi, mid).max(sub_hi(mid, lo));
     let mut acc = ErrAcc::default();
     acc.bound(rad);
-    map_finish(&x.terms, x.dec, acc, |a, _| a, |acc| {
-        let (s, e) = two_sum(x.x0, mid);
-        acc.exact(e);
-        s
-    })
+    map_finish(
+        &x.terms,
+        x.dec,
+        acc,
+        |a, _| a,
+        |acc| {
+            let (s, e) = two_sum(x.x0, mid);
+            acc.exact(e);
+            s
+        },
+    )
 }
 
 /// `c * x` for a real constant `c` (non-finite: entire, `OutsideDomain`).
@@ -151,7 +157,13 @@ pub(crate) fn scale(x: &Affine, c: f64) -> Affine {
         return neg(x);
     }
     if is_pow2(c) {
-        map_finish(&x.terms, x.dec, ErrAcc::default(), |a, acc| scale_pow2(c, a, acc), |acc| scale_pow2(c, x.x0, acc))
+        map_finish(
+            &x.terms,
+            x.dec,
+            ErrAcc::default(),
+            |a, acc| scale_pow2(c, a, acc),
+            |acc| scale_pow2(c, x.x0, acc),
+        )
     } else {
         map_finish(
             &x.terms,
@@ -315,7 +327,13 @@ pub(crate) fn sqr(x: &Affine) -> Affine {
 /// `f` with `|f(t) - (alpha t + zeta)| <= delta` over the range of `x` (the
 /// caller's guarantee); the rounding of the new coefficients is added to
 /// `delta`. `dec` is the result's decoration.
-pub(crate) fn affine_approx(x: &Affine, alpha: f64, zeta: f64, delta: f64, dec: Decoration) -> Affine {
+pub(crate) fn affine_approx(
+    x: &Affine,
+    alpha: f64,
+    zeta: f64,
+    delta: f64,
+    dec: Decoration,
+) -> Affine {
     if !(alpha.is_finite() && zeta.is_finite() && delta.is_finite()) || x.entire {
         return Affine::entire_with(dec);
     }
@@ -356,8 +374,19 @@ pub(crate) fn affine_approx(x: &Affine, alpha: f64, zeta: f64, delta: f64, dec: 
 /// `ax * x + ay * y + zeta + delta * e_new`: the bivariate affine
 /// approximation (`min`, `max`, the join), with the rounding added to `delta`.
 #[allow(clippy::too_many_arguments)] // reason: the two linear coefficients, the offset and the error are the approximation
-pub(crate) fn combo(x: &Affine, ax: f64, y: &Affine, ay: f64, zeta: f64, delta: f64, dec: Decoration) -> Affine {
-    if !(ax.is_finite() && ay.is_finite() && zeta.is_finite() && delta.is_finite()) || x.entire || y.entire {
+pub(crate) fn combo(
+    x: &Affine,
+    ax: f64,
+    y: &Affine,
+    ay: f64,
+    zeta: f64,
+    delta: f64,
+    dec: Decoration,
+) -> Affine {
+    if !(ax.is_finite() && ay.is_finite() && zeta.is_finite() && delta.is_finite())
+        || x.entire
+        || y.entire
+    {
         return Affine::entire_with(dec);
     }
     let mut acc = ErrAcc::default();
@@ -454,12 +483,18 @@ mod tests {
         let x = Affine::from_range(0.1, 0.7);
         let d = sub(&x, &x);
         assert!(d.terms.is_empty());
-        assert!({ let b = d.bounds(); b.lo() == b.hi() });
+        assert!({
+            let b = d.bounds();
+            b.lo() == b.hi()
+        });
         assert_eq!(d.center(), 0.0);
         // Also after some arithmetic that rounds.
         let y = mul(&x, &Affine::from_range(0.3, 0.9));
         let z = sub(&y, &y);
-        assert!({ let b = z.bounds(); b.lo() == b.hi() });
+        assert!({
+            let b = z.bounds();
+            b.lo() == b.hi()
+        });
     }
 
     #[test]
@@ -482,20 +517,45 @@ mod tests {
         // problem), the interval product overestimates and the form does not.
         // (Where they coincide, e.g. (x+1)(x-1) on [1, 3], intervals are exact
         // and the form is wider by the r^2 of its quadratic term.)
-        let around_zero = [(-1.0, 1.0), (0.2, 0.5), (-0.9, -0.1), (-0.5, 2.0), (-3.0, 0.5), (0.9, 1.1)];
+        let around_zero = [
+            (-1.0, 1.0),
+            (0.2, 0.5),
+            (-0.9, -0.1),
+            (-0.5, 2.0),
+            (-3.0, 0.5),
+            (0.9, 1.1),
+        ];
         for &(a, b) in &around_zero {
             let x = Affine::from_range(a, b);
             let p = mul(&shift(&x, 1.0), &shift(&x, -1.0));
-            let iv = hand_mul(Interval::new(a + 1.0, b + 1.0), Interval::new(a - 1.0, b - 1.0));
-            assert!(p.bounds().width() < iv.width(), "[{a},{b}] {:?} vs {iv:?}", p.bounds());
+            let iv = hand_mul(
+                Interval::new(a + 1.0, b + 1.0),
+                Interval::new(a - 1.0, b - 1.0),
+            );
+            assert!(
+                p.bounds().width() < iv.width(),
+                "[{a},{b}] {:?} vs {iv:?}",
+                p.bounds()
+            );
             check_unary(&x, &p, |t| (t + 1.0) * (t - 1.0), 4);
         }
-        let spread = [(0.1, 0.4), (0.0, 1.0), (0.3, 0.7), (-0.5, 0.5), (0.6, 0.9), (-0.2, 1.2)];
+        let spread = [
+            (0.1, 0.4),
+            (0.0, 1.0),
+            (0.3, 0.7),
+            (-0.5, 0.5),
+            (0.6, 0.9),
+            (-0.2, 1.2),
+        ];
         for &(a, b) in &spread {
             let x = Affine::from_range(a, b);
             let q = mul(&x, &shift(&neg(&x), 1.0));
             let iv = hand_mul(Interval::new(a, b), Interval::new(1.0 - b, 1.0 - a));
-            assert!(q.bounds().width() < iv.width(), "[{a},{b}] {:?} vs {iv:?}", q.bounds());
+            assert!(
+                q.bounds().width() < iv.width(),
+                "[{a},{b}] {:?} vs {iv:?}",
+                q.bounds()
+            );
             check_unary(&x, &q, |t| t * (1.0 - t), 4);
         }
     }
@@ -507,9 +567,16 @@ mod tests {
         for _ in 0..2000 {
             let pool: Vec<_> = (0..6).map(|_| rng.range(-4.0, 4.0, 3.0)).collect();
             let x = rng.combination(&pool);
-            let y = if rng.next() % 4 == 0 { x.clone() } else { rng.combination(&pool) };
+            let y = if rng.next() % 4 == 0 {
+                x.clone()
+            } else {
+                rng.combination(&pool)
+            };
             let (b, t) = (mul(&x, &y), mul_trivial(&x, &y));
-            assert!(b.radius() <= t.radius() * (1.0 + 1e-12) + 1e-300, "{x:?} * {y:?}: {b:?} vs {t:?}");
+            assert!(
+                b.radius() <= t.radius() * (1.0 + 1e-12) + 1e-300,
+                "{x:?} * {y:?}: {b:?} vs {t:?}"
+            );
             if t.radius() > 0.0 {
                 let r = b.radius() / t.radius();
                 ratio_sum += r;
@@ -544,7 +611,17 @@ mod tests {
     fn affine_ops_contain_samples() {
         for r in spicy_ranges() {
             let x = Affine::from_range(r.0, r.1);
-            for &c in &[0.0, -0.0, 1.0, -3.0, 0.1, 1e-300, 1e300, 2.0f64.powi(-1074), 7.5] {
+            for &c in &[
+                0.0,
+                -0.0,
+                1.0,
+                -3.0,
+                0.1,
+                1e-300,
+                1e300,
+                2.0f64.powi(-1074),
+                7.5,
+            ] {
                 check_unary(&x, &shift(&x, c), |t| t + c, 0);
                 check_unary(&x, &scale(&x, c), |t| t * c, 0);
                 if c != 0.0 {
@@ -552,9 +629,12 @@ mod tests {
                 }
             }
             check_unary(&x, &neg(&x), |t| -t, 0);
-            check_unary(&x, &shift_interval(&x, core::f64::consts::PI, core::f64::consts::PI.next_up()), |t| {
-                t + core::f64::consts::PI
-            }, 0);
+            check_unary(
+                &x,
+                &shift_interval(&x, core::f64::consts::PI, core::f64::consts::PI.next_up()),
+                |t| t + core::f64::consts::PI,
+                0,
+            );
         }
     }
 
@@ -592,9 +672,19 @@ mod tests {
             let pool: Vec<_> = (0..4).map(|_| rng.range(-10.0, 10.0, 2.0)).collect();
             let x = rng.combination(&pool);
             let y = rng.combination(&pool);
-            let (ax, ay, z) = (rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-1.0, 1.0));
+            let (ax, ay, z) = (
+                rng.uniform(-3.0, 3.0),
+                rng.uniform(-3.0, 3.0),
+                rng.uniform(-1.0, 1.0),
+            );
             let c = combo(&x, ax, &y, ay, z, 0.0, Decoration::Defined);
-            validate(&[&x, &y], &c, |v| ax * v[0] + ay * v[1] + z, &mut rng, 1e-12);
+            validate(
+                &[&x, &y],
+                &c,
+                |v| ax * v[0] + ay * v[1] + z,
+                &mut rng,
+                1e-12,
+            );
             let a = affine_approx(&x, ax, z, 0.0, Decoration::Defined);
             validate(&[&x], &a, |v| ax * v[0] + z, &mut rng, 1e-12);
             let m = mix(&x, &y, &Affine::from_range(0.0, 1.0));
@@ -620,7 +710,9 @@ mod tests {
                 .fold(f64::INFINITY, f64::min)
         }
         for n in [1usize, 2, 4, 8] {
-            let pool: Vec<_> = (0..n).map(|i| Affine::from_range(i as f64, i as f64 + 1.5)).collect();
+            let pool: Vec<_> = (0..n)
+                .map(|i| Affine::from_range(i as f64, i as f64 + 1.5))
+                .collect();
             let mut x = pool[0].clone();
             let mut y = Affine::from_range(0.25, 0.75);
             for p in &pool[1..] {

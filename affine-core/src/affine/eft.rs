@@ -15,7 +15,7 @@ use crate::round::{down, up};
 
 /// Below this magnitude (2^-969) an FMA residual may underflow, so the
 /// exact-error tricks are not used and the result is stepped both ways.
-const TINY: f64 = 2.0041683600089728e-292;
+const TINY: f64 = 2.004_168_360_008_973e-292;
 
 /// `a + b = s + e` exactly (TwoSum, 6 flops, no branch). With an overflowing
 /// `s` the error is NaN, which callers treat as "not finite".
@@ -113,7 +113,7 @@ pub(crate) fn sqrt_lh(x: f64) -> (f64, f64) {
     if s == 0.0 {
         return (0.0, 0.0);
     }
-    if !s.is_finite() || s < 1e-140 || s > 1e150 {
+    if !(1e-140..=1e150).contains(&s) {
         return (down(s).max(0.0), up(s));
     }
     let r = (-s).mul_add(s, x); // x - s^2, exact
@@ -167,7 +167,8 @@ mod tests {
     fn tiny_and_huge_values_are_bracketed() {
         let t = f64::from_bits(3); // subnormal
         let (lo, hi) = mul_lh(t, 0.5);
-        assert!(lo <= 1.5 * 4.9406564584124654e-324 && hi >= 1.5 * 4.9406564584124654e-324);
+        // The exact product is 1.5 ulps of the smallest subnormal.
+        assert!(lo <= f64::from_bits(1) && hi >= f64::from_bits(2));
         let (lo, hi) = mul_lh(1e300, 1e300);
         assert!(lo == f64::MAX && hi == f64::INFINITY);
         let (lo, hi) = sqrt_lh(1e-320);

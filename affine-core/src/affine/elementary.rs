@@ -105,8 +105,16 @@ impl Log {
         if self.k == (1.0, 1.0) {
             return v;
         }
-        let c = [mul_lh(v.0, self.k.0), mul_lh(v.0, self.k.1), mul_lh(v.1, self.k.0), mul_lh(v.1, self.k.1)];
-        (c.iter().map(|p| p.0).fold(f64::INFINITY, f64::min), c.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max))
+        let c = [
+            mul_lh(v.0, self.k.0),
+            mul_lh(v.0, self.k.1),
+            mul_lh(v.1, self.k.0),
+            mul_lh(v.1, self.k.1),
+        ];
+        (
+            c.iter().map(|p| p.0).fold(f64::INFINITY, f64::min),
+            c.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max),
+        )
     }
 }
 
@@ -147,7 +155,13 @@ impl Curve for Pow {
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
         let q = self.p - 1.0;
-        let v = if q == 0.0 { (1.0, 1.0) } else if x == 0.0 && q > 0.0 { (0.0, 0.0) } else { widen(x.powf(q)) };
+        let v = if q == 0.0 {
+            (1.0, 1.0)
+        } else if x == 0.0 && q > 0.0 {
+            (0.0, 0.0)
+        } else {
+            widen(x.powf(q))
+        };
         let (a, b) = (mul_lh(self.p, v.0), mul_lh(self.p, v.1));
         (a.0.min(b.0), a.1.max(b.1))
     }
@@ -155,7 +169,11 @@ impl Curve for Pow {
         let q = self.p - 1.0;
         let t = (alpha / self.p).abs().powf(1.0 / q);
         let odd_q = q.fract() == 0.0 && (q / 2.0).fract() != 0.0;
-        let negative = if odd_q { (alpha / self.p) < 0.0 } else { piece.hi <= 0.0 };
+        let negative = if odd_q {
+            (alpha / self.p) < 0.0
+        } else {
+            piece.hi <= 0.0
+        };
         if negative {
             -t
         } else {
@@ -165,7 +183,14 @@ impl Curve for Pow {
 }
 
 /// One monotone piece `[a, b]` of `curve` with the given shape.
-fn one_piece(x: &Affine, curve: &impl Curve, a: f64, b: f64, shape: Shape, dec: Decoration) -> Affine {
+fn one_piece(
+    x: &Affine,
+    curve: &impl Curve,
+    a: f64,
+    b: f64,
+    shape: Shape,
+    dec: Decoration,
+) -> Affine {
     let pieces = [Piece::new(curve, a, b, shape)];
     approximate(x, curve, &pieces, None, dec)
 }
@@ -194,7 +219,11 @@ pub(crate) fn sqrt(x: &Affine) -> Affine {
     if b < 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
-    let dec = if a < 0.0 { Decoration::OutsideDomain } else { x.dec };
+    let dec = if a < 0.0 {
+        Decoration::OutsideDomain
+    } else {
+        x.dec
+    };
     let a = a.max(0.0);
     if b == 0.0 {
         return Affine::constant(0.0).with_decoration(dec);
@@ -232,7 +261,11 @@ fn log_k(x: &Affine, k: (f64, f64)) -> Affine {
     if a <= 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
-    let shape = if k.0 > 0.0 { Shape::Concave } else { Shape::Convex };
+    let shape = if k.0 > 0.0 {
+        Shape::Concave
+    } else {
+        Shape::Convex
+    };
     one_piece(x, &Log { k }, a, b, shape, x.dec)
 }
 
@@ -283,7 +316,11 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
     }
     let integer = p.fract() == 0.0 && p.abs() < 9007199254740992.0;
     if x.entire {
-        let dec = if integer && p > 0.0 { x.dec } else { Decoration::OutsideDomain };
+        let dec = if integer && p > 0.0 {
+            x.dec
+        } else {
+            Decoration::OutsideDomain
+        };
         return Affine::entire_with(dec);
     }
     let (a, b) = x.lo_hi();
@@ -298,7 +335,11 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
                 return approximate(x, &curve, &pieces, Some((0.0, top)), x.dec);
             }
             if even || a >= 0.0 {
-                let shape = if even || a >= 0.0 { Shape::Convex } else { Shape::Concave };
+                let shape = if even || a >= 0.0 {
+                    Shape::Convex
+                } else {
+                    Shape::Concave
+                };
                 return one_piece(x, &curve, a, b, shape, x.dec);
             }
             if b <= 0.0 {
@@ -312,13 +353,21 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
             return Affine::entire_with(Decoration::OutsideDomain);
         }
         // x^-n: convex for x > 0; for x < 0 convex if n is even, concave if odd.
-        let shape = if a > 0.0 || even { Shape::Convex } else { Shape::Concave };
+        let shape = if a > 0.0 || even {
+            Shape::Convex
+        } else {
+            Shape::Concave
+        };
         return one_piece(x, &curve, a, b, shape, x.dec);
     }
     if b < 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
-    let dec = if a < 0.0 { Decoration::OutsideDomain } else { x.dec };
+    let dec = if a < 0.0 {
+        Decoration::OutsideDomain
+    } else {
+        x.dec
+    };
     let a = a.max(0.0);
     if p < 0.0 && a == 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
@@ -326,7 +375,11 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
     if b == 0.0 {
         return Affine::constant(0.0).with_decoration(dec);
     }
-    let shape = if p > 1.0 || p < 0.0 { Shape::Convex } else { Shape::Concave };
+    let shape = if (0.0..=1.0).contains(&p) {
+        Shape::Concave
+    } else {
+        Shape::Convex
+    };
     one_piece(x, &Pow { p, nonneg: true }, a, b, shape, dec)
 }
 
@@ -352,7 +405,11 @@ pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
     if b < 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
-    let dec = if a < 0.0 { Decoration::OutsideDomain } else { dec };
+    let dec = if a < 0.0 {
+        Decoration::OutsideDomain
+    } else {
+        dec
+    };
     let (el, eh) = e.lo_hi();
     if el <= 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
@@ -362,7 +419,11 @@ pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
     }
     // x in [0, b], e in [el, eh] > 0: x^e is increasing in x, and in e it
     // increases for x > 1 and decreases for x < 1: the max is at b.
-    let top = if b >= 1.0 { libm_up(b.powf(eh)) } else { libm_up(b.powf(el)) };
+    let top = if b >= 1.0 {
+        libm_up(b.powf(eh))
+    } else {
+        libm_up(b.powf(el))
+    };
     Affine::from_bounds(0.0, top, dec)
 }
 
@@ -392,7 +453,10 @@ mod tests {
         assert_eq!(r.len(), 2);
         assert!((r.center() - 1.0).abs() < 1e-15, "{r:?}");
         assert_eq!(r.terms()[0].1, -0.75);
-        assert!(r.terms()[1].1 >= 0.25 && r.terms()[1].1 < 0.25 + 1e-15, "{r:?}");
+        assert!(
+            r.terms()[1].1 >= 0.25 && r.terms()[1].1 < 0.25 + 1e-15,
+            "{r:?}"
+        );
         // So x * (1/x) stays close to 1, far tighter than [0.5, 2] * [0.5, 2].
         let one = mul(&x, &r);
         // [0, 1.9375]: x0 y0 = 1.25, the e1 terms nearly cancel (-0.1875),
@@ -403,7 +467,10 @@ mod tests {
     #[test]
     fn recip_domain() {
         assert!(recip(&Affine::from_range(-1.0, 1.0)).is_entire());
-        assert_eq!(recip(&Affine::from_range(0.0, 1.0)).decoration(), Decoration::OutsideDomain);
+        assert_eq!(
+            recip(&Affine::from_range(0.0, 1.0)).decoration(),
+            Decoration::OutsideDomain
+        );
         assert!(recip(&Affine::constant(0.0)).is_entire());
         // 1/x near a pole stays positive (min-range).
         let r = recip(&Affine::from_range(1e-6, 1.0));
@@ -422,8 +489,14 @@ mod tests {
         assert!(s.bounds().hi() >= 2.0 && s.bounds().lo() <= 0.0);
         assert!(sqrt(&Affine::from_range(-2.0, -1.0)).is_entire());
         let z = sqrt(&Affine::from_range(0.0, 0.0));
-        assert!({ let b = z.bounds(); b.lo() == b.hi() });
-        assert_eq!(sqrt(&Affine::from_range(0.0, 4.0)).decoration(), Decoration::Defined);
+        assert!({
+            let b = z.bounds();
+            b.lo() == b.hi()
+        });
+        assert_eq!(
+            sqrt(&Affine::from_range(0.0, 4.0)).decoration(),
+            Decoration::Defined
+        );
     }
 
     #[test]
@@ -457,21 +530,49 @@ mod tests {
 
     #[test]
     fn powf_contains_samples() {
-        for p in [3.0, 4.0, 5.0, 10.0, -2.0, -3.0, 0.3, 1.5, 2.5, -0.7, 7.0, 2.0, 0.5, -1.0, -0.5, 0.0, 1.0] {
-            each_range(|x| check_unary(x, &powf(x, p), |t| t.powf(p), if p.fract() == 0.0 { 0 } else { 2 }));
+        for p in [
+            3.0, 4.0, 5.0, 10.0, -2.0, -3.0, 0.3, 1.5, 2.5, -0.7, 7.0, 2.0, 0.5, -1.0, -0.5, 0.0,
+            1.0,
+        ] {
+            each_range(|x| {
+                check_unary(
+                    x,
+                    &powf(x, p),
+                    |t| t.powf(p),
+                    if p.fract() == 0.0 { 0 } else { 2 },
+                )
+            });
             let mut rng = Rng::new(15);
             each_range(|x| validate(&[x], &powf(x, p), |v| v[0].powf(p), &mut rng, 1e-9));
         }
         let c = powf(&Affine::from_range(-2.0, 3.0), 3.0);
         assert!(c.bounds().lo() <= -8.0 && c.bounds().hi() >= 27.0);
-        assert_eq!(powf(&Affine::from_range(-2.0, 3.0), 0.5).decoration(), Decoration::OutsideDomain);
+        assert_eq!(
+            powf(&Affine::from_range(-2.0, 3.0), 0.5).decoration(),
+            Decoration::OutsideDomain
+        );
         assert!(powf(&Affine::from_range(-2.0, 3.0), -2.0).is_entire());
     }
 
     #[test]
     fn pow_contains_samples() {
-        let bases = [(0.5, 2.0), (0.0, 1.0), (1.0, 3.0), (-1.0, 1.0), (0.1, 0.2), (2.0, 2.0), (0.0, 0.0)];
-        let exps = [(1.0, 2.0), (-1.0, 1.0), (0.5, 0.75), (2.0, 2.0), (-3.0, -2.0), (0.1, 10.0)];
+        let bases = [
+            (0.5, 2.0),
+            (0.0, 1.0),
+            (1.0, 3.0),
+            (-1.0, 1.0),
+            (0.1, 0.2),
+            (2.0, 2.0),
+            (0.0, 0.0),
+        ];
+        let exps = [
+            (1.0, 2.0),
+            (-1.0, 1.0),
+            (0.5, 0.75),
+            (2.0, 2.0),
+            (-3.0, -2.0),
+            (0.1, 10.0),
+        ];
         let mut rng = Rng::new(16);
         for &(a, b) in &bases {
             for &(c, d) in &exps {
@@ -479,19 +580,59 @@ mod tests {
                 let e = Affine::from_range(c, d);
                 let z = pow(&x, &e);
                 // Varying exponents: the domain is x > 0, and x = 0 with e > 0.
-                let reference = |s: f64, t: f64| if s < 0.0 || (s == 0.0 && t <= 0.0) { f64::NAN } else { s.powf(t) };
+                let reference = |s: f64, t: f64| {
+                    if s < 0.0 || (s == 0.0 && t <= 0.0) {
+                        f64::NAN
+                    } else {
+                        s.powf(t)
+                    }
+                };
                 check_binary(&x, &e, &z, reference, 2);
                 validate(&[&x, &e], &z, |v| reference(v[0], v[1]), &mut rng, 1e-9);
             }
         }
-        assert!(pow(&Affine::from_range(0.0, 1.0), &Affine::from_range(-1.0, 1.0)).is_entire());
+        assert!(pow(
+            &Affine::from_range(0.0, 1.0),
+            &Affine::from_range(-1.0, 1.0)
+        )
+        .is_entire());
+    }
+
+    #[test]
+    fn more_validation() {
+        let mut rng = Rng::new(17);
+        each_range(|x| {
+            validate(&[x], &sqr(x), |v| v[0] * v[0], &mut rng, 1e-9);
+            validate(&[x], &inversesqrt(x), |v| 1.0 / v[0].sqrt(), &mut rng, 1e-9);
+            validate(&[x], &log(x, 10.0), |v| v[0].log10(), &mut rng, 1e-9);
+        });
+    }
+
+    #[test]
+    fn decorations_propagate() {
+        let s = sqrt(&Affine::from_range(-1.0, 1.0));
+        let t = super::super::arith::add(&s, &Affine::from_range(0.0, 1.0));
+        assert_eq!(t.decoration(), Decoration::OutsideDomain);
+        assert_eq!(exp(&t).decoration(), Decoration::OutsideDomain);
+        assert_eq!(
+            exp(&Affine::from_range(0.0, 1.0)).decoration(),
+            Decoration::Defined
+        );
+        // Entire propagates.
+        let e = recip(&Affine::from_range(-1.0, 1.0));
+        assert!(super::super::arith::add(&e, &Affine::constant(1.0)).is_entire());
+        assert!(exp(&e).is_entire() && sqrt(&e).is_entire() && mul(&e, &e).is_entire());
     }
 
     #[test]
     fn min_range_for_wide_recip_and_sqrt() {
         // Chebyshev of 1/x on [0.1, 10] would give [-8, 10]; min-range gives [0.1, 10].
         let r = recip(&Affine::from_range(0.1, 10.0));
-        assert!(r.bounds().lo() > 0.0999 && r.bounds().hi() < 10.0001, "{:?}", r.bounds());
+        assert!(
+            r.bounds().lo() > 0.0999 && r.bounds().hi() < 10.0001,
+            "{:?}",
+            r.bounds()
+        );
         let s = sqrt(&Affine::from_range(0.0, 1.0));
         assert!(s.bounds().hi() <= 1.25 + 1e-12, "{:?}", s.bounds());
     }

@@ -3,7 +3,7 @@
 //! Affine arithmetic (Comba and Stolfi; de Figueiredo and Stolfi,
 //! *Self-validated numerical methods and applications*, 1997) keeps first-order
 //! correlations between quantities: two forms that share a symbol move
-//! together, so `x - x` is exactly `0` and `(x + 1) * (x - 1)` is much tighter
+//! together, so `x - x` is exactly `0` and `x * (1 - x)` is much tighter
 //! than its interval counterpart. This is the number system of the paper's
 //! section 2.
 //!
@@ -113,7 +113,8 @@ impl Clone for Affine {
         let mut out = Affine::empty(self.dec);
         out.x0 = self.x0;
         out.entire = self.entire;
-        out.terms.extend_from_slice(&self.terms);
+        // A counted loop of plain writes: cheaper than memcpy calls for a few terms.
+        out.terms.extend(self.terms.iter().copied());
         out
     }
 }
@@ -133,7 +134,12 @@ impl Affine {
     #[inline]
     pub fn constant(c: f64) -> Affine {
         if c.is_finite() {
-            Affine { x0: c, terms: Terms::new(), entire: false, dec: Decoration::Defined }
+            Affine {
+                x0: c,
+                terms: Terms::new(),
+                entire: false,
+                dec: Decoration::Defined,
+            }
         } else {
             Affine::entire_with(Decoration::OutsideDomain)
         }
@@ -148,13 +154,23 @@ impl Affine {
     /// The constant 0 with decoration `dec`, to be filled in place.
     #[inline(always)]
     pub(crate) fn empty(dec: Decoration) -> Affine {
-        Affine { x0: 0.0, terms: Terms::new(), entire: false, dec }
+        Affine {
+            x0: 0.0,
+            terms: Terms::new(),
+            entire: false,
+            dec,
+        }
     }
 
     /// The entire form with decoration `dec`.
     #[inline]
     pub(crate) fn entire_with(dec: Decoration) -> Affine {
-        Affine { x0: 0.0, terms: Terms::new(), entire: true, dec }
+        Affine {
+            x0: 0.0,
+            terms: Terms::new(),
+            entire: true,
+            dec,
+        }
     }
 
     /// A new input ranging over `[lo, hi]`: `mid + rad*e` with one fresh noise
@@ -216,13 +232,23 @@ impl Affine {
             return Affine::entire_with(dec);
         }
         if lo == hi {
-            return Affine { x0: lo, terms: Terms::new(), entire: false, dec };
+            return Affine {
+                x0: lo,
+                terms: Terms::new(),
+                entire: false,
+                dec,
+            };
         }
         let mid = 0.5 * lo + 0.5 * hi;
         let rad = sub_hi(hi, mid).max(sub_hi(mid, lo));
         let mut terms = Terms::new();
         terms.push((fresh_symbol(), rad));
-        Affine { x0: mid, terms, entire: false, dec }
+        Affine {
+            x0: mid,
+            terms,
+            entire: false,
+            dec,
+        }
     }
 
     /// A form built from explicit terms, for code that manages its own symbols
@@ -241,7 +267,8 @@ impl Affine {
     /// assert!({ let b = (v + u.clone() * 2.0f64).bounds(); b.lo() == b.hi() });
     /// ```
     pub fn from_terms(center: f64, terms: impl IntoIterator<Item = (Symbol, f64)>) -> Affine {
-        let mut raw: smallvec::SmallVec<[Term; 2 * terms::INLINE + 1]> = terms.into_iter().collect();
+        let mut raw: smallvec::SmallVec<[Term; 2 * terms::INLINE + 1]> =
+            terms.into_iter().collect();
         if !center.is_finite() || raw.iter().any(|t| !t.1.is_finite()) {
             return Affine::entire_with(Decoration::OutsideDomain);
         }
@@ -408,11 +435,21 @@ mod tests {
 
     #[test]
     fn from_range_is_exact_when_representable() {
-        for &(lo, hi) in &[(0.0, 0.3), (-1.0, 1.0), (0.1, 0.2), (1e-300, 3e-300), (-5.0, -4.0), (0.0, f64::MAX)] {
+        for &(lo, hi) in &[
+            (0.0, 0.3),
+            (-1.0, 1.0),
+            (0.1, 0.2),
+            (1e-300, 3e-300),
+            (-5.0, -4.0),
+            (0.0, f64::MAX),
+        ] {
             let x = Affine::from_range(lo, hi);
             let b = x.bounds();
             assert!(b.lo() <= lo && b.hi() >= hi, "[{lo}, {hi}] -> {b:?}");
-            assert!(b.lo() >= lo.next_down() && b.hi() <= hi.next_up(), "[{lo}, {hi}] -> {b:?}");
+            assert!(
+                b.lo() >= lo.next_down() && b.hi() <= hi.next_up(),
+                "[{lo}, {hi}] -> {b:?}"
+            );
         }
         let x = Affine::from_range(0.0, 0.3);
         assert_eq!(x.bounds().lo(), 0.0);
@@ -425,7 +462,10 @@ mod tests {
         assert!(Affine::from_range(f64::NEG_INFINITY, 0.0).is_entire());
         assert!(Affine::try_from_range(f64::NAN, 0.0).is_err());
         let z = Affine::from_range(-0.0, 0.0);
-        assert!({ let b = z.bounds(); b.lo() == b.hi() });
+        assert!({
+            let b = z.bounds();
+            b.lo() == b.hi()
+        });
     }
 
     #[test]

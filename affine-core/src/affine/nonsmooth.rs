@@ -27,9 +27,10 @@
 //!   smaller error term, and the sloped line's range leaves `[0, 1]`
 //!   (`[-s|a|, 1 + s b]`), which makes masks, `decide` and blends looser. The
 //!   constant mask stays exactly within `[0, 1]`.
-//! - `smoothstep`: the clamped Hermite cubic `S(t) = 3t^2 - 2t^3` of
-//!   `t = (x - e0)/(e1 - e0)` is convex on `t <= 1/2` (flat, then curving up)
-//!   and concave on `t >= 1/2`, so it is cut at `t = 1/2` (a float) and
+//! - `smoothstep` (RenderMan's order: 0 below `e0`, else 1 from `e1` on, else
+//!   the cubic): with `e0 < e1`, the clamped Hermite cubic `S(t) = 3t^2 - 2t^3`
+//!   of `t = (x - e0)/(e1 - e0)` is convex on `t <= 1/2` (flat, then curving
+//!   up) and concave on `t >= 1/2`, so it is cut at `t = 1/2` (a float) and
 //!   approximated by the piecewise scheme of `approx.rs`.
 
 use super::approx::{approx_from_g, approximate, split, Approx, Curve, Piece, Shape, WIDTH_SLACK};
@@ -54,7 +55,15 @@ fn pwl_approx(alpha: f64, pts: &[(f64, f64)]) -> Option<Approx> {
 
 /// The approximation of a piecewise-linear `f` over `[a, b]` with range
 /// `[rlo, rhi]`: the secant line if it fits, else the range.
-fn pwl(x: &Affine, a: f64, b: f64, pts: &[(f64, f64)], rlo: f64, rhi: f64, dec: Decoration) -> Affine {
+fn pwl(
+    x: &Affine,
+    a: f64,
+    b: f64,
+    pts: &[(f64, f64)],
+    rlo: f64,
+    rhi: f64,
+    dec: Decoration,
+) -> Affine {
     let alpha = (pts[pts.len() - 1].1 - pts[0].1) / (b - a);
     if let Some(ap) = pwl_approx(alpha, pts) {
         if ap.width(a, b) <= WIDTH_SLACK * sub_hi(rhi, rlo) {
@@ -76,7 +85,15 @@ pub(crate) fn abs(x: &Affine) -> Affine {
     if b <= 0.0 {
         return neg(x);
     }
-    pwl(x, a, b, &[(a, -a), (0.0, 0.0), (b, b)], 0.0, (-a).max(b), x.dec)
+    pwl(
+        x,
+        a,
+        b,
+        &[(a, -a), (0.0, 0.0), (b, b)],
+        0.0,
+        (-a).max(b),
+        x.dec,
+    )
 }
 
 /// `relu(d) = max(d, 0)` over `[dl, dh]`, `dl < 0 < dh`: the secant line, or
@@ -88,7 +105,11 @@ fn relu_approx(dl: f64, dh: f64) -> Approx {
             return ap;
         }
     }
-    approx_from_g(0.0, 0.0, dh).unwrap_or(Approx { alpha: 0.0, zeta: 0.0, delta: f64::INFINITY })
+    approx_from_g(0.0, 0.0, dh).unwrap_or(Approx {
+        alpha: 0.0,
+        zeta: 0.0,
+        delta: f64::INFINITY,
+    })
 }
 
 /// The largest magnitude a form can take, rounded up.
@@ -249,12 +270,20 @@ pub(crate) fn modulo(x: &Affine, m: f64) -> Affine {
     }
     let (a, b) = x.lo_hi();
     // x/m over [a, b], outward.
-    let (ql, qh) = if m > 0.0 { (div_down(a, m), div_up(b, m)) } else { (div_down(b, m), div_up(a, m)) };
+    let (ql, qh) = if m > 0.0 {
+        (div_down(a, m), div_up(b, m))
+    } else {
+        (div_down(b, m), div_up(a, m))
+    };
     let k = ql.floor();
     if k == qh.floor() && k.is_finite() {
         // No multiple of m inside: x - m k, an exact shift when m k is exact.
         let (pl, ph) = mul_lh(m, k);
-        return if pl == ph { shift(x, -pl) } else { shift_interval(x, -ph, -pl) };
+        return if pl == ph {
+            shift(x, -pl)
+        } else {
+            shift_interval(x, -ph, -pl)
+        };
     }
     Affine::from_bounds(rlo, rhi, x.dec)
 }
@@ -310,21 +339,36 @@ impl Curve for Hermite {
     }
 }
 
-/// `smoothstep(e0, e1, x)`: `S((x - e0)/(e1 - e0))`; `e0 = e1` (constants)
-/// is the step at `e0`.
+/// `smoothstep(e0, e1, x)` in RenderMan's test order, as the point types
+/// compute it: 0 where `x < e0`, else 1 where `x >= e1`, else `S(t)` of
+/// `t = (x - e0)/(e1 - e0)`. Where `e0 < e1` everywhere this is `S(t)` with
+/// `S` clamped; where `e0 >= e1` everywhere nothing lies between and it is
+/// `step(e0, x)`; where the edges may cross, the hull `[0, 1]`.
 pub(crate) fn smoothstep(e0: &Affine, e1: &Affine, x: &Affine) -> Affine {
     let dec = e0.dec.combine(e1.dec).combine(x.dec);
     if e0.entire || e1.entire || x.entire {
         return Affine::from_bounds(0.0, 1.0, dec);
     }
+    let below = sub(x, e0);
+    let (bl, bh) = below.lo_hi();
+    if bh < 0.0 {
+        return Affine::constant(0.0).with_decoration(dec);
+    }
+    if bl >= 0.0 && sub(x, e1).lo_hi().0 >= 0.0 {
+        return Affine::constant(1.0).with_decoration(dec);
+    }
     let w = sub(e1, e0);
-    let t = if w.terms.is_empty() && !w.entire {
-        if w.x0 == 0.0 {
-            return step(e0, x);
-        }
-        div_scalar(&sub(x, e0), w.x0)
+    let (wl, wh) = w.lo_hi();
+    if wh <= 0.0 {
+        return step(e0, x);
+    }
+    if wl <= 0.0 {
+        return Affine::from_bounds(0.0, 1.0, dec);
+    }
+    let t = if w.terms.is_empty() {
+        div_scalar(&below, w.x0)
     } else {
-        mul(&sub(x, e0), &recip(&w))
+        mul(&below, &recip(&w))
     };
     let dec = dec.combine(t.dec);
     if t.entire {
@@ -356,12 +400,16 @@ mod tests {
         x - m * (x / m).floor()
     }
 
+    /// RenderMan's order, as the point types: 0 below e0, else 1 from e1 on.
     fn smooth(e0: f64, e1: f64, x: f64) -> f64 {
-        if e0 == e1 {
-            return if x >= e0 { 1.0 } else { 0.0 };
+        if x < e0 {
+            0.0
+        } else if x >= e1 {
+            1.0
+        } else {
+            let t = (x - e0) / (e1 - e0);
+            t * t * (3.0 - 2.0 * t)
         }
-        let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-        t * t * (3.0 - 2.0 * t)
     }
 
     #[test]
@@ -369,14 +417,30 @@ mod tests {
         let mut rng = Rng::new(31);
         each_range(|x| {
             check_unary(x, &abs(x), f64::abs, 0);
-            check_unary(x, &sign(x), |t| if t > 0.0 { 1.0 } else if t < 0.0 { -1.0 } else { 0.0 }, 0);
+            check_unary(
+                x,
+                &sign(x),
+                |t| {
+                    if t > 0.0 {
+                        1.0
+                    } else if t < 0.0 {
+                        -1.0
+                    } else {
+                        0.0
+                    }
+                },
+                0,
+            );
             validate(&[x], &abs(x), |v| v[0].abs(), &mut rng, 1e-9);
         });
         // abs over [-1, 3]: alpha = 1/2, g(a) = 3/2: 0.5 x + 0.75 +- 0.75.
         let x = Affine::from_range(-1.0, 3.0);
         let a = abs(&x);
         assert_eq!(a.len(), 2);
-        assert!((a.center() - 1.25).abs() < 1e-15 && (a.terms()[0].1 - 1.0).abs() < 1e-15, "{a:?}");
+        assert!(
+            (a.center() - 1.25).abs() < 1e-15 && (a.terms()[0].1 - 1.0).abs() < 1e-15,
+            "{a:?}"
+        );
         // Exact when the kink is outside.
         let p = Affine::from_range(1.0, 2.0);
         assert_eq!(abs(&p).terms(), p.terms());
@@ -391,13 +455,43 @@ mod tests {
             check_unary(x, &round(x), f64::round, 0);
             check_unary(x, &fract(x), |t| t - t.floor(), 1);
             validate(&[x], &floor(x), |v| v[0].floor(), &mut rng, 1e-9);
+            validate(&[x], &ceil(x), |v| v[0].ceil(), &mut rng, 1e-9);
             validate(&[x], &round(x), |v| v[0].round(), &mut rng, 1e-9);
+            validate(&[x], &fract(x), |v| v[0] - v[0].floor(), &mut rng, 1e-9);
+            validate(
+                &[x],
+                &modulo(x, 0.75),
+                |v| rm_mod(v[0], 0.75),
+                &mut rng,
+                1e-9,
+            );
+            validate(
+                &[x],
+                &sign(x),
+                |v| {
+                    if v[0] > 0.0 {
+                        1.0
+                    } else if v[0] < 0.0 {
+                        -1.0
+                    } else {
+                        0.0
+                    }
+                },
+                &mut rng,
+                1e-9,
+            );
             for m in [1.0, 0.25, 3.0, -2.0, 0.1f32 as f64, 1e-3] {
                 check_unary(x, &modulo(x, m), |t| rm_mod(t, m), 2);
             }
         });
-        assert!({ let b = floor(&Affine::from_range(2.1, 2.9)).bounds(); b.lo() == b.hi() });
-        assert!(floor(&Affine::from_range(0.5, 1.5)).is_empty() || floor(&Affine::from_range(0.5, 1.5)).len() == 1);
+        assert!({
+            let b = floor(&Affine::from_range(2.1, 2.9)).bounds();
+            b.lo() == b.hi()
+        });
+        assert!(
+            floor(&Affine::from_range(0.5, 1.5)).is_empty()
+                || floor(&Affine::from_range(0.5, 1.5)).len() == 1
+        );
         // Many jumps: x - 1/2 +- 1/2 keeps the correlation with x.
         let x = Affine::from_range(0.0, 10.0);
         let d = sub(&x, &floor(&x));
@@ -441,10 +535,25 @@ mod tests {
                 let edge = Affine::constant(e);
                 let s = step(&edge, x);
                 check_unary(x, &s, |t| if t >= e { 1.0 } else { 0.0 }, 0);
+                validate(
+                    &[x],
+                    &s,
+                    |v| if v[0] >= e { 1.0 } else { 0.0 },
+                    &mut rng,
+                    1e-9,
+                );
                 let b = s.bounds();
                 assert!(b.lo() >= 0.0 && b.hi() <= 1.0, "mask {b:?}");
             }
-            for (e0, e1) in [(0.0, 1.0), (0.0, 0.8), (0.83, 1.0), (-1.0, 1.0), (1.0, 0.0), (0.5, 0.5), (1e5, 2e5)] {
+            for (e0, e1) in [
+                (0.0, 1.0),
+                (0.0, 0.8),
+                (0.83, 1.0),
+                (-1.0, 1.0),
+                (1.0, 0.0),
+                (0.5, 0.5),
+                (1e5, 2e5),
+            ] {
                 let z = smoothstep(&Affine::constant(e0), &Affine::constant(e1), x);
                 check_unary(x, &z, |t| smooth(e0, e1, t), 8);
                 validate(&[x], &z, |v| smooth(e0, e1, v[0]), &mut rng, 1e-9);
@@ -455,7 +564,13 @@ mod tests {
         let x = Affine::from_range(0.2, 0.6);
         let z = smoothstep(&e0, &e1, &x);
         let b = z.bounds();
-        for (a, c, t) in [(0.0, 0.9, 0.2), (0.1, 1.0, 0.6), (0.05, 0.95, 0.4), (0.1, 0.9, 0.2), (0.0, 1.0, 0.6)] {
+        for (a, c, t) in [
+            (0.0, 0.9, 0.2),
+            (0.1, 1.0, 0.6),
+            (0.05, 0.95, 0.4),
+            (0.1, 0.9, 0.2),
+            (0.0, 1.0, 0.6),
+        ] {
             assert!(b.contains(smooth(a, c, t)), "{b:?}");
         }
         assert_eq!(step(&x, &x).bounds().lo(), 1.0);

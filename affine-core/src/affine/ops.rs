@@ -1,6 +1,11 @@
 //! Operator impls: `+ - * /` between forms (by value and by reference), with
 //! `f64` and `f32` on either side, unary `-`, and the compound assignments.
 //!
+//! With both `f32` and `f64` impls an unsuffixed literal is resolved late: it
+//! works where the result's type is already known (`let y: Affine = &x * 2.0;`,
+//! an argument), but in method-call position write the suffix:
+//! `(&x * 2.0f64).bounds()`.
+//!
 //! Each operator counts one op ([`Op::Affine`] when it is affine in its
 //! varying inputs, [`Op::AffineNonlinear`] for a product or quotient of two
 //! varying forms and for `c / x`).
@@ -27,7 +32,11 @@ fn op_sub(x: &Affine, y: &Affine) -> Affine {
 /// `x * y`: affine (a scaling) when either side has no noise terms.
 #[inline]
 pub(crate) fn op_mul(x: &Affine, y: &Affine) -> Affine {
-    count(if x.is_empty() || y.is_empty() { Op::Affine } else { Op::AffineNonlinear });
+    count(if x.is_empty() || y.is_empty() {
+        Op::Affine
+    } else {
+        Op::AffineNonlinear
+    });
     mul(x, y)
 }
 
@@ -43,7 +52,11 @@ pub(crate) fn div(x: &Affine, y: &Affine) -> Affine {
 
 #[inline]
 pub(crate) fn op_div(x: &Affine, y: &Affine) -> Affine {
-    count(if y.is_empty() { Op::Affine } else { Op::AffineNonlinear });
+    count(if y.is_empty() {
+        Op::Affine
+    } else {
+        Op::AffineNonlinear
+    });
     div(x, y)
 }
 
@@ -271,7 +284,10 @@ mod tests {
                 for u in samples(-2.0, 5.0, 10) {
                     for w in samples(0.0, 1.0, 10) {
                         let v = s + w * (u - s);
-                        assert!(inside(bm, v, slack(4, v, s.abs() + u.abs())), "mix({s}, {u}, {w}) = {v} outside {bm:?}");
+                        assert!(
+                            inside(bm, v, slack(4, v, s.abs() + u.abs())),
+                            "mix({s}, {u}, {w}) = {v} outside {bm:?}"
+                        );
                     }
                 }
             }

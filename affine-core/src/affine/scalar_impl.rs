@@ -8,7 +8,9 @@
 
 use super::arith::{div_scalar, mix, neg, scale, shift, sqr};
 use super::elementary::{exp, inversesqrt, ln, log, pow, powf, recip, sqrt};
-use super::nonsmooth::{abs, ceil, clamp, floor, fract, max, min, modulo, round, sign, smoothstep, step};
+use super::nonsmooth::{
+    abs, ceil, clamp, floor, fract, max, min, modulo, round, sign, smoothstep, step,
+};
 use super::select::{decide, select};
 use super::trig::{acos, asin, atan, atan2, cos, sin, tan};
 use super::Affine;
@@ -190,7 +192,11 @@ impl Scalar for Affine {
     }
     fn select(mask: &Affine, then: &Affine, otherwise: &Affine) -> Affine {
         let r = select(mask, then, otherwise);
-        count(if decide(mask) == Truth::Unknown { Op::AffineNonlinear } else { Op::Affine });
+        count(if decide(mask) == Truth::Unknown {
+            Op::AffineNonlinear
+        } else {
+            Op::Affine
+        });
         r
     }
 }
@@ -213,9 +219,16 @@ mod tests {
         check_unary(&x, &x.rdiv_f32(2.0), |t| 2.0 / t, 0);
         check_unary(&x, &x.rsub_f32(2.0), |t| 2.0 - t, 0);
         check_unary(&x, &x.div_f32(3.0), |t| t / 3.0, 0);
-        let m = Affine::mix(&Affine::cst(1.0), &Affine::cst(3.0), &Affine::from_range(0.0, 1.0));
+        let m = Affine::mix(
+            &Affine::cst(1.0),
+            &Affine::cst(3.0),
+            &Affine::from_range(0.0, 1.0),
+        );
         assert!(m.bounds().contains(1.0) && m.bounds().contains(3.0));
-        assert!({ let b = Affine::cst(0.25).bounds(); b.lo() == b.hi() });
+        assert!({
+            let b = Affine::cst(0.25).bounds();
+            b.lo() == b.hi()
+        });
         assert_eq!(Scalar::center(&x), 1.25);
     }
 
@@ -228,14 +241,23 @@ mod tests {
         let (_, c) = measure(|| x.sin());
         assert_eq!((c.affine_ops, c.affine_nonlinear), (1, 1));
         let (_, c) = measure(|| &x + &y);
-        assert_eq!((c.affine_ops, c.affine_nonlinear, c.fresh_symbols), (1, 0, 0));
+        assert_eq!(
+            (c.affine_ops, c.affine_nonlinear, c.fresh_symbols),
+            (1, 0, 0)
+        );
         let (_, c) = measure(|| x.min(&y));
         assert_eq!((c.affine_ops, c.affine_nonlinear), (1, 1));
         let (_, c) = measure(|| &x * 2.0);
-        assert_eq!((c.affine_ops, c.affine_nonlinear, c.fresh_symbols), (1, 0, 0));
+        assert_eq!(
+            (c.affine_ops, c.affine_nonlinear, c.fresh_symbols),
+            (1, 0, 0)
+        );
         let (_, c) = measure(|| x.pow(&y));
         assert_eq!((c.affine_ops, c.affine_nonlinear), (1, 1));
         let (_, c) = measure(|| &x * &y);
-        assert_eq!((c.affine_ops, c.affine_nonlinear, c.fresh_symbols), (1, 1, 1));
+        assert_eq!(
+            (c.affine_ops, c.affine_nonlinear, c.fresh_symbols),
+            (1, 1, 1)
+        );
     }
 }

@@ -107,7 +107,9 @@ pub(crate) fn join(a: &Affine, b: &Affine) -> Affine {
 pub(crate) fn select(mask: &Affine, then: &Affine, otherwise: &Affine) -> Affine {
     match decide(mask) {
         Truth::True => then.clone().with_decoration(then.dec.combine(mask.dec)),
-        Truth::False => otherwise.clone().with_decoration(otherwise.dec.combine(mask.dec)),
+        Truth::False => otherwise
+            .clone()
+            .with_decoration(otherwise.dec.combine(mask.dec)),
         Truth::Unknown => {
             let j = join(then, otherwise);
             let d = j.dec.combine(mask.dec);
@@ -182,6 +184,24 @@ mod tests {
     }
 
     #[test]
+    fn blend_validates() {
+        let mut rng = Rng::new(42);
+        for _ in 0..300 {
+            let pool: Vec<_> = (0..4).map(|_| rng.range(-5.0, 5.0, 2.0)).collect();
+            let (a, b) = (rng.combination(&pool), rng.combination(&pool));
+            let m = Affine::from_range(0.0, 1.0);
+            let z = blend(&m, &a, &b);
+            validate(
+                &[&m, &a, &b],
+                &z,
+                |v| v[0] * v[1] + (1.0 - v[0]) * v[2],
+                &mut rng,
+                1e-9,
+            );
+        }
+    }
+
+    #[test]
     fn select_picks_or_joins() {
         let x = Affine::from_range(-1.0, 1.0);
         let (a, b) = (shift(&x, 10.0), neg(&x));
@@ -205,7 +225,13 @@ mod tests {
         let m1 = step(&Affine::constant(0.0), &x);
         let m2 = step(&Affine::constant(1.0), &y);
         let and = mul(&m1, &m2);
-        let or = sub(&Affine::constant(1.0), &mul(&sub(&Affine::constant(1.0), &m1), &sub(&Affine::constant(1.0), &m2)));
+        let or = sub(
+            &Affine::constant(1.0),
+            &mul(
+                &sub(&Affine::constant(1.0), &m1),
+                &sub(&Affine::constant(1.0), &m2),
+            ),
+        );
         let not = sub(&Affine::constant(1.0), &m1);
         let smooth = smoothstep(&Affine::constant(-1.0), &Affine::constant(1.0), &x);
         let branches = [
@@ -221,7 +247,10 @@ mod tests {
                 let (bl, jn) = (blend(mask, t, e), join(t, e));
                 let (wb, wj) = (bl.bounds().width(), jn.bounds().width());
                 println!("{name:6} blend {wb:.4} join {wj:.4}");
-                assert!(wj <= wb * (1.0 + 1e-9) + 1e-12, "{name}: join {wj} vs blend {wb}");
+                assert!(
+                    wj <= wb * (1.0 + 1e-9) + 1e-12,
+                    "{name}: join {wj} vs blend {wb}"
+                );
                 if name != "step" && name != "not" && wj < wb * 0.99 {
                     strictly += 1;
                 }
@@ -229,7 +258,10 @@ mod tests {
         }
         assert!(strictly >= 8, "{strictly}");
         // A fractional weight: the blend is the (narrower) weighted mix.
-        let (bl, jn) = (blend(&smooth, &branches[0].0, &branches[0].1), join(&branches[0].0, &branches[0].1));
+        let (bl, jn) = (
+            blend(&smooth, &branches[0].0, &branches[0].1),
+            join(&branches[0].0, &branches[0].1),
+        );
         assert!(bl.bounds().width() < jn.bounds().width());
     }
 }

@@ -74,7 +74,9 @@ pub fn fresh_symbol() -> Symbol {
 /// Claims the next block from the global counter, refusing to wrap.
 #[cold]
 fn claim_block() -> u64 {
-    match NEXT_BLOCK.fetch_update(Ordering::Relaxed, Ordering::Relaxed, |n| n.checked_add(BLOCK)) {
+    match NEXT_BLOCK.fetch_update(Ordering::Relaxed, Ordering::Relaxed, |n| {
+        n.checked_add(BLOCK)
+    }) {
         Ok(start) => start,
         Err(_) => panic!("affine noise symbols exhausted (2^64 ids handed out)"),
     }
@@ -98,7 +100,13 @@ mod tests {
     #[test]
     fn fresh_symbols_are_unique_across_threads() {
         let handles: Vec<_> = (0..4)
-            .map(|_| std::thread::spawn(|| (0..2 * BLOCK + 7).map(|_| fresh_symbol()).collect::<Vec<_>>()))
+            .map(|_| {
+                std::thread::spawn(|| {
+                    (0..2 * BLOCK + 7)
+                        .map(|_| fresh_symbol())
+                        .collect::<Vec<_>>()
+                })
+            })
             .collect();
         let mut seen = HashSet::new();
         for h in handles {

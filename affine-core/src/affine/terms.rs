@@ -344,9 +344,16 @@ mod tests {
     #[test]
     fn condense_keeps_the_largest_in_order() {
         let s = syms(6);
-        let mut t: Terms = [(s[0], 1.0), (s[1], -5.0), (s[2], 0.5), (s[3], 3.0), (s[4], -0.25), (s[5], 2.0)]
-            .into_iter()
-            .collect();
+        let mut t: Terms = [
+            (s[0], 1.0),
+            (s[1], -5.0),
+            (s[2], 0.5),
+            (s[3], 3.0),
+            (s[4], -0.25),
+            (s[5], 2.0),
+        ]
+        .into_iter()
+        .collect();
         let removed = condense(&mut t, 3);
         assert_eq!(t.as_slice(), &[(s[1], -5.0), (s[3], 3.0), (s[5], 2.0)]);
         assert_eq!(removed, 1.75);
@@ -365,7 +372,11 @@ mod tests {
     fn cap_and_insert_respects_the_cap() {
         for cap in 1..6 {
             let s = syms(8);
-            let mut t: Terms = s.iter().enumerate().map(|(i, &x)| (x, 1.0 + i as f64)).collect();
+            let mut t: Terms = s
+                .iter()
+                .enumerate()
+                .map(|(i, &x)| (x, 1.0 + i as f64))
+                .collect();
             let total: f64 = t.iter().map(|x| x.1).sum();
             cap_and_insert(&mut t, 0.125, cap);
             assert_eq!(t.len(), cap);
@@ -396,10 +407,20 @@ mod tests {
     fn merge_drops_zeros_and_keeps_order() {
         let s = syms(4);
         let x: Terms = [(s[0], 1.0), (s[2], 2.0)].into_iter().collect();
-        let y: Terms = [(s[1], 3.0), (s[2], -2.0), (s[3], 4.0)].into_iter().collect();
+        let y: Terms = [(s[1], 3.0), (s[2], -2.0), (s[3], 4.0)]
+            .into_iter()
+            .collect();
         let mut out = Terms::new();
         let mut acc = ErrAcc::default();
-        merge_into(&x, &y, &mut out, &mut acc, |a, _| a, |b, _| b, |a, b, _| a + b);
+        merge_into(
+            &x,
+            &y,
+            &mut out,
+            &mut acc,
+            |a, _| a,
+            |b, _| b,
+            |a, b, _| a + b,
+        );
         assert_eq!(out.as_slice(), &[(s[0], 1.0), (s[1], 3.0), (s[3], 4.0)]);
     }
 
@@ -441,7 +462,10 @@ mod tests {
                         v = step_f(v, xs, ys, i);
                     }
                     // The f64 chain has its own rounding; a little slack for it.
-                    assert!(b.lo() - 1e-9 <= v && v <= b.hi() + 1e-9, "{v} outside {b:?}");
+                    assert!(
+                        b.lo() - 1e-9 <= v && v <= b.hi() + 1e-9,
+                        "{v} outside {b:?}"
+                    );
                 }
             }
         }

@@ -83,7 +83,14 @@ pub(crate) fn samples(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     if hi - lo < 64.0 && lo.abs() < 1e15 && hi.abs() < 1e15 {
         let mut k = lo.floor();
         while k <= hi.ceil() {
-            crit.extend([k, k.next_up(), k.next_down(), k + 0.5, (k + 0.5).next_down(), (k + 0.5).next_up()]);
+            crit.extend([
+                k,
+                k.next_up(),
+                k.next_down(),
+                k + 0.5,
+                (k + 0.5).next_down(),
+                (k + 0.5).next_up(),
+            ]);
             k += 1.0;
         }
     }
@@ -154,7 +161,10 @@ pub(crate) fn check_unary(x: &Affine, z: &Affine, f: impl Fn(f64) -> f64, ulps: 
     let b = z.bounds();
     assert!(!b.lo().is_nan() && !b.hi().is_nan());
     assert!(z.x0.is_finite() && z.terms.iter().all(|t| t.1.is_finite() && t.1 != 0.0));
-    assert!(z.terms.windows(2).all(|w| w[0].0 < w[1].0), "terms not sorted: {z:?}");
+    assert!(
+        z.terms.windows(2).all(|w| w[0].0 < w[1].0),
+        "terms not sorted: {z:?}"
+    );
     if x.is_entire() {
         return;
     }
@@ -164,13 +174,22 @@ pub(crate) fn check_unary(x: &Affine, z: &Affine, f: impl Fn(f64) -> f64, ulps: 
         if v.is_nan() {
             continue;
         }
-        assert!(inside(b, v, slack(ulps, v, t)), "f({t:e}) = {v:e} outside {b:?} (input {x:?}, result {z:?})");
+        assert!(
+            inside(b, v, slack(ulps, v, t)),
+            "f({t:e}) = {v:e} outside {b:?} (input {x:?}, result {z:?})"
+        );
     }
 }
 
 /// [`check_unary`] for two independent inputs: a grid plus random pairs.
 #[track_caller]
-pub(crate) fn check_binary(x: &Affine, y: &Affine, z: &Affine, f: impl Fn(f64, f64) -> f64, ulps: u32) {
+pub(crate) fn check_binary(
+    x: &Affine,
+    y: &Affine,
+    z: &Affine,
+    f: impl Fn(f64, f64) -> f64,
+    ulps: u32,
+) {
     let b = z.bounds();
     assert!(!b.lo().is_nan() && !b.hi().is_nan());
     assert!(z.x0.is_finite() && z.terms.iter().all(|t| t.1.is_finite() && t.1 != 0.0));
@@ -187,7 +206,10 @@ pub(crate) fn check_binary(x: &Affine, y: &Affine, z: &Affine, f: impl Fn(f64, f
                 continue;
             }
             let tol = slack(ulps, v, s.abs().max(t.abs()));
-            assert!(inside(b, v, tol), "f({s:e}, {t:e}) = {v:e} outside {b:?} (inputs {x:?}, {y:?}; result {z:?})");
+            assert!(
+                inside(b, v, tol),
+                "f({s:e}, {t:e}) = {v:e} outside {b:?} (inputs {x:?}, {y:?}; result {z:?})"
+            );
         }
     }
 }
@@ -199,14 +221,28 @@ pub(crate) fn check_binary(x: &Affine, y: &Affine, z: &Affine, f: impl Fn(f64, f
 /// symbols the operation created. `rel` is the slack for the f64 evaluation,
 /// relative to the magnitudes involved.
 #[track_caller]
-pub(crate) fn validate(inputs: &[&Affine], z: &Affine, f: impl Fn(&[f64]) -> f64, rng: &mut Rng, rel: f64) {
+pub(crate) fn validate(
+    inputs: &[&Affine],
+    z: &Affine,
+    f: impl Fn(&[f64]) -> f64,
+    rng: &mut Rng,
+    rel: f64,
+) {
     if z.is_entire() || inputs.iter().any(|x| x.is_entire()) {
         return;
     }
-    let old: HashSet<Symbol> = inputs.iter().flat_map(|x| x.terms.iter().map(|t| t.0)).collect();
+    let old: HashSet<Symbol> = inputs
+        .iter()
+        .flat_map(|x| x.terms.iter().map(|t| t.0))
+        .collect();
     let mut syms: Vec<Symbol> = old.iter().copied().collect();
     syms.sort();
-    let fresh: f64 = z.terms.iter().filter(|t| !old.contains(&t.0)).map(|t| t.1.abs()).sum();
+    let fresh: f64 = z
+        .terms
+        .iter()
+        .filter(|t| !old.contains(&t.0))
+        .map(|t| t.1.abs())
+        .sum();
     for trial in 0..40 {
         let eps: Vec<f64> = syms
             .iter()
@@ -253,8 +289,16 @@ pub(crate) fn validate(inputs: &[&Affine], z: &Affine, f: impl Fn(&[f64]) -> f64
 /// The interval product by hand (corner products, no rounding care; for width
 /// comparisons only).
 pub(crate) fn hand_mul(a: Interval, b: Interval) -> Interval {
-    let c = [a.lo() * b.lo(), a.lo() * b.hi(), a.hi() * b.lo(), a.hi() * b.hi()];
-    Interval::new(c.iter().copied().fold(f64::INFINITY, f64::min), c.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+    let c = [
+        a.lo() * b.lo(),
+        a.lo() * b.hi(),
+        a.hi() * b.lo(),
+        a.hi() * b.hi(),
+    ];
+    Interval::new(
+        c.iter().copied().fold(f64::INFINITY, f64::min),
+        c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    )
 }
 
 /// A small deterministic generator (xorshift64*).

@@ -81,7 +81,11 @@ impl Sinusoid {
 impl Curve for Sinusoid {
     fn eval(&self, x: f64) -> (f64, f64) {
         if x == 0.0 {
-            return if self.is_cos() { (1.0, 1.0) } else { (0.0, 0.0) };
+            return if self.is_cos() {
+                (1.0, 1.0)
+            } else {
+                (0.0, 0.0)
+            };
         }
         let v = if self.is_cos() { x.cos() } else { x.sin() };
         let (l, h) = widen(v);
@@ -99,7 +103,11 @@ impl Curve for Sinusoid {
         let mid = 0.5 * piece.lo + 0.5 * piece.hi;
         let j = (mid / PI + self.phase).floor();
         let c = alpha.acos();
-        let y = if j.rem_euclid(2.0) == 0.0 { j * PI + c } else { (j + 1.0) * PI - c };
+        let y = if j.rem_euclid(2.0) == 0.0 {
+            j * PI + c
+        } else {
+            (j + 1.0) * PI - c
+        };
         y - self.phase * PI
     }
     fn slope_bound(&self, _: f64, _: f64) -> f64 {
@@ -127,7 +135,7 @@ fn sinusoid(x: &Affine, phase: f64) -> Affine {
     let (a, b) = x.lo_hi();
     let (ta, _) = curve.t(a);
     let (_, tb) = curve.t(b);
-    if !(sub_hi(tb, ta) < 2.0) {
+    if sub_hi(tb, ta).is_nan() || sub_hi(tb, ta) >= 2.0 {
         return Affine::from_bounds(-1.0, 1.0, x.dec);
     }
     // Inflections at integer t, i.e. x = (k - phase) pi.
@@ -139,13 +147,29 @@ fn sinusoid(x: &Affine, phase: f64) -> Affine {
         k += 1.0;
     }
     // The segment before the first cut is j = k0 - 1 (or floor(ta) with no cut).
-    let j = if cuts.is_empty() { ta.floor() } else { k0 - 1.0 };
-    let first = if j.rem_euclid(2.0) == 0.0 { Shape::Concave } else { Shape::Convex };
+    let j = if cuts.is_empty() {
+        ta.floor()
+    } else {
+        k0 - 1.0
+    };
+    let first = if j.rem_euclid(2.0) == 0.0 {
+        Shape::Concave
+    } else {
+        Shape::Convex
+    };
     let pieces: Pieces = split(&curve, a, b, first, &cuts);
     // Range: maxima of sin(pi t) at t = 2m + 1/2, minima at t = 2m - 1/2.
     let (fa, fb) = (pieces[0].f_lo, pieces[pieces.len() - 1].f_hi);
-    let hi = if hits(ta, tb, 0.5) { 1.0 } else { fa.1.max(fb.1) };
-    let lo = if hits(ta, tb, -0.5) { -1.0 } else { fa.0.min(fb.0) };
+    let hi = if hits(ta, tb, 0.5) {
+        1.0
+    } else {
+        fa.1.max(fb.1)
+    };
+    let lo = if hits(ta, tb, -0.5) {
+        -1.0
+    } else {
+        fa.0.min(fb.0)
+    };
     approximate(x, &curve, &pieces, Some((lo, hi)), x.dec)
 }
 
@@ -216,7 +240,7 @@ pub(crate) fn tan(x: &Affine) -> Affine {
     // Poles at t = x/pi - 1/2 integer.
     let ta = sub_lo(div_pi(a).0, 0.5);
     let tb = sub_hi(div_pi(b).1, 0.5);
-    if !(sub_hi(tb, ta) < 1.0) || ta.ceil() <= tb.floor() {
+    if sub_hi(tb, ta).is_nan() || sub_hi(tb, ta) >= 1.0 || ta.ceil() <= tb.floor() {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
     // The branch: t in (k - 1, k), inflection at x = k pi.
@@ -268,7 +292,11 @@ impl Curve for ArcSin {
 /// `asin` or `acos` of `x` over its part in `[-1, 1]`.
 fn arcsin(x: &Affine, sign: f64) -> Affine {
     let curve = ArcSin { sign };
-    let full = if sign > 0.0 { (-HALF_PI_HI, HALF_PI_HI) } else { (0.0, PI_HI) };
+    let full = if sign > 0.0 {
+        (-HALF_PI_HI, HALF_PI_HI)
+    } else {
+        (0.0, PI_HI)
+    };
     if x.entire {
         return Affine::from_bounds(full.0, full.1, Decoration::OutsideDomain);
     }
@@ -276,13 +304,21 @@ fn arcsin(x: &Affine, sign: f64) -> Affine {
     if b < -1.0 || a > 1.0 {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
-    let dec = if a < -1.0 || b > 1.0 { Decoration::OutsideDomain } else { x.dec };
+    let dec = if a < -1.0 || b > 1.0 {
+        Decoration::OutsideDomain
+    } else {
+        x.dec
+    };
     let (a, b) = (a.max(-1.0), b.min(1.0));
     if x.terms.is_empty() || a == b {
         let (l, h) = curve.eval(a);
         return Affine::from_bounds(l, h, dec);
     }
-    let below = if sign > 0.0 { Shape::Concave } else { Shape::Convex };
+    let below = if sign > 0.0 {
+        Shape::Concave
+    } else {
+        Shape::Convex
+    };
     let pieces = if a >= 0.0 {
         split(&curve, a, b, flip(below), &[])
     } else if b <= 0.0 {
@@ -325,7 +361,10 @@ impl Curve for Atan {
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
         let (x2l, x2h) = mul_lh(x, x);
-        (div_lh(1.0, add_hi(1.0, x2h)).0, div_lh(1.0, add_lo(1.0, x2l)).1)
+        (
+            div_lh(1.0, add_hi(1.0, x2h)).0,
+            div_lh(1.0, add_lo(1.0, x2l)).1,
+        )
     }
     fn tangent(&self, alpha: f64, piece: &Piece) -> f64 {
         let t = (1.0 / alpha - 1.0).sqrt();
@@ -377,9 +416,17 @@ pub(crate) fn atan2(y: &Affine, x: &Affine) -> Affine {
     if xl > 0.0 {
         with(atan(&mul(y, &recip(x))))
     } else if yl > 0.0 {
-        with(shift_interval(&neg(&atan(&mul(x, &recip(y)))), HALF_PI_LO, HALF_PI_HI))
+        with(shift_interval(
+            &neg(&atan(&mul(x, &recip(y)))),
+            HALF_PI_LO,
+            HALF_PI_HI,
+        ))
     } else if yh < 0.0 {
-        with(shift_interval(&neg(&atan(&mul(x, &recip(y)))), -HALF_PI_HI, -HALF_PI_LO))
+        with(shift_interval(
+            &neg(&atan(&mul(x, &recip(y)))),
+            -HALF_PI_HI,
+            -HALF_PI_LO,
+        ))
     } else if xh < 0.0 {
         if yl >= 0.0 {
             with(shift_interval(&atan(&mul(y, &recip(x))), PI_LO, PI_HI))
@@ -402,7 +449,14 @@ mod tests {
         for r in spicy_ranges() {
             f(&Affine::from_range(r.0, r.1));
         }
-        for r in [(-10.0, 10.0), (0.0, 7.0), (4.0, 5.0), (-4.0, -3.5), (6.2, 6.4), (1e6, 1e6 + 3.0)] {
+        for r in [
+            (-10.0, 10.0),
+            (0.0, 7.0),
+            (4.0, 5.0),
+            (-4.0, -3.5),
+            (6.2, 6.4),
+            (1e6, 1e6 + 3.0),
+        ] {
             f(&Affine::from_range(r.0, r.1));
         }
     }
@@ -442,7 +496,15 @@ mod tests {
         // Not on ranges centred on an extremum of sin or cos (e.g. [-0.5, 0.5]):
         // there the Chebyshev slope of cos is 0, no correlation is left to
         // exploit, and the form is about as wide as the intervals.
-        for &(a, b) in &[(0.1, 0.3), (1.0, 1.2), (-0.3, 0.6), (2.0, 2.5), (3.0, 3.3), (0.5, 1.5), (-2.0, -1.0)] {
+        for &(a, b) in &[
+            (0.1, 0.3),
+            (1.0, 1.2),
+            (-0.3, 0.6),
+            (2.0, 2.5),
+            (3.0, 3.3),
+            (0.5, 1.5),
+            (-2.0, -1.0),
+        ] {
             let x = Affine::from_range(a, b);
             let one = add(&sqr(&sin(&x)), &sqr(&cos(&x)));
             let ob = one.bounds();
@@ -460,14 +522,22 @@ mod tests {
             };
             let (s2, c2) = (sq(sr), sq(cr));
             let iv = Interval::new(s2.lo() + c2.lo(), s2.hi() + c2.hi());
-            assert!(ob.width() < iv.width(), "[{a}, {b}]: affine {ob:?} vs interval {iv:?}");
+            assert!(
+                ob.width() < iv.width(),
+                "[{a}, {b}]: affine {ob:?} vs interval {iv:?}"
+            );
         }
     }
 
     /// The exact range of a function by dense sampling (for width comparisons).
     fn range_of(a: f64, b: f64, f: fn(f64) -> f64) -> Interval {
-        let v: Vec<f64> = (0..=1000).map(|i| f(a + (b - a) * i as f64 / 1000.0)).collect();
-        Interval::new(v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+        let v: Vec<f64> = (0..=1000)
+            .map(|i| f(a + (b - a) * i as f64 / 1000.0))
+            .collect();
+        Interval::new(
+            v.iter().copied().fold(f64::INFINITY, f64::min),
+            v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
     }
 
     #[test]
@@ -487,7 +557,12 @@ mod tests {
             validate(&[x], &tan(x), |v| v[0].tan(), &mut rng, 1e-9);
         });
         assert!(tan(&Affine::from_range(1.5, 1.6)).is_entire());
-        assert!(tan(&Affine::from_range(HALF_PI_LO - 1e-9, HALF_PI_LO)).bounds().hi() > 1e8);
+        assert!(
+            tan(&Affine::from_range(HALF_PI_LO - 1e-9, HALF_PI_LO))
+                .bounds()
+                .hi()
+                > 1e8
+        );
         for _ in 0..2000 {
             let c = rng.uniform(-10.0, 10.0);
             let w = 10f64.powf(rng.uniform(-9.0, 0.5));
@@ -515,8 +590,14 @@ mod tests {
             check_unary(&x, &acos(&x), f64::acos, 0);
             check_unary(&x, &atan(&x), f64::atan, 0);
         }
-        assert_eq!(asin(&Affine::from_range(0.5, 1.5)).decoration(), Decoration::OutsideDomain);
-        assert_eq!(asin(&Affine::from_range(-1.0, 1.0)).decoration(), Decoration::Defined);
+        assert_eq!(
+            asin(&Affine::from_range(0.5, 1.5)).decoration(),
+            Decoration::OutsideDomain
+        );
+        assert_eq!(
+            asin(&Affine::from_range(-1.0, 1.0)).decoration(),
+            Decoration::Defined
+        );
         assert!(asin(&Affine::from_range(1.5, 2.0)).is_entire());
         let a = atan(&Affine::entire());
         assert!(a.bounds().hi() < 1.571 && a.bounds().lo() > -1.571);
@@ -524,7 +605,16 @@ mod tests {
 
     #[test]
     fn atan2_contains_samples() {
-        let r = [(-1.0, 1.0), (0.5, 2.0), (-2.0, -0.5), (0.0, 1.0), (-1.0, 0.0), (-3.0, 3.0), (1e-3, 2e-3), (0.0, 0.0)];
+        let r = [
+            (-1.0, 1.0),
+            (0.5, 2.0),
+            (-2.0, -0.5),
+            (0.0, 1.0),
+            (-1.0, 0.0),
+            (-3.0, 3.0),
+            (1e-3, 2e-3),
+            (0.0, 0.0),
+        ];
         let reference = |y: f64, x: f64| if y == 0.0 && x < 0.0 { PI } else { y.atan2(x) };
         let mut rng = Rng::new(25);
         for &(a, b) in &r {
@@ -536,6 +626,13 @@ mod tests {
                 validate(&[&y, &x], &z, |v| reference(v[0], v[1]), &mut rng, 1e-9);
             }
         }
-        assert_eq!(atan2(&Affine::from_range(-1.0, 1.0), &Affine::from_range(-1.0, 1.0)).decoration(), Decoration::OutsideDomain);
+        assert_eq!(
+            atan2(
+                &Affine::from_range(-1.0, 1.0),
+                &Affine::from_range(-1.0, 1.0)
+            )
+            .decoration(),
+            Decoration::OutsideDomain
+        );
     }
 }

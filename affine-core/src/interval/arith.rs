@@ -2,13 +2,14 @@
 //! either side, and the compound assignments.
 //!
 //! Every endpoint is computed in round-to-nearest and stepped one float
-//! outward (`crate::round::down`/`up`), except results that are known to be
-//! exact zeros (see `bound`). Lower endpoints are never `+inf` and upper ones
-//! never `-inf`, which is what keeps `inf - inf` out of every sum below.
+//! outward (the branch-free equivalents of `crate::round::down`/`up` in
+//! `bound`), except results that are known to be exact zeros. Lower
+//! endpoints are never `+inf` and upper ones never `-inf`, which is what
+//! keeps `inf - inf` out of every sum below.
 //!
 //! A scalar operand is a point; a non-finite one is lifted as described in
-//! the [`Interval`] docs (`+inf` stands for the reals above `f64::MAX`, NaN
-//! for the entire line decorated `OutsideDomain`).
+//! the [`interval`](super) module docs (`+inf` stands for the reals above
+//! `f64::MAX`, NaN for the entire line decorated `OutsideDomain`).
 //!
 //! ```
 //! use affine_core::{Decoration, Interval};
@@ -23,10 +24,9 @@
 use core::convert::identity;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use super::bound::{hi_of, lift, lo_of, quot_hi, quot_lo, ENTIRE_OD};
+use super::bound::{down_nz, hi_of, lift, lo_of, quot_hi, quot_lo, up_nz, ENTIRE_OD};
 use super::{Decoration, Interval};
 use crate::counter::{count, Op};
-use crate::round::{down, up};
 
 /// `[a, b] + [c, d] = [a + c, b + d]`. A sum that rounds to zero is exact.
 #[inline]
@@ -58,29 +58,35 @@ pub(super) fn neg(x: Interval) -> Interval {
 ///
 /// The product is bilinear, so its extremes over the box are at corners.
 /// Rounding is monotone, so the rounded minimum is the minimum of the rounded
-/// products and one step down bounds it. A corner `0 * inf` is NaN in IEEE
-/// 754 but stands for `0 * (arbitrarily large real) = 0` (IEEE 1788);
-/// `f64::min`/`max` skip NaN, which is right because such a corner always
-/// comes with a `0 * finite` corner or with `+-inf` corners that cover 0. A
-/// zero extreme (exact, or an underflow) or an all-NaN set (`[0, 0] *
-/// entire`) takes the cold path, which bounds each corner exactly.
+/// products and one step down bounds it. Two things leave this fast path for
+/// the cold one, which bounds each corner exactly: a NaN corner (`0 * inf`,
+/// which IEEE 1788 counts as `0 * (arbitrarily large real) = 0`; the sum of
+/// the corners is NaN then, or also on `inf - inf`, which only costs time),
+/// and a zero extreme (exact, or an underflow whose sign tells the exact
+/// side). The fast path compares with plain `<`/`>` (one `minsd`/`maxsd`
+/// each), which is right once NaN is excluded.
 #[inline]
 pub(super) fn mul(x: Interval, y: Interval) -> Interval {
     let (p1, p2, p3, p4) = (x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi);
-    let m = p1.min(p2).min(p3.min(p4));
-    let mm = p1.max(p2).max(p3.max(p4));
-    // `abs() > 0` is false for zeros and NaN.
-    let lo = if m.abs() > 0.0 {
-        down(m)
+    let dec = x.dec.combine(y.dec);
+    if (p1 + p2 + p3 + p4).is_nan() {
+        return Interval::raw(mul_lo_slow(x, y), mul_hi_slow(x, y), dec);
+    }
+    let min = |a: f64, b: f64| if a < b { a } else { b };
+    let max = |a: f64, b: f64| if a > b { a } else { b };
+    let m = min(min(p1, p2), min(p3, p4));
+    let mm = max(max(p1, p2), max(p3, p4));
+    let lo = if m != 0.0 {
+        down_nz(m)
     } else {
         mul_lo_slow(x, y)
     };
-    let hi = if mm.abs() > 0.0 {
-        up(mm)
+    let hi = if mm != 0.0 {
+        up_nz(mm)
     } else {
         mul_hi_slow(x, y)
     };
-    Interval::raw(lo, hi, x.dec.combine(y.dec))
+    Interval::raw(lo, hi, dec)
 }
 
 /// One corner product with IEEE 1788's `0 * inf = 0`.

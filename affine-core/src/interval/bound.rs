@@ -16,7 +16,7 @@
 //!   subnormal.
 
 use super::{Decoration, Interval};
-use crate::round::{down, up, MIN_SUBNORMAL};
+use crate::round::MIN_SUBNORMAL;
 
 /// The largest double below pi (`core::f64::consts::PI` rounds down).
 pub(super) const PI_LO: f64 = core::f64::consts::PI;
@@ -32,13 +32,41 @@ pub(super) const ENTIRE_OD: Interval = Interval {
     dec: Decoration::OutsideDomain,
 };
 
+/// `next_up(r)` for a non-zero, non-NaN `r`, branch-free: in the integer
+/// image of the bits, one step away from zero for positive `r` and towards
+/// it for negative (`(b >> 63) | 1` is `+1` or `-1`); `+inf` stays. Same
+/// result as `f64::next_up` (and so `crate::round::up`), without its
+/// NaN/zero branches, which the callers have already excluded.
+#[inline(always)]
+pub(super) fn up_nz(r: f64) -> f64 {
+    let b = r.to_bits() as i64;
+    let n = f64::from_bits(b.wrapping_add((b >> 63) | 1) as u64);
+    if r == f64::INFINITY {
+        r
+    } else {
+        n
+    }
+}
+
+/// `next_down(r)` for a non-zero, non-NaN `r`; `-inf` stays. See [`up_nz`].
+#[inline(always)]
+pub(super) fn down_nz(r: f64) -> f64 {
+    let b = r.to_bits() as i64;
+    let n = f64::from_bits(b.wrapping_sub((b >> 63) | 1) as u64);
+    if r == f64::NEG_INFINITY {
+        r
+    } else {
+        n
+    }
+}
+
 /// A lower bound of the exact value of one rounded `*`, `/` or sum whose
 /// rounded result is `r` (not NaN). `exact0`: the exact value is known to be
 /// zero when `r` is (an operand was zero, or the operation was a sum).
 #[inline]
 pub(super) fn lo_of(r: f64, exact0: bool) -> f64 {
     if r != 0.0 {
-        down(r)
+        down_nz(r)
     } else if exact0 || r.is_sign_positive() {
         0.0
     } else {
@@ -51,7 +79,7 @@ pub(super) fn lo_of(r: f64, exact0: bool) -> f64 {
 #[inline]
 pub(super) fn hi_of(r: f64, exact0: bool) -> f64 {
     if r != 0.0 {
-        up(r)
+        up_nz(r)
     } else if exact0 || r.is_sign_negative() {
         0.0
     } else {
@@ -85,12 +113,13 @@ pub(super) fn diff_bounds(a: f64, b: f64) -> (f64, f64) {
     let s = a + c;
     let bb = s - a;
     let err = (a - (s - bb)) + (c - bb);
+    // err != 0 implies s != 0 (a zero difference is exact).
     if err == 0.0 {
         (s, s)
     } else if err > 0.0 {
-        (s, up(s))
+        (s, up_nz(s))
     } else if err < 0.0 {
-        (down(s), s)
+        (down_nz(s), s)
     } else {
         (lo_of(s, true), hi_of(s, true))
     }
@@ -168,6 +197,31 @@ mod tests {
             diff_bounds(f64::NEG_INFINITY, 1.0),
             (f64::NEG_INFINITY, -f64::MAX)
         );
+    }
+
+    #[test]
+    fn branch_free_steps_match_std() {
+        let vals = [
+            1.0,
+            -1.0,
+            0.1,
+            -0.1,
+            f64::MAX,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            MIN_SUBNORMAL,
+            -MIN_SUBNORMAL,
+            2.0 * MIN_SUBNORMAL,
+            1e300,
+            -3e-310,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for v in vals {
+            assert_eq!(up_nz(v).to_bits(), v.next_up().to_bits(), "up({v:e})");
+            assert_eq!(down_nz(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
+        }
     }
 
     #[test]

@@ -6,6 +6,52 @@
 //! never NaN, and `lo <= hi` always holds: there is no empty interval. An input
 //! entirely outside an operation's domain yields the entire line with the
 //! [`Decoration::OutsideDomain`] flag (see the crate docs).
+//!
+//! # Rounding
+//! Endpoints are computed in round-to-nearest and stepped one float outward
+//! (no rounding-mode switches); libm results (`exp ln pow sin cos tan asin
+//! acos atan atan2`) are widened by [`LIBM_ULPS`](crate::round::LIBM_ULPS).
+//! Results known to be exact stay exact: a sum that rounds to zero, a
+//! product with a zero factor, `exp(0) = 1`, `ln(1) = 0`, `sin(0) = 0`, ...
+//! So `[0, 1] * [0, 1]` is `[0, 1 + ulp]`, and a later `sqrt` sees no negative
+//! part. An enclosure also holds the value the point types compute, where
+//! that differs from the exact one by rounding: single operations get this
+//! from the outward step, [`Interval::mix`] widens by a bound on its
+//! formula's three roundings.
+//!
+//! # Domains and decorations
+//! IEEE 1788's set-based rule: the enclosure covers the function over the
+//! in-domain part of the input, and the result is decorated
+//! [`Decoration::OutsideDomain`] when part of the input was outside (`sqrt`
+//! below 0, `ln` at or below 0, `1/x` and `x/y` at 0, `asin`/`acos` beyond
+//! +-1, `tan` at a pole, `atan2` at the origin, `pow` off its domain,
+//! `modulo` by 0). Decorations propagate: every result carries the worst of
+//! its inputs'. `+0` and `-0` are the same real (`1/[-1, 0]` is `[-inf, -1]`
+//! whatever the sign of the zero). Infinite endpoints never produce NaN:
+//! `0 * inf` inside a product counts as 0, quotients by an infinite endpoint
+//! are their limit 0, and `inf - inf` cannot arise because a lower endpoint
+//! is never `+inf` nor an upper one `-inf`.
+//!
+//! # Scalars
+//! `Interval op f32`, `f32 op Interval`, and the same with `f64`, for `+ - *
+//! /` and the compound assignments. A scalar is an exact point; a non-finite
+//! one is not a real number and is lifted as a range: `+inf` (what an
+//! overflow produces) as `[f64::MAX, +inf]`, `-inf` as `[-inf, -f64::MAX]`,
+//! NaN as the entire line decorated `OutsideDomain` ([`Scalar::cst`] does the
+//! same). Both impls exist, so an unsuffixed literal (`x * 2.0`) is
+//! ambiguous where the result's type is needed at once: write `2.0f64`.
+//!
+//! # Families
+//! One module per family, each documenting the derivation of its bounds:
+//! arithmetic, powers/exponentials/logarithms, trigonometry, piecewise
+//! functions (`abs sign floor ceil round fract modulo min max clamp step
+//! smoothstep`), blending (`mix decide select`), set operations and
+//! comparison predicates ([`Interval::hull`], [`Interval::intersect`],
+//! [`Interval::overlap`], ...; there is no `PartialOrd`), and the
+//! [`Scalar`] impl, which forwards to the inherent methods.
+//!
+//! [`Scalar`]: crate::Scalar
+//! [`Scalar::cst`]: crate::Scalar::cst
 
 use core::fmt;
 
@@ -168,7 +214,7 @@ impl Interval {
     /// `hi - lo`, rounded up (infinite for unbounded intervals).
     #[inline]
     pub fn width(&self) -> f64 {
-        crate::round::sub_up(self.hi, self.lo).max(0.0)
+        crate::round::sub_up_tight(self.hi, self.lo).max(0.0)
     }
 
     /// Whether the real `x` lies in `[lo, hi]` (false for NaN).

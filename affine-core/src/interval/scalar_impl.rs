@@ -22,7 +22,7 @@ use crate::scalar::{Scalar, Truth};
 
 impl Scalar for Interval {
     /// The point `[x, x]` (f32 to f64 is exact); a non-finite `x` is lifted
-    /// as described in the [`Interval`] docs. Not counted as an operation.
+    /// as described in the [`interval`](super) module docs. Not counted as an operation.
     #[inline]
     fn cst(x: f32) -> Interval {
         lift(f64::from(x))

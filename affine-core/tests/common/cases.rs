@@ -28,7 +28,12 @@ pub struct Tolerance {
 impl Tolerance {
     /// Every component checked, infinities strict, no oracle error.
     pub fn strict() -> Tolerance {
-        Tolerance { in_domain: [true; 3], strict_infinities: true, relative: 0.0, scale: 0.0 }
+        Tolerance {
+            in_domain: [true; 3],
+            strict_infinities: true,
+            relative: 0.0,
+            scale: 0.0,
+        }
     }
 }
 
@@ -78,7 +83,11 @@ pub fn encloses(iv: Interval, x: f64, strict: bool, slack: f64) -> Result<(), St
         return Ok(());
     }
     if x.is_infinite() {
-        let reached = if x > 0.0 { iv.hi() == f64::INFINITY } else { iv.lo() == f64::NEG_INFINITY };
+        let reached = if x > 0.0 {
+            iv.hi() == f64::INFINITY
+        } else {
+            iv.lo() == f64::NEG_INFINITY
+        };
         return if reached || !strict {
             Ok(())
         } else {

@@ -24,14 +24,20 @@ pub fn positions(n: usize) -> Vec<f64> {
 
 /// The largest finite magnitude among some values (the scale of an oracle's rounding).
 fn magnitude(xs: &[f64]) -> f64 {
-    xs.iter().filter(|x| x.is_finite()).fold(0.0, |m, x| m.max(x.abs()))
+    xs.iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0, |m, x| m.max(x.abs()))
 }
 
 /// Record that a result is not decorated although some sampled input left the domain.
 fn undecorated<S: Case>(r: &S, what: impl FnOnce() -> String, failures: &mut Vec<Failure>) {
     if r.decoration() == affine_core::Decoration::Defined {
         failures.push(Failure {
-            what: format!("{}: {}: a point left the domain but the result is not decorated", S::NAME, what()),
+            what: format!(
+                "{}: {}: a point left the domain but the result is not decorated",
+                S::NAME,
+                what()
+            ),
         });
     }
 }
@@ -50,7 +56,10 @@ pub fn check_unary<S: Case>(op: Un, lo: f64, hi: f64, failures: &mut Vec<Failure
     let mut left_domain = false;
     for t in ts {
         let inputs = S::component_inputs(lo, hi, t);
-        let tol = Tolerance { in_domain: inputs.map(|x| op.in_domain(x)), ..Tolerance::strict() };
+        let tol = Tolerance {
+            in_domain: inputs.map(|x| op.in_domain(x)),
+            ..Tolerance::strict()
+        };
         left_domain |= !tol.in_domain[0];
         let p = op.apply(&S::point(lo, hi, t));
         if let Err(e) = r.check(&p, &tol) {
@@ -79,10 +88,16 @@ pub fn check_binary<S: Case>(
     let mut left_domain = false;
     for &tx in &ts {
         for &ty in &ts {
-            let (xi, yi) = (S::component_inputs(xlo, xhi, tx), S::component_inputs(ylo, yhi, ty));
+            let (xi, yi) = (
+                S::component_inputs(xlo, xhi, tx),
+                S::component_inputs(ylo, yhi, ty),
+            );
             let in_domain = [0, 1, 2].map(|k| op.in_domain(xi[k], yi[k]));
             left_domain |= !in_domain[0];
-            let tol = Tolerance { in_domain, ..Tolerance::strict() };
+            let tol = Tolerance {
+                in_domain,
+                ..Tolerance::strict()
+            };
             let p = op.apply(&S::point(xlo, xhi, tx), &S::point(ylo, yhi, ty));
             if let Err(e) = r.check(&p, &tol) {
                 failures.push(Failure {
@@ -96,7 +111,11 @@ pub fn check_binary<S: Case>(
         }
     }
     if left_domain {
-        undecorated(&r, || format!("{op:?} on x=[{xlo:e}, {xhi:e}] y=[{ylo:e}, {yhi:e}]"), failures);
+        undecorated(
+            &r,
+            || format!("{op:?} on x=[{xlo:e}, {xhi:e}] y=[{ylo:e}, {yhi:e}]"),
+            failures,
+        );
     }
 }
 
@@ -107,7 +126,11 @@ pub fn check_ternary<S: Case>(op: Tern, r3: [(f64, f64); 3], failures: &mut Vec<
     let r = op.apply(&a, &b, &c);
     let ts = positions(8);
     let tol = Tolerance {
-        relative: if op.composite() { 64.0 * f64::EPSILON } else { 0.0 },
+        relative: if op.composite() {
+            64.0 * f64::EPSILON
+        } else {
+            0.0
+        },
         scale: magnitude(&[alo, ahi, blo, bhi, clo, chi]),
         ..Tolerance::strict()
     };
