@@ -36,7 +36,9 @@ fn sampled(e: Expr, lo: f64, hi: f64) -> (f64, f64) {
     let n = 100_000;
     (0..=n)
         .map(|k| eval(e, lo + (hi - lo) * k as f64 / n as f64))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(y), b.max(y))
+        })
 }
 
 fn main() {

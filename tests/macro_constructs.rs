@@ -44,6 +44,10 @@ shader! {
 }
 
 /// `constructs` by hand, on f32, with the same operations in the same order.
+#[allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "mirrors the shader's `!(t > 0.75)`"
+)]
 fn by_hand(sh: &Constructs, g: &Globals<f32>, lights: &Lights) -> Shaded<f32> {
     let (s, t) = (g.s, g.t);
     let k = sh.Kd * std::f32::consts::PI / 4.0;
@@ -65,9 +69,9 @@ fn by_hand(sh: &Constructs, g: &Globals<f32>, lights: &Lights) -> Shaded<f32> {
     let mut c = sh.tint.scale(&w);
     c.g *= 0.5;
     if acc >= 0.2 {
-        c = c + Color::new(0.1, 0.1, 0.1);
+        c += Color::new(0.1, 0.1, 0.1);
     } else {
-        c = c - Color::splat(0.05);
+        c -= Color::splat(0.05);
     }
     let pt = Vec3::new(s, t, 0.0) - g.p.mul_f32(0.5);
     let d = pt.length() + g.n.normalize().dot(&Vec3::new(0.0, 0.0, 1.0));

@@ -13,9 +13,9 @@
 //! let x = Affine::from_range(1.0, 2.0);
 //! // x - x is exactly zero: affine forms remember that both sides are the same x.
 //! assert_eq!((x.clone() - x.clone()).bounds().width(), 0.0);
-//! // Intervals forget it.
+//! // Intervals forget it: [1, 2] - [1, 2] is [-1, 1] (outward-rounded).
 //! let i = Interval::new(1.0, 2.0);
-//! assert_eq!((i - i).bounds().width(), 2.0);
+//! assert!((i - i).bounds().width() >= 2.0);
 //! ```
 #![deny(missing_docs)]
 

@@ -148,7 +148,7 @@ pub fn surface(a: &Analyzed, rt: &TokenStream) -> TokenStream {
         #def
 
         impl ::core::default::Default for #name {
-            #[allow(unused_parens, clippy::all)]
+            #[allow(unused_parens, clippy::all, clippy::pedantic, clippy::nursery)]
             fn default() -> Self {
                 #name { #(#defaults)* }
             }
@@ -158,7 +158,7 @@ pub fn surface(a: &Analyzed, rt: &TokenStream) -> TokenStream {
             const NAME: &'static str = #surface;
             const NEEDS: #rt::Needs = #rt::Needs { read: #read, deriv: #deriv, kind: #kind };
 
-            #[allow(non_snake_case, unused_mut, unused_variables, unused_parens, unused_assignments, unreachable_code, clippy::all)]
+            #[allow(non_snake_case, unused_mut, unused_variables, unused_parens, unused_assignments, unreachable_code, clippy::all, clippy::pedantic, clippy::nursery)]
             fn shade<S: #rt::Real>(&self, __input: &#rt::ShadeInput<'_, S>) -> #rt::Shaded<S> {
                 let __g = &__input.globals;
                 let __lights = __input.lights;

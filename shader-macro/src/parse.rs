@@ -82,8 +82,8 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
     let body_tokens;
     braced!(body_tokens in input);
     let raw: TokenStream = body_tokens.parse()?;
-    if let Some(span) = nested_surface(&raw) {
-        errors.report(span, Problem::NestedSurface);
+    if let Some((span, problem)) = unreadable(&raw) {
+        errors.report(span, problem);
         // Parse nothing of a body we cannot read; the stub still gets emitted.
         return Ok(Item::Surface(SurfaceDef {
             docs: docs(&attrs),
@@ -203,19 +203,29 @@ fn type_text(ty: &syn::Type) -> String {
     quote::quote!(#ty).to_string().replace(' ', "")
 }
 
-/// The span of a `surface name` inside a body, if any.
-fn nested_surface(tokens: &TokenStream) -> Option<Span> {
+/// Constructs that would make the body unparsable as Rust, found before parsing so
+/// that they get their own message: a nested `surface name`, RenderMan's `mod(a, b)`.
+fn unreadable(tokens: &TokenStream) -> Option<(Span, Problem)> {
     let toks: Vec<TokenTree> = tokens.clone().into_iter().collect();
     for (i, t) in toks.iter().enumerate() {
         match t {
             TokenTree::Ident(id) if id == "surface" => {
                 if let Some(TokenTree::Ident(_)) = toks.get(i + 1) {
-                    return Some(id.span());
+                    return Some((id.span(), Problem::NestedSurface));
+                }
+            }
+            TokenTree::Ident(id) if id == "mod" => {
+                if let Some(TokenTree::Group(_)) = toks.get(i + 1) {
+                    let p = Problem::Unsupported {
+                        what: "`mod`",
+                        instead: "RenderMan's `mod(a, b)` is written `modulo(a, b)` (`mod` is a Rust keyword)",
+                    };
+                    return Some((id.span(), p));
                 }
             }
             TokenTree::Group(g) => {
-                if let Some(s) = nested_surface(&g.stream()) {
-                    return Some(s);
+                if let Some(found) = unreadable(&g.stream()) {
+                    return Some(found);
                 }
             }
             _ => {}

@@ -78,7 +78,10 @@ fn conditions_lower_to_masks_decide_and_select() {
     // a < b = 1 - step(b, a); a >= b = step(b, a); ! flips; && = product of positives.
     assert!(b.contains("<S as rt::Scalar>::step(&__t3, &__g.s)"), "{b}");
     assert!(b.contains("<S as rt::Scalar>::step(&__t5, &__g.t)"), "{b}");
-    assert!(b.contains("(<S as rt::Scalar>::rsub_f32(&__t4, 1.0f32)"), "{b}");
+    assert!(
+        b.contains("(<S as rt::Scalar>::rsub_f32(&__t4, 1.0f32)"),
+        "{b}"
+    );
     assert!(b.contains("match rt::lang::truth_and(\n            rt::lang::truth_not(<S as rt::Scalar>::decide(&__t4)),"), "{b}");
     assert!(b.contains("rt::lang::Truth::Unknown => {"), "{b}");
     assert!(b.contains("x = <S as rt::Scalar>::select(&__t"), "{b}");
@@ -107,8 +110,13 @@ fn or_of_complements_is_a_negated_product() {
         surface a() { let mut x = 0.0; if s < 0.5 || t < 0.5 { x = 1.0; } Ci = color(x, 0.0, 0.0); }
     });
     assert_eq!(count(&b, "rsub_f32"), 0, "{b}");
-    assert!(b.contains("let __t6 = (__t4.clone() * __t5.clone());"), "{b}");
-    let yes = b.find("Truth::True => {}").expect("True: the else branch, which is empty");
+    assert!(
+        b.contains("let __t6 = (__t4.clone() * __t5.clone());"),
+        "{b}"
+    );
+    let yes = b
+        .find("Truth::True => {}")
+        .expect("True: the else branch, which is empty");
     assert!(yes < b.find("Truth::False => {").unwrap(), "{b}");
     // With positive operands the complements are computed.
     let b = shade_body(quote! {
@@ -131,13 +139,21 @@ fn varying_while_runs_under_the_mask_with_a_cap() {
     // x < 1.0 is negated: the mask step(1, x) is 1 where the loop ends.
     assert!(b.contains("rt::lang::Truth::True => break"), "{b}");
     assert!(b.contains("<S as rt::Scalar>::step(&__t3, &x)"), "{b}");
-    assert!(b.contains("if __n") && b.contains(">= rt::LOOP_CAP"), "{b}");
+    // Uncertain: the leaving points' values go into the exit accumulators (joins).
     assert!(
-        b.contains("rt::lang::report_loop_cap(<Self as rt::Shader>::NAME"),
+        b.contains("__exit_x = x.clone();") && b.contains("__exit_n = n.clone();"),
         "{b}"
     );
-    assert!(b.contains("x = <S as rt::Scalar>::select(&__t4, &x, &__body_x)"), "{b}");
-    assert!(b.contains("n = <S as rt::Scalar>::select(&__t4, &n, &__body_n)"), "{b}");
+    assert_eq!(
+        count(&b, "&<S as rt::Scalar>::cst(0.5f32),\n"),
+        4,
+        "two joins per variable:\n{b}"
+    );
+    assert_eq!(
+        count(&b, "x = __t6.clone();"),
+        1,
+        "the body is emitted once:\n{b}"
+    );
 }
 
 #[test]
@@ -254,4 +270,3 @@ fn architecture_example() {
     println!("{out}");
     assert!(out.contains("pub struct Stripes"));
 }
-

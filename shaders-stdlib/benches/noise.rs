@@ -5,6 +5,7 @@
 //! `cargo bench -p shaders-stdlib --bench noise`; the ratio of
 //! `noise_rs_perlin_f64` to `ours_f32` is the speed-up reported in the docs.
 
+use affine_core::affine::Affine;
 use affine_core::{Interval, Vec3};
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use noise::{NoiseFn, Perlin};
@@ -23,7 +24,10 @@ fn points() -> Vec<[f64; 3]> {
 
 fn bench(c: &mut Criterion) {
     let pts = points();
-    let pf: Vec<Vec3<f32>> = pts.iter().map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)).collect();
+    let pf: Vec<Vec3<f32>> = pts
+        .iter()
+        .map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect();
     let pd: Vec<Vec3<f64>> = pts.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect();
     let perlin = Perlin::new(0);
     let mut g = c.benchmark_group("noise3");
@@ -57,8 +61,10 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
 
-    let boxes: Vec<Vec3<Interval>> =
-        pd.iter().map(|p| p.map(|x| Interval::new(*x, *x + 1.0 / 512.0))).collect();
+    let boxes: Vec<Vec3<Interval>> = pd
+        .iter()
+        .map(|p| p.map(|x| Interval::new(*x, *x + 1.0 / 512.0)))
+        .collect();
     let mut g = c.benchmark_group("noise3_range");
     g.throughput(Throughput::Elements(pts.len() as u64));
     g.bench_function("interval_texel", |b| {
@@ -66,6 +72,30 @@ fn bench(c: &mut Criterion) {
             let mut s = 0.0f64;
             for p in boxes.iter() {
                 s += Interval::snoise3(black_box(p)).hi();
+            }
+            s
+        })
+    });
+    let forms: Vec<Vec3<Affine>> = pd
+        .iter()
+        .map(|p| {
+            // A surface-like texel: three coordinates driven by two symbols.
+            let (u, v) = (
+                Affine::from_range(0.0, 1.0 / 512.0),
+                Affine::from_range(0.0, 1.0 / 512.0),
+            );
+            Vec3::new(
+                u.clone() + Affine::constant(p.x),
+                v.clone() + Affine::constant(p.y),
+                u * Affine::constant(0.5) + v * Affine::constant(0.5) + Affine::constant(p.z),
+            )
+        })
+        .collect();
+    g.bench_function("affine_texel", |b| {
+        b.iter(|| {
+            let mut s = 0.0f64;
+            for p in forms.iter() {
+                s += Affine::snoise3(black_box(p)).radius();
             }
             s
         })

@@ -27,8 +27,8 @@
 
 extern crate self as shaders_stdlib;
 
-pub mod runtime;
 pub mod noise;
+pub mod runtime;
 
 pub use runtime::*;
 

@@ -66,7 +66,14 @@ fn measure<S: shaders_stdlib::Real>(
     let lights = Lights::default();
     let plane = Plane::default();
     let mut rng = Rng::new(5);
-    let mut st = Stats { blend: 0.0, join: 0.0, shader: 0.0, blend_tighter: 0, join_tighter: 0, regions: 0 };
+    let mut st = Stats {
+        blend: 0.0,
+        join: 0.0,
+        shader: 0.0,
+        blend_tighter: 0,
+        join_tighter: 0,
+        regions: 0,
+    };
     while st.regions < 300 {
         let r = Region::random(&mut rng, 0.03);
         let (u, v) = (make(r.u[0], r.u[1]), make(r.v[0], r.v[1]));
@@ -75,8 +82,24 @@ fn measure<S: shaders_stdlib::Real>(
             continue; // only regions where the branch is uncertain
         }
         st.regions += 1;
-        let full: Shaded<S> = shade(&Screen::default(), &plane, u.clone(), v.clone(), DU, DV, &lights);
-        let light: Shaded<S> = shade(&ScreenLight::default(), &plane, u.clone(), v.clone(), DU, DV, &lights);
+        let full: Shaded<S> = shade(
+            &Screen::default(),
+            &plane,
+            u.clone(),
+            v.clone(),
+            DU,
+            DV,
+            &lights,
+        );
+        let light: Shaded<S> = shade(
+            &ScreenLight::default(),
+            &plane,
+            u.clone(),
+            v.clone(),
+            DU,
+            DV,
+            &lights,
+        );
         // Os is 1 on the plane: the branches are 1 (strip) and 0 (hole).
         let (strip, hole) = (S::cst(1.0), S::cst(0.0));
         // blend(fail, hole, strip) = strip + fail * (hole - strip).
@@ -102,14 +125,10 @@ fn measure<S: shaders_stdlib::Real>(
 
 #[test]
 fn select_is_the_tighter_merge_on_the_screen_shader() {
-    let a = measure(
-        Affine::from_range,
-        |m, a, b| Affine::blend(m, a, b),
-        |a, b| Affine::join(a, b),
-    );
+    let a = measure(Affine::from_range, Affine::blend, Affine::join);
     let i = measure(
         Interval::new,
-        |m, a, b| b.clone() + m.clone() * (a.clone() - b.clone()),
+        |m, a, b| *b + *m * (*a - *b),
         |a, b| Interval::new(a.lo().min(b.lo()), a.hi().max(b.hi())),
     );
     for (name, s) in [("Affine", &a), ("Interval", &i)] {
@@ -118,6 +137,9 @@ fn select_is_the_tighter_merge_on_the_screen_shader() {
              blend tighter in {}, join tighter in {}",
             s.regions, s.blend, s.join, s.shader, s.blend_tighter, s.join_tighter
         );
-        assert!(s.shader <= s.blend.min(s.join) * (1.0 + 1e-6), "{name}: select is not the tighter merge");
+        assert!(
+            s.shader <= s.blend.min(s.join) * (1.0 + 1e-6),
+            "{name}: select is not the tighter merge"
+        );
     }
 }

@@ -43,11 +43,17 @@ impl<const D: usize> Input<D> {
                 a[j][k] = w[j] / s * r[k];
             }
         }
-        let x = core::array::from_fn(|k| Affine::from_terms(c[k], (0..m).map(|j| (syms[j], a[j][k]))));
+        let x =
+            core::array::from_fn(|k| Affine::from_terms(c[k], (0..m).map(|j| (syms[j], a[j][k]))));
         Input { syms, c, a, x }
     }
     fn point(&self, e: &[f64]) -> [f64; D] {
-        core::array::from_fn(|k| self.c[k] + (0..self.syms.len()).map(|j| self.a[j][k] * e[j]).sum::<f64>())
+        core::array::from_fn(|k| {
+            self.c[k]
+                + (0..self.syms.len())
+                    .map(|j| self.a[j][k] * e[j])
+                    .sum::<f64>()
+        })
     }
     /// `y` at the input symbols `e`, and the radius of its other symbols.
     fn eval(&self, y: &Affine, e: &[f64]) -> (f64, f64) {
@@ -67,14 +73,20 @@ impl<const D: usize> Input<D> {
         let m = self.syms.len();
         for s in 0..n + (1 << m) {
             let e: Vec<f64> = if s < (1 << m) {
-                (0..m).map(|j| if (s >> j) & 1 == 1 { 1.0 } else { -1.0 }).collect()
+                (0..m)
+                    .map(|j| if (s >> j) & 1 == 1 { 1.0 } else { -1.0 })
+                    .collect()
             } else {
                 (0..m).map(|_| rng.range(-1.0, 1.0)).collect()
             };
             let p = self.point(&e);
             let v = f(&p);
             let (yv, free) = self.eval(y, &e);
-            assert!((v - yv).abs() <= free + TOL, "{what}: c={:?} p={p:?} v={v} form={yv} free={free} y={y:?}", self.c);
+            assert!(
+                (v - yv).abs() <= free + TOL,
+                "{what}: c={:?} p={p:?} v={v} form={yv} free={free} y={y:?}",
+                self.c
+            );
             let b = y.bounds();
             assert!(b.lo() - TOL <= v && v <= b.hi() + TOL);
         }
@@ -94,7 +106,7 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
             _ => rng.range(0.6, 3.0),
         };
         c[k] = match class {
-            0 | 1 => i + rng.range(rk, 1.0 - rk).max(0.0).min(1.0),
+            0 | 1 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
             2 => i + rng.range(-0.8 * rk, 0.8 * rk),
             _ => i + rng.next(),
         };
@@ -105,23 +117,45 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
     let mut rng = Rng(seed);
-    let lats = [Lattice::<D>::PLAIN, Lattice::periodic([2.0; D]), Lattice::shifted([173; D])];
+    let lats = [
+        Lattice::<D>::PLAIN,
+        Lattice::periodic([2.0; D]),
+        Lattice::shifted([173; D]),
+    ];
     for n in 0..boxes {
         let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32);
         let m = 1 + n % 3;
         let inp = Input::new(&mut rng, c, r, m);
         let lat = lats[n % 3];
-        for method in [Method::Paper, Method::MeanValue, Method::CellJoin, Method::Best] {
+        for method in [
+            Method::Paper,
+            Method::PaperJoin,
+            Method::MeanValue,
+            Method::CellJoin,
+            Method::Best,
+        ] {
             let y = snoise_affine(&inp.x, &lat, method);
-            inp.check(&y, |p| f64::snoise_on(p, &lat), &mut rng, 40, &format!("D={D} {method:?}"));
+            inp.check(
+                &y,
+                |p| f64::snoise_on(p, &lat),
+                &mut rng,
+                40,
+                &format!("D={D} {method:?}"),
+            );
         }
         let y = Affine::noise_on(&inp.x, &lat);
         inp.check(&y, |p| f64::noise_on(p, &lat), &mut rng, 20, "noise");
         let cn = Affine::cellnoise_on(&inp.x);
-        inp.check(&cn, |p| f64::cellnoise_on(p), &mut rng, 20, "cellnoise");
+        inp.check(&cn, f64::cellnoise_on, &mut rng, 20, "cellnoise");
         let (_, g) = Affine::snoise_grad_on(&inp.x, &lat);
-        for k in 0..D {
-            inp.check(&g[k], |p| f64::snoise_grad_on(p, &lat).1[k], &mut rng, 10, "gradient");
+        for (k, gk) in g.iter().enumerate() {
+            inp.check(
+                gk,
+                |p| f64::snoise_grad_on(p, &lat).1[k],
+                &mut rng,
+                10,
+                "gradient",
+            );
         }
     }
 }
@@ -150,7 +184,12 @@ fn fade_affine_keeps_the_input_symbol() {
     let u = fade_affine(&t);
     assert!(u.terms().iter().any(|x| x.0 == e));
     // fade(t) - alpha t is nearly flat over a narrow range: small remainder.
-    let free: f64 = u.terms().iter().filter(|x| x.0 != e).map(|x| x.1.abs()).sum();
+    let free: f64 = u
+        .terms()
+        .iter()
+        .filter(|x| x.0 != e)
+        .map(|x| x.1.abs())
+        .sum();
     assert!(free < 2.5e-3, "{u:?}"); // ~ fade'' w^2 / 16 = 1.8e-3
 }
 
@@ -160,20 +199,70 @@ fn vector_and_carriers_over_affine_are_sound() {
     for n in 0..300 {
         let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32);
         let inp = Input::new(&mut rng, c, r, 2);
-        let v = Affine::vnoise3(&Vec3::new(inp.x[0].clone(), inp.x[1].clone(), inp.x[2].clone()));
-        inp.check(&v.x, |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).x, &mut rng, 20, "vx");
-        inp.check(&v.y, |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).y, &mut rng, 20, "vy");
-        inp.check(&v.z, |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).z, &mut rng, 20, "vz");
+        let v = Affine::vnoise3(&Vec3::new(
+            inp.x[0].clone(),
+            inp.x[1].clone(),
+            inp.x[2].clone(),
+        ));
+        inp.check(
+            &v.x,
+            |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).x,
+            &mut rng,
+            20,
+            "vx",
+        );
+        inp.check(
+            &v.y,
+            |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).y,
+            &mut rng,
+            20,
+            "vy",
+        );
+        inp.check(
+            &v.z,
+            |p| f64::vnoise3(&Vec3::new(p[0], p[1], p[2])).z,
+            &mut rng,
+            20,
+            "vz",
+        );
         // Deriv<Affine>: each component is the noise at its own point.
         let shift = 0.01;
-        let xs: [Deriv<Affine>; 3] =
-            core::array::from_fn(|k| Deriv::new(inp.x[k].clone(), inp.x[k].add_f32(shift), inp.x[k].clone()));
+        let xs: [Deriv<Affine>; 3] = core::array::from_fn(|k| {
+            Deriv::new(inp.x[k].clone(), inp.x[k].add_f32(shift), inp.x[k].clone())
+        });
         let d = Deriv::<Affine>::snoise_on(&xs, &Lattice::PLAIN);
-        inp.check(&d.fu, |p| f64::snoise_on(&[p[0] + shift as f64, p[1] + shift as f64, p[2] + shift as f64], &Lattice::PLAIN), &mut rng, 20, "deriv fu");
+        inp.check(
+            &d.fu,
+            |p| {
+                f64::snoise_on(
+                    &[
+                        p[0] + shift as f64,
+                        p[1] + shift as f64,
+                        p[2] + shift as f64,
+                    ],
+                    &Lattice::PLAIN,
+                )
+            },
+            &mut rng,
+            20,
+            "deriv fu",
+        );
         // Grad<Affine> with x_k = u (du = 1, dv = 0) on every axis: du = sum of partials.
-        let gs: [Grad<Affine>; 3] = core::array::from_fn(|k| Grad::new(inp.x[k].clone(), Affine::constant(1.0), Affine::constant(0.0)));
+        let gs: [Grad<Affine>; 3] = core::array::from_fn(|k| {
+            Grad::new(
+                inp.x[k].clone(),
+                Affine::constant(1.0),
+                Affine::constant(0.0),
+            )
+        });
         let g = Grad::<Affine>::snoise_on(&gs, &Lattice::PLAIN);
-        inp.check(&g.du, |p| f64::snoise_grad_on(p, &Lattice::PLAIN).1.iter().sum(), &mut rng, 20, "grad du");
+        inp.check(
+            &g.du,
+            |p| f64::snoise_grad_on(p, &Lattice::PLAIN).1.iter().sum(),
+            &mut rng,
+            20,
+            "grad du",
+        );
         assert!(g.dv.bounds().width() < 1e-300);
     }
 }
@@ -193,10 +282,10 @@ fn measure_methods() {
         ("many cells, r = 4", 3, 4.0, 4.0),
     ];
     let mut rng = Rng(2024);
-    println!("| box (3-D, 2 input symbols) | interval | paper | mean-value | cell-join | best |");
-    println!("|---|---|---|---|---|---|");
+    println!("| box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |");
+    println!("|---|---|---|---|---|---|---|");
     for (name, class, r0, r1) in rows {
-        let mut acc = [0.0f64; 9];
+        let mut acc = [0.0f64; 11];
         let n = 400;
         for _ in 0..n {
             let (mut c, _) = class_box::<3>(&mut rng, class);
@@ -209,7 +298,16 @@ fn measure_methods() {
             let inp = Input::new(&mut rng, c, r, 2);
             let ivs: [Interval; 3] = core::array::from_fn(|k| inp.x[k].bounds());
             acc[0] += Interval::snoise_on(&ivs, &Lattice::PLAIN).width();
-            for (j, m) in [Method::Paper, Method::MeanValue, Method::CellJoin, Method::Best].iter().enumerate() {
+            for (j, m) in [
+                Method::Paper,
+                Method::PaperJoin,
+                Method::MeanValue,
+                Method::CellJoin,
+                Method::Best,
+            ]
+            .iter()
+            .enumerate()
+            {
                 let y = snoise_affine(&inp.x, &Lattice::PLAIN, *m);
                 acc[1 + 2 * j] += 2.0 * y.radius();
                 acc[2 + 2 * j] += 2.0 * uncorrelated_radius(&y, &inp.x);
@@ -219,15 +317,114 @@ fn measure_methods() {
             *a /= n as f64;
         }
         println!(
-            "| {name} | {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} |",
-            acc[0], acc[1], acc[2], acc[3], acc[4], acc[5], acc[6], acc[7], acc[8]
+            "| {name} | {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} |",
+            acc[0], acc[1], acc[2], acc[3], acc[4], acc[5], acc[6], acc[7], acc[8], acc[9], acc[10]
         );
         // Best never keeps more uncorrelated width than the paper's method
         // (up to the sampling of the boxes: 2 %).
-        assert!(acc[8] <= acc[2] * 1.02 + 1e-15, "{name}: {acc:?}");
+        assert!(acc[10] <= acc[2] * 1.02 + 1e-15, "{name}: {acc:?}");
+        assert!(acc[10] <= acc[4] * 1.02 + 1e-15, "{name}: {acc:?}");
         if class == 2 && r0 < 0.1 {
             // Across a border the cross-cell forms keep the correlation.
-            assert!(acc[8] < 0.5 * acc[2], "{name}: {acc:?}");
+            assert!(
+                acc[10] < 0.5 * acc[2] && acc[10] < 0.5 * acc[4],
+                "{name}: {acc:?}"
+            );
         }
+    }
+}
+
+/// The affine noise gradient (cell polynomials' gradients with affine
+/// operations) against the interval gradient: total and free widths.
+#[test]
+fn affine_gradient_keeps_correlation() {
+    let mut rng = Rng(99);
+    for (class, r) in [(0u32, 1.0 / 512.0), (2, 1.0 / 512.0), (1, 0.05)] {
+        let (mut w_aff, mut f_aff, mut w_iv) = (0.0, 0.0, 0.0);
+        for _ in 0..200 {
+            let (mut c, _) = class_box::<3>(&mut rng, class);
+            if class == 2 {
+                for ck in c.iter_mut() {
+                    *ck = ck.round() + rng.range(-0.5, 0.5) * r;
+                }
+            }
+            let inp = Input::new(&mut rng, c, [r; 3], 2);
+            let (_, g) = Affine::snoise_grad_on(&inp.x, &Lattice::PLAIN);
+            let ivs: [Interval; 3] = core::array::from_fn(|k| inp.x[k].bounds());
+            let (_, gi) = Interval::snoise_grad_on(&ivs, &Lattice::PLAIN);
+            for k in 0..3 {
+                w_aff += 2.0 * g[k].radius();
+                f_aff += 2.0 * uncorrelated_radius(&g[k], &inp.x);
+                w_iv += gi[k].width();
+            }
+        }
+        println!("gradient, class {class}, r = {r}: affine width {w_aff:.3e} free {f_aff:.3e}, interval width {w_iv:.3e}");
+        assert!(f_aff <= w_iv * 1.0001, "class {class}");
+        // Inside a cell at texel size the affine gradient keeps most of its
+        // width correlated. (Next to a border the gradient is nearly constant,
+        // fade'' = 0 there, and both are already tight.)
+        if class == 0 {
+            assert!(f_aff < 0.1 * w_iv, "class {class}: {f_aff} vs {w_iv}");
+        }
+    }
+}
+
+/// The effect on the paper's worst case: `eroded`'s displacement magnitude
+/// `sum_{6 octaves} 4 |0.5 - noise(W size)| / size` (`= 2 |snoise| / size`)
+/// and its divided difference `(m(u + du) - m(u)) / du` over texels of a
+/// 512 x 512 texture on the unit sphere, with the noise of every octave by
+/// the paper's method and by `Best`. Prints the median widths.
+#[test]
+fn eroded_magnitude_and_its_derivative() {
+    fn magnitude(w: &[Affine; 3], method: Method) -> Affine {
+        let mut m = Affine::constant(0.0);
+        let mut size = 4.0f32;
+        for _ in 0..6 {
+            let q: [Affine; 3] = core::array::from_fn(|k| w[k].mul_f32(size));
+            let n = snoise_affine(&q, &Lattice::PLAIN, method).abs();
+            m += n.mul_f32(2.0 / size);
+            size *= 2.0;
+        }
+        m
+    }
+    let sphere = |u: &Affine, v: &Affine| -> [Affine; 3] {
+        let (th, ph) = (
+            u.mul_f32(std::f32::consts::TAU),
+            v.mul_f32(std::f32::consts::PI),
+        );
+        let s = ph.sin();
+        [s.clone() * th.cos(), s * th.sin(), ph.cos()]
+    };
+    let mut rng = Rng(512);
+    for res in [512.0f64, 2048.0] {
+        let du = 1.0 / res;
+        let mut rows: Vec<[f64; 4]> = Vec::new();
+        for _ in 0..150 {
+            let (u0, v0) = (
+                (rng.range(0.0, 511.0)).floor() * du,
+                (rng.range(40.0, 471.0)).floor() * du,
+            );
+            let mut r = [0.0; 4];
+            for (j, method) in [Method::Paper, Method::Best].iter().enumerate() {
+                // One pair of symbols per texel, shared by the three evaluations.
+                let (eu, ev) = (fresh_symbol(), fresh_symbol());
+                let u = Affine::from_terms(u0 + du / 2.0, [(eu, du / 2.0)]);
+                let v = Affine::from_terms(v0 + du / 2.0, [(ev, du / 2.0)]);
+                let m = magnitude(&sphere(&u, &v), *method);
+                let mu = magnitude(&sphere(&u.add_f32(du as f32), &v), *method);
+                let d = (mu - m.clone()).mul_f32(res as f32);
+                r[2 * j] = m.bounds().width();
+                r[2 * j + 1] = d.bounds().width();
+            }
+            rows.push(r);
+        }
+        let median = |k: usize| {
+            let mut v: Vec<f64> = rows.iter().map(|r| r[k]).collect();
+            v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            v[v.len() / 2]
+        };
+        let (mp, dp, mb, db) = (median(0), median(1), median(2), median(3));
+        println!("eroded at {res}^2, median widths: magnitude paper {mp:.3e} best {mb:.3e}; Du(magnitude) paper {dp:.3e} best {db:.3e}");
+        assert!(mb <= mp * 1.0001 && db < dp, "{mp} {mb} {dp} {db}");
     }
 }

@@ -49,7 +49,7 @@ fn region() -> Region {
 
 #[test]
 fn uniform_subexpressions_run_in_f32() {
-    assert!(
+    const _: () = assert!(
         affine_core::counter::ENABLED,
         "the op-counter feature is on for these tests"
     );

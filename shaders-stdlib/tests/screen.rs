@@ -100,3 +100,34 @@ fn a_region_inside_one_strip_takes_one_branch() {
     assert_eq!(a.oi.r.bounds().lo(), 1.0);
     assert_eq!(a.oi.r.bounds().hi(), 1.0);
 }
+
+#[test]
+fn dyn_shader_lists_and_shades_by_name() {
+    use shaders_stdlib::{DynShader, Interval};
+    let registry: Vec<Box<dyn DynShader>> = vec![
+        Box::new(Screen::default()),
+        Box::new(Screen {
+            density: 0.5,
+            ..Screen::default()
+        }),
+    ];
+    let lights = Lights::default();
+    let plane = Plane::default();
+    for sh in &registry {
+        assert_eq!(sh.name(), "screen");
+        assert_eq!(sh.needs(), Screen::NEEDS);
+        let (u, v) = (Interval::new(0.3, 0.31), Interval::new(0.6, 0.61));
+        let mut input = ShadeInput::new(plane.globals(&u, &v, DU, DV, sh.needs().read), &lights);
+        if let Some(l) = lights.first_direct() {
+            input.globals.l = l
+                .direction_from(&input.globals.p)
+                .unwrap_or(input.globals.l);
+        }
+        let r = sh.shade_interval(&input);
+        let p = sh.shade_f64(&ShadeInput::new(
+            plane.globals(&0.305f64, &0.605f64, DU, DV, sh.needs().read),
+            &lights,
+        ));
+        assert!(encloses(r.ci.r, p.ci.r), "{:?} vs {}", r.ci.r, p.ci.r);
+    }
+}

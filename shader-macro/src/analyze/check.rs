@@ -80,8 +80,16 @@ pub fn check_surface(
     }
     c.stmts(&def.body.stmts, &mut body, false);
     // Straight-line assignments made new versions: the outputs are the last ones.
-    let ci = c.implicit.iter().find(|(n, _)| n == "Ci").map_or(ci, |x| x.1);
-    let oi = c.implicit.iter().find(|(n, _)| n == "Oi").map_or(oi, |x| x.1);
+    let ci = c
+        .implicit
+        .iter()
+        .find(|(n, _)| n == "Ci")
+        .map_or(ci, |x| x.1);
+    let oi = c
+        .implicit
+        .iter()
+        .find(|(n, _)| n == "Oi")
+        .map_or(oi, |x| x.1);
     Shader {
         name: def.name.clone(),
         struct_name: Ident::new(&camel(&def.name.to_string()), def.name.span()),
@@ -240,7 +248,7 @@ impl Checker<'_> {
         let taken = self.vars.iter().any(|v| v.ident == base.as_str())
             || base.starts_with("__")
             || matches!(base.as_str(), "self" | "S" | "_");
-        let ident = if kind == VarKind::Temp {
+        let mut ident = if kind == VarKind::Temp {
             format!("__if{id}")
         } else if taken && self.prefix.is_empty() {
             format!("{base}_{id}")
@@ -249,6 +257,10 @@ impl Checker<'_> {
         } else {
             base
         };
+        // A user name may already look like a generated one (`x_5`).
+        while kind != VarKind::Temp && self.vars.iter().any(|v| v.ident == ident.as_str()) {
+            ident.push('_');
+        }
         let ident = syn::parse_str::<Ident>(&ident)
             .unwrap_or_else(|_| Ident::new(&format!("__v{id}"), span));
         let ident = Ident::new(&ident.to_string(), span);
@@ -375,7 +387,8 @@ impl Checker<'_> {
             },
         };
         let Some(init) = &l.init else {
-            self.errors.report(pi.ident.span(), Problem::LetWithoutValue(name.clone()));
+            self.errors
+                .report(pi.ident.span(), Problem::LetWithoutValue(name.clone()));
             // Bind it anyway so that its uses do not report more errors.
             let ty = declared.unwrap_or(Ty::Float);
             let v = self.new_var(&name, ty, true, VarKind::Local, pi.ident.span());
@@ -521,7 +534,9 @@ impl Checker<'_> {
             Some(op) => {
                 let cur = self.node(vty, id.span(), ExprKind::Var(var));
                 let cur = match comp {
-                    Some(c) => self.node(Ty::Float, left.range(), ExprKind::Field(Box::new(cur), c)),
+                    Some(c) => {
+                        self.node(Ty::Float, left.range(), ExprKind::Field(Box::new(cur), c))
+                    }
                     None => cur,
                 };
                 match self.arith(op, cur, rhs, span) {
@@ -544,7 +559,10 @@ impl Checker<'_> {
             let old = self.vars[var].clone();
             let new = self.new_var(&old.name, old.ty, true, VarKind::Local, id.span());
             self.vars[new].uniform_decl = old.uniform_decl;
-            out.push(Stmt::Let { var: new, init: value });
+            out.push(Stmt::Let {
+                var: new,
+                init: value,
+            });
             self.rebind(var, new);
             return;
         }
@@ -562,7 +580,9 @@ impl Checker<'_> {
         if self.implicit.iter().any(|(_, v)| *v == var) {
             return self.stack.is_empty() && self.scopes.len() == 1;
         }
-        self.scopes.last().is_some_and(|s| s.iter().any(|(_, v)| *v == var))
+        self.scopes
+            .last()
+            .is_some_and(|s| s.iter().any(|(_, v)| *v == var))
     }
 
     fn rebind(&mut self, old: VarId, new: VarId) {
@@ -651,7 +671,11 @@ impl Checker<'_> {
             );
         }
         let syn::Pat::Ident(pi) = &*f.pat else {
-            self.unsupported(f.pat.range(), "a pattern", "name the index: `for i in 0..n`");
+            self.unsupported(
+                f.pat.range(),
+                "a pattern",
+                "name the index: `for i in 0..n`",
+            );
             return;
         };
         let syn::Expr::Range(r) = &*f.expr else {
@@ -960,7 +984,8 @@ impl Checker<'_> {
                 }
                 let suggestion = suggest(&name, self.known_names().iter().map(|s| s.as_str()))
                     .map(str::to_string);
-                self.errors.report(span, Problem::UnknownName { name, suggestion });
+                self.errors
+                    .report(span, Problem::UnknownName { name, suggestion });
                 None
             }
         }

@@ -144,7 +144,8 @@ impl State<'_, '_> {
             ExprKind::Call(b, _) if b.is_derivative() => {
                 if !self.reported {
                     self.reported = true;
-                    self.errors.report(self.seed, Problem::NestedDerivative(under));
+                    self.errors
+                        .report(self.seed, Problem::NestedDerivative(under));
                 }
                 return;
             }
@@ -220,5 +221,18 @@ mod tests {
             surface a() { let d = Du(s); Ci = Du(d * 2.0); }
         });
         assert!(e.iter().any(|m| m.contains("itself a derivative")), "{e:?}");
+    }
+
+    #[test]
+    fn a_top_level_reassignment_is_a_new_version() {
+        // `N` on the right is the surface's; the new `N` is not in the cone.
+        let a = analyzed(quote::quote! {
+            surface a() { N = calculatenormal(P + N * sin(s)); Ci = color(N.x, 0.0, 0.0); }
+        });
+        let ns: Vec<usize> = (0..a.shader.vars.len())
+            .filter(|&v| a.shader.vars[v].name == "N")
+            .collect();
+        assert_eq!(ns.len(), 2);
+        assert!(a.cone.var[ns[0]] && !a.cone.var[ns[1]]);
     }
 }

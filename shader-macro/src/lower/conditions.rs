@@ -64,7 +64,11 @@ impl Emitter<'_> {
         let decide = |m: &TokenStream| quote!(<#t as #rt::Scalar>::decide(&#m));
         if self.node_level(e) == Level::U {
             let m = self.expr_at(e, level).tokens;
-            return Mask { truth: decide(&m), m, negated: false };
+            return Mask {
+                truth: decide(&m),
+                m,
+                negated: false,
+            };
         }
         match &e.kind {
             ExprKind::Cmp(op, l, r) => {
@@ -72,7 +76,11 @@ impl Emitter<'_> {
                 let negated = matches!(op, CmpOp::Lt | CmpOp::Gt);
                 if let Some(id) = self.cse.lookup(&key) {
                     let m = quote!(#id);
-                    return Mask { truth: decide(&m), m, negated };
+                    return Mask {
+                        truth: decide(&m),
+                        m,
+                        negated,
+                    };
                 }
                 let a = self.expr_at(l, level).tokens;
                 let b = self.expr_at(r, level).tokens;
@@ -83,18 +91,31 @@ impl Emitter<'_> {
                     CmpOp::Le | CmpOp::Gt => (a, b),
                     // Rejected by the uniformity analysis.
                     CmpOp::Eq | CmpOp::Ne => {
-                        let m = quote!(::core::compile_error!("shader!: internal error: varying equality"));
-                        return Mask { truth: m.clone(), m, negated: false };
+                        let m = quote!(::core::compile_error!(
+                            "shader!: internal error: varying equality"
+                        ));
+                        return Mask {
+                            truth: m.clone(),
+                            m,
+                            negated: false,
+                        };
                     }
                 };
                 let code = quote_spanned!(sp=> <#t as #rt::Scalar>::step(&#edge, &#x));
                 let m = self.temp(code, Some((key, reads(e))));
-                Mask { truth: decide(&m), m, negated }
+                Mask {
+                    truth: decide(&m),
+                    m,
+                    negated,
+                }
             }
             ExprKind::Unary(UnOp::Not, a) => {
                 // !c = 1 - c: flip the polarity.
                 let inner = self.mask(a, level);
-                Mask { negated: !inner.negated, ..inner }
+                Mask {
+                    negated: !inner.negated,
+                    ..inner
+                }
             }
             ExprKind::Logic(op, a, b) => {
                 let ma = self.mask(a, level);
@@ -103,7 +124,10 @@ impl Emitter<'_> {
                 let factor = |x: &Mask, flip: bool| -> (TokenStream, TokenStream) {
                     let (m, truth) = (&x.m, &x.truth);
                     if flip {
-                        (quote!(<#t as #rt::Scalar>::rsub_f32(&#m, 1.0f32)), quote!(#rt::lang::truth_not(#truth)))
+                        (
+                            quote!(<#t as #rt::Scalar>::rsub_f32(&#m, 1.0f32)),
+                            quote!(#rt::lang::truth_not(#truth)),
+                        )
                     } else {
                         (quote!(#m.clone()), truth.clone())
                     }
@@ -117,11 +141,19 @@ impl Emitter<'_> {
                 let (x, tx) = factor(&ma, flip_a);
                 let (y, ty) = factor(&mb, flip_b);
                 let m = self.temp(quote!((#x * #y)), None);
-                Mask { m, negated, truth: quote!(#rt::lang::truth_and(#tx, #ty)) }
+                Mask {
+                    m,
+                    negated,
+                    truth: quote!(#rt::lang::truth_and(#tx, #ty)),
+                }
             }
             _ => {
                 let m = self.expr_at(e, level).tokens;
-                Mask { truth: decide(&m), m, negated: false }
+                Mask {
+                    truth: decide(&m),
+                    m,
+                    negated: false,
+                }
             }
         }
     }

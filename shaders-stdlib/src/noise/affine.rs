@@ -11,7 +11,8 @@
 //! - spanning two cells on some axes, the input is clamped to each covered
 //!   cell, evaluated there, and the cells' ranges are combined (their hull, as a
 //!   form with one fresh symbol: the correlation with the input is lost here,
-//!   which is the weakness the paper reports for `eroded`);
+//!   which is the weakness the paper reports for `eroded`); [`Method::PaperJoin`]
+//!   combines the clamped cells' forms by [`join`] instead;
 //! - spanning more cells: the proved full range `[-1, 1]` of `snoise`.
 //!
 //! # The cross-cell mean-value form ([`Method::MeanValue`])
@@ -32,19 +33,51 @@
 //! rounding of `n(c)` go into one fresh symbol. Its overestimate is
 //! `sum_k rad(J_k) r_k`, second order in the box size.
 //!
+//! # The cross-cell join ([`Method::CellJoin`])
+//! Up to two cells per axis: in each touched cell the cell's polynomial (the
+//! formula with the *unclamped* fade polynomial, [`fade_chebyshev`] with
+//! `clamp = false`) is evaluated with affine operations on the unclamped
+//! input, giving a form valid over the whole box that equals the noise on the
+//! cell's part of it; the forms are merged by [`join`] (common part over the
+//! input symbols, one fresh symbol for the largest deviation). The noise is
+//! C2, so neighbouring polynomials differ by `O(d^3)` near their border.
+//!
 //! # The choice ([`Method::Best`], the default)
-//! Both are sound; `Best` computes both where the paper's method applies and
-//! keeps the one with the smaller *uncorrelated* part (the coefficients of the
-//! fresh symbols: what survives in `noise(x) - noise(x)`-style differences such
-//! as divided differences), breaking near-ties by total radius, and falls back
-//! to the full range when that is narrower.
+//! All are sound. `Best` evaluates the candidates that apply (inside one cell:
+//! the affine formula; up to two cells per axis: the mean-value form and the
+//! cell join; beyond: the mean-value form) plus the interval range of the box
+//! as a one-symbol form, and keeps the one with the smallest *uncorrelated*
+//! part (the coefficients of symbols that are not the input's: what survives
+//! in `noise(x) - noise(x)`-style differences such as divided differences),
+//! breaking ties by total radius.
 //!
 //! # Measured (`tests/noise_affine.rs`, `measure_methods`; 3-D snoise, 400 random boxes per row)
+//! Each cell: mean width / mean free width.
 //! Widths are `2 * radius` of the result in snoise units; "free" is the width of
 //! the part not correlated with the input (`snoise(x) - snoise(x)` for two
-//! evaluations is twice it). Box: `c + r e` per axis, one shared 3-symbol input.
+//! evaluations is twice it). Each input coordinate is `c_k + a_k1 e1 + a_k2 e2` with
+//! `|a_k1| + |a_k2| = r` (a surface-like input: three coordinates, two symbols).
 //!
-//! MEASURED_TABLE
+//! | box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |
+//! |---|---|---|---|---|---|---|
+//! | in one cell, r = 1/512 | 6.69e-3 | 4.14e-3 / 4.12e-5 | 4.14e-3 / 4.12e-5 | 4.33e-3 / 2.34e-4 | 4.14e-3 / 4.12e-5 | 4.14e-3 / 4.12e-5 |
+//! | in one cell, r = 0.05 | 3.55e-1 | 1.46e-1 / 3.94e-2 | 1.46e-1 / 3.82e-2 | 3.06e-1 / 1.94e-1 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 |
+//! | 2 cells/axis, r = 1/512 | 7.54e-3 | 7.12e-3 / 7.12e-3 | 8.54e-3 / 7.02e-3 | 4.82e-3 / 8.42e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.59e-7 |
+//! | 2 cells/axis, r = 0.05 | 1.96e-1 | 1.85e-1 / 1.85e-1 | 2.21e-1 / 1.82e-1 | 1.40e-1 / 1.63e-2 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.98e-3 |
+//! | 2 cells/axis, r = 0.25 | 1.17e0 | 1.30e0 / 1.30e0 | 1.47e0 / 1.29e0 | 2.00e0 / 2.00e0 | 5.54e0 / 4.67e0 | 1.17e0 / 1.17e0 |
+//! | 3-4 cells/axis, r = 1.2 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
+//! | many cells, r = 4 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
+//!
+//! Reading it: inside a cell the affine formula is best (the mean-value
+//! form's interval gradient overestimates); across one border the paper
+//! loses all correlation (free = width; joining the clamped cells instead of
+//! hulling them does not help, the clamp itself is where it goes), while both
+//! cross-cell forms keep it:
+//! at texel size the free width drops from `7.1e-3` to `4.6e-7` (15000 times)
+//! and the total width from `7.1e-3` to `4.8e-3`; at `r = 0.05` free width
+//! drops 20 times. For boxes of a quarter cell and more, correlation is lost
+//! anyway and the interval range (hull over the cells of the intersected
+//! natural and mean-value enclosures) is the tightest, which `Best` picks.
 //!
 //! [`Affine`]: affine_core::affine::Affine
 
@@ -62,8 +95,10 @@ use super::{Noise, NoiseGradient};
 /// Which affine noise construction to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
-    /// The paper's section 3.2 (see the module docs).
+    /// The paper's section 3.2 (see the module docs): clamp per cell, hull.
     Paper,
+    /// The paper's clamping per cell, the cells combined by [`join`].
+    PaperJoin,
     /// The cross-cell mean-value form.
     MeanValue,
     /// The cross-cell join of per-cell polynomial evaluations (up to two
@@ -120,7 +155,12 @@ pub fn fade_chebyshev(a: f64, b: f64, clamp: bool) -> (f64, f64, f64) {
     }
     // Critical points of fade(t) - alpha t: t (1 - t) = ±q, q = sqrt(alpha/30),
     // so t = 1/2 ± sqrt(1/4 ∓ q); each root enclosed with outward-rounded sqrt.
-    let q_lo = (alpha / 30.0).next_down().max(0.0).sqrt().next_down().max(0.0);
+    let q_lo = (alpha / 30.0)
+        .next_down()
+        .max(0.0)
+        .sqrt()
+        .next_down()
+        .max(0.0);
     let q_hi = (alpha / 30.0).next_up().sqrt().next_up();
     let mut roots: [(f64, f64); 4] = [(1.0, 0.0); 4];
     if q_lo <= 0.25 {
@@ -135,7 +175,11 @@ pub fn fade_chebyshev(a: f64, b: f64, clamp: bool) -> (f64, f64, f64) {
         roots[2] = (0.5 - s_hi, 0.5 - s_lo);
         roots[3] = (0.5 + s_lo, 0.5 + s_hi);
     }
-    let (dom_lo, dom_hi) = if clamp { (a.max(0.0), b.min(1.0)) } else { (a, b) };
+    let (dom_lo, dom_hi) = if clamp {
+        (a.max(0.0), b.min(1.0))
+    } else {
+        (a, b)
+    };
     for (tl, th) in roots {
         let (tl, th) = (tl.next_down().max(dom_lo), th.next_up().min(dom_hi));
         if tl <= th {
@@ -188,7 +232,7 @@ fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: 
         for k in 0..D {
             if g[k] != 0.0 {
                 let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
-                s = s + d.mul_f32(g[k]);
+                s += d.mul_f32(g[k]);
             }
         }
         v.push(s);
@@ -212,7 +256,12 @@ struct Boxed<const D: usize> {
 }
 
 fn boxed<const D: usize>(p: &[Affine; D]) -> Boxed<D> {
-    let mut b = Boxed { lo: [0.0; D], hi: [0.0; D], dec: Decoration::Defined, entire: false };
+    let mut b = Boxed {
+        lo: [0.0; D],
+        hi: [0.0; D],
+        dec: Decoration::Defined,
+        entire: false,
+    };
     for k in 0..D {
         let iv = p[k].bounds();
         b.lo[k] = iv.lo();
@@ -223,8 +272,14 @@ fn boxed<const D: usize>(p: &[Affine; D]) -> Boxed<D> {
     b
 }
 
-/// The paper's affine snoise (see the module docs).
-pub fn snoise_paper<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
+/// The paper's affine snoise (see the module docs): clamp to each covered
+/// cell, evaluate, and combine the cells by their hull (`join = false`, the
+/// paper's "combine the ranges") or by [`join`] (`join = true`).
+pub fn snoise_paper<const D: usize>(
+    p: &[Affine; D],
+    lattice: &Lattice<D>,
+    join_cells: bool,
+) -> Affine {
     let bx = boxed(p);
     if bx.entire {
         return full(bx.dec);
@@ -236,43 +291,46 @@ pub fn snoise_paper<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Af
     if cnt.iter().any(|&c| c > 2) {
         return full(bx.dec);
     }
-    let single = cnt.iter().all(|&c| c == 1);
-    let mut hull: Option<R> = None;
-    let mut one: Option<Affine> = None;
+    let inv = Affine::constant(INV_BOUND[D - 1]);
+    let mut forms: Vec<Affine> = Vec::with_capacity(1 << D);
     let mut ok = true;
     for_each_cell(&cells, |i| {
         let mut t: [Affine; D] = core::array::from_fn(|_| Affine::constant(0.0));
         for k in 0..D {
             let fi = i[k] as f64;
+            // `Scalar::clamp` takes f32 limits: exact below 2^24.
             if fi.abs() > 1.6e7 {
                 ok = false;
                 return;
             }
-            let xk = if cnt[k] == 2 { p[k].clamp(fi as f32, (fi + 1.0) as f32) } else { p[k].clone() };
+            let xk = if cnt[k] == 2 {
+                p[k].clamp(fi as f32, (fi + 1.0) as f32)
+            } else {
+                p[k].clone()
+            };
             t[k] = xk - Affine::constant(fi);
         }
         let w = lattice.cell(i);
-        let r = formula_in_cell(&w, &t, true).mul_f32(INV_BOUND[D - 1] as f32);
-        if single {
-            one = Some(r);
-        } else {
-            let b = r.bounds();
-            let e = R::new(b.lo(), b.hi());
-            hull = Some(hull.map_or(e, |h| h.hull(e)));
-        }
+        forms.push(formula_in_cell(&w, &t, true) * inv.clone());
     });
     if !ok {
         return full(bx.dec);
     }
-    // `mul_f32` by the f32 rounding of 1/B: correct it to exactly 1/B.
-    let fix = INV_BOUND[D - 1] / (INV_BOUND[D - 1] as f32) as f64;
-    match (one, hull) {
-        (Some(a), _) => (a * Affine::constant(fix)).with_decoration(bx.dec),
-        (None, Some(h)) => {
-            let h = h.scale(fix).clamp(-1.0, 1.0);
-            from_r(h, bx.dec)
-        }
-        (None, None) => full(bx.dec),
+    if forms.len() == 1 {
+        return forms.swap_remove(0).with_decoration(bx.dec);
+    }
+    if join_cells {
+        return join(&forms, &input_symbols(p), bx.dec);
+    }
+    let mut hull: Option<R> = None;
+    for f in forms.iter() {
+        let b = f.bounds();
+        let e = R::new(b.lo(), b.hi());
+        hull = Some(hull.map_or(e, |h| h.hull(e)));
+    }
+    match hull {
+        Some(h) => from_r(h.clamp(-1.0, 1.0), bx.dec),
+        None => full(bx.dec),
     }
 }
 
@@ -313,7 +371,8 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
     for t in terms.iter() {
         radius_bound = add_up(radius_bound, t.1.abs());
     }
-    if !(radius_bound < 1.0 + z0.abs()) || !err.is_finite() {
+    // (NaN-safe: a NaN bound also takes the full range.)
+    if radius_bound.is_nan() || radius_bound >= 1.0 + z0.abs() || !err.is_finite() {
         // The full range [-1, 1] is narrower.
         return full(bx.dec);
     }
@@ -323,7 +382,10 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
 
 /// The input symbols of a box (sorted, unique).
 fn input_symbols<const D: usize>(p: &[Affine; D]) -> Vec<Symbol> {
-    let mut v: Vec<Symbol> = p.iter().flat_map(|x| x.terms().iter().map(|t| t.0)).collect();
+    let mut v: Vec<Symbol> = p
+        .iter()
+        .flat_map(|x| x.terms().iter().map(|t| t.0))
+        .collect();
     v.sort_unstable();
     v.dedup();
     v
@@ -356,7 +418,10 @@ pub fn join(forms: &[Affine], inputs: &[Symbol], dec: Decoration) -> Affine {
         0.5 * lo + 0.5 * hi
     };
     let l0 = mid(&mut forms.iter().map(|f| f.center()));
-    let ls: Vec<f64> = inputs.iter().map(|&s| mid(&mut forms.iter().map(|f| coef(f, s)))).collect();
+    let ls: Vec<f64> = inputs
+        .iter()
+        .map(|&s| mid(&mut forms.iter().map(|f| coef(f, s))))
+        .collect();
     let mut dev = 0.0f64;
     for f in forms {
         let mut d = abs_diff_up(f.center(), l0);
@@ -370,7 +435,12 @@ pub fn join(forms: &[Affine], inputs: &[Symbol], dec: Decoration) -> Affine {
         }
         dev = dev.max(d);
     }
-    let mut terms: Vec<(Symbol, f64)> = inputs.iter().copied().zip(ls).filter(|t| t.1 != 0.0).collect();
+    let mut terms: Vec<(Symbol, f64)> = inputs
+        .iter()
+        .copied()
+        .zip(ls)
+        .filter(|t| t.1 != 0.0)
+        .collect();
     terms.push((fresh_symbol(), dev));
     Affine::from_terms(l0, terms).with_decoration(dec)
 }
@@ -419,9 +489,14 @@ pub fn uncorrelated_radius<const D: usize>(y: &Affine, inputs: &[Affine; D]) -> 
 }
 
 /// Affine snoise by the chosen method.
-pub fn snoise_affine<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>, method: Method) -> Affine {
+pub fn snoise_affine<const D: usize>(
+    p: &[Affine; D],
+    lattice: &Lattice<D>,
+    method: Method,
+) -> Affine {
     match method {
-        Method::Paper => snoise_paper(p, lattice),
+        Method::Paper => snoise_paper(p, lattice, false),
+        Method::PaperJoin => snoise_paper(p, lattice, true),
         Method::MeanValue => snoise_mean_value(p, lattice),
         Method::CellJoin => snoise_cell_join(p, lattice),
         Method::Best => {
@@ -429,24 +504,58 @@ pub fn snoise_affine<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>, meth
             if bx.entire {
                 return full(bx.dec);
             }
-            // The cheap rigorous range (outward-rounded interval evaluation,
-            // `range::snoise_box`) as a form with one fresh symbol: the
-            // fallback whenever a correlated form keeps more free width.
-            let iv = from_r(snoise_box(&bx.lo, &bx.hi, lattice), bx.dec);
-            let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
-                return pick(p, [Some(snoise_mean_value(p, lattice)), None, Some(iv)]);
-            };
-            let cnt = counts(&cells);
-            if cnt.iter().all(|&n| n == 1) {
+            let cells = box_cells(&bx.lo, &bx.hi);
+            let cand = match cells.map(|c| counts(&c)) {
                 // Inside one cell the affine formula beats the mean-value form
                 // (measured, every row of the table).
-                return pick(p, [Some(snoise_cell_join(p, lattice)), None, Some(iv)]);
+                Some(cnt) if cnt.iter().all(|&n| n == 1) => snoise_cell_join(p, lattice),
+                Some(cnt) if cnt.iter().all(|&n| n <= 2) => pick(
+                    p,
+                    [
+                        Some(snoise_mean_value(p, lattice)),
+                        Some(snoise_cell_join(p, lattice)),
+                    ],
+                ),
+                _ => snoise_mean_value(p, lattice),
+            };
+            // The interval range of the box as a one-symbol form is the
+            // fallback when a correlated form keeps more free width than it.
+            // Any sound enclosure is at least half the spread of a few point
+            // values wide, so when the candidate's free part is below that
+            // the (costly) interval evaluation cannot win and is skipped.
+            if uncorrelated_radius(&cand, p) <= spread_lower_bound(&bx, lattice) {
+                return cand;
             }
-            let mv = snoise_mean_value(p, lattice);
-            let cj = if cnt.iter().all(|&n| n <= 2) { Some(snoise_cell_join(p, lattice)) } else { None };
-            pick(p, [Some(mv), cj, Some(iv)])
+            let iv = from_r(snoise_box(&bx.lo, &bx.hi, lattice), bx.dec);
+            pick(p, [Some(cand), Some(iv)])
         }
     }
+}
+
+/// Half the spread of `snoise` over the corners of the box (and the
+/// centre), minus a margin for the point rounding: a lower bound of the
+/// radius of any enclosure. (It only steers the choice, never soundness.)
+fn spread_lower_bound<const D: usize>(bx: &Boxed<D>, lattice: &Lattice<D>) -> f64 {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let corners = if D <= 2 { 1usize << D } else { 4 };
+    for c in 0..corners {
+        // Up to 4 corners: the main diagonal and the one with alternating ends.
+        let pick_hi = |k: usize| match c {
+            0 => false,
+            1 => true,
+            2 => k % 2 == 0,
+            _ => k % 2 == 1,
+        };
+        let q: [f64; D] = core::array::from_fn(|k| if pick_hi(k) { bx.hi[k] } else { bx.lo[k] });
+        let v = <f64 as Noise>::snoise_on(&q, lattice);
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    let q: [f64; D] = core::array::from_fn(|k| 0.5 * bx.lo[k] + 0.5 * bx.hi[k]);
+    let v = <f64 as Noise>::snoise_on(&q, lattice);
+    lo = lo.min(v);
+    hi = hi.max(v);
+    (0.5 * (hi - lo) - 1e-12).max(0.0)
 }
 
 /// The candidate with the least uncorrelated radius, then the least radius.
@@ -479,15 +588,90 @@ impl Noise for Affine {
     }
 }
 
+/// The raw formula's gradient in one cell with affine operations, on the
+/// unclamped local coordinates (the cell polynomial's gradient, valid over the
+/// whole box): the reduction of [`perlin::raw_grad_in_cell`](super::perlin::raw_grad_in_cell)
+/// with `fade'(t) = 30 (t (1 - t))^2` from affine products and the dedicated square.
+fn formula_grad_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D]) -> [Affine; D] {
+    let u: [Affine; D] = core::array::from_fn(|k| fade_affine_with(&t[k], false));
+    let du: [Affine; D] =
+        core::array::from_fn(|k| (t[k].clone() * t[k].rsub_f32(1.0)).sqr().mul_f32(30.0));
+    let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
+    let n = 1usize << D;
+    let mut v: Vec<Affine> = Vec::with_capacity(n);
+    let mut gr: Vec<[Affine; D]> = Vec::with_capacity(n);
+    let hs = Lattice::<D>::corner_hashes(w);
+    for &h in hs.iter().take(n) {
+        let g = gradient::<D>(h);
+        let b = v.len();
+        let mut s = Affine::constant(0.0);
+        for k in 0..D {
+            if g[k] != 0.0 {
+                let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
+                s += d.mul_f32(g[k]);
+            }
+        }
+        v.push(s);
+        gr.push(core::array::from_fn(|k| Affine::constant(g[k] as f64)));
+    }
+    let mut m = n;
+    for k in 0..D {
+        m /= 2;
+        for j in 0..m {
+            let (a, b) = (v[2 * j].clone(), v[2 * j + 1].clone());
+            let mut gj: [Affine; D] = core::array::from_fn(|l| {
+                let (ga, gb) = (&gr[2 * j][l], &gr[2 * j + 1][l]);
+                ga.clone() + u[k].clone() * (gb.clone() - ga.clone())
+            });
+            gj[k] = gj[k].clone() + du[k].clone() * (b.clone() - a.clone());
+            v[j] = a.clone() + u[k].clone() * (b - a);
+            gr[j] = gj;
+        }
+    }
+    gr.swap_remove(0)
+}
+
 impl NoiseGradient for Affine {
-    /// The value as [`Noise::snoise_on`]; the gradient components as forms
-    /// enclosing the interval gradient over the box (fresh symbols).
+    /// The value as [`Noise::snoise_on`]. The gradient: up to two cells per
+    /// axis, each cell polynomial's gradient evaluated with affine operations
+    /// (and [`join`]ed across cells), which keeps the correlation with the
+    /// input symbols; beside it the interval gradient over the box as a form
+    /// with one fresh symbol; per component the one with the smaller
+    /// uncorrelated part. Beyond two cells per axis: the interval gradient.
     fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
         let v = Self::snoise_on(p, lattice);
         let bx = boxed(p);
         let inv = INV_BOUND[D - 1];
         let j = raw_grad_box(&bx.lo, &bx.hi, lattice);
-        (v, core::array::from_fn(|k| from_r(j[k].scale(inv), bx.dec)))
+        let iv: [Affine; D] = core::array::from_fn(|k| from_r(j[k].scale(inv), bx.dec));
+        if bx.entire {
+            return (v, iv);
+        }
+        let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
+            return (v, iv);
+        };
+        if counts(&cells).iter().any(|&c| c > 2) {
+            return (v, iv);
+        }
+        let invf = Affine::constant(inv);
+        let mut per_cell: Vec<[Affine; D]> = Vec::with_capacity(1 << D);
+        for_each_cell(&cells, |i| {
+            let t: [Affine; D] =
+                core::array::from_fn(|k| p[k].clone() - Affine::constant(i[k] as f64));
+            let g = formula_grad_in_cell(&lattice.cell(i), &t);
+            per_cell.push(core::array::from_fn(|k| g[k].clone() * invf.clone()));
+        });
+        let syms = input_symbols(p);
+        let grads: [Affine; D] = core::array::from_fn(|k| {
+            let forms: Vec<Affine> = per_cell.iter().map(|g| g[k].clone()).collect();
+            let a = if forms.len() == 1 {
+                forms[0].clone().with_decoration(bx.dec)
+            } else {
+                join(&forms, &syms, bx.dec)
+            };
+            pick(p, [Some(a), Some(iv[k].clone())])
+        });
+        (v, grads)
     }
 }
 
@@ -514,7 +698,10 @@ mod tests {
                     worst = worst.max(e);
                 }
                 // Tight: the sampled error reaches most of delta (or delta is tiny).
-                assert!(worst >= 0.9 * de - 1e-12, "a={a} b={b} worst={worst} delta={de}");
+                assert!(
+                    worst >= 0.9 * de - 1e-12,
+                    "a={a} b={b} worst={worst} delta={de}"
+                );
             }
         }
     }

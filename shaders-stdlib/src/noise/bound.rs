@@ -130,7 +130,13 @@ pub struct Proof {
 fn comps(b: usize, t: &[R]) -> Vec<R> {
     t.iter()
         .enumerate()
-        .map(|(k, &tk)| if (b >> k) & 1 == 1 { R::point(1.0) - tk } else { tk })
+        .map(|(k, &tk)| {
+            if (b >> k) & 1 == 1 {
+                R::point(1.0) - tk
+            } else {
+                tk
+            }
+        })
         .collect()
 }
 
@@ -141,7 +147,10 @@ fn top_set(a: &[R], kk: usize) -> Option<Vec<usize>> {
     idx.sort_by(|&i, &j| a[j].mid().partial_cmp(&a[i].mid()).unwrap());
     let (top, rest) = idx.split_at(kk);
     let min_top = top.iter().map(|&i| a[i].lo).fold(f64::INFINITY, f64::min);
-    let max_rest = rest.iter().map(|&i| a[i].hi).fold(f64::NEG_INFINITY, f64::max);
+    let max_rest = rest
+        .iter()
+        .map(|&i| a[i].hi)
+        .fold(f64::NEG_INFINITY, f64::max);
     if min_top >= max_rest {
         Some(top.to_vec())
     } else {
@@ -171,10 +180,17 @@ fn f_at(t: &[f64]) -> R {
         let mut hi: Vec<f64> = a.iter().map(|x| x.hi).collect();
         let m = R::new(top_sum(&mut lo, kk), top_sum(&mut hi, kk));
         // Round the sums outward too.
-        let m = R::new(m.lo - m.lo.abs() * 1e-15 - 1e-300, m.hi + m.hi.abs() * 1e-15 + 1e-300);
+        let m = R::new(
+            m.lo - m.lo.abs() * 1e-15 - 1e-300,
+            m.hi + m.hi.abs() * 1e-15 + 1e-300,
+        );
         let mut w = R::point(1.0);
         for k in 0..d {
-            w = w * if (b >> k) & 1 == 1 { u[k] } else { R::point(1.0) - u[k] };
+            w = w * if (b >> k) & 1 == 1 {
+                u[k]
+            } else {
+                R::point(1.0) - u[k]
+            };
         }
         s = s + w * m;
     }
@@ -202,7 +218,11 @@ fn ub_multilinear(t: &[R]) -> f64 {
             let mut w = R::point(1.0);
             for k in 0..d {
                 let uk = R::point(if (v >> k) & 1 == 1 { u[k].hi } else { u[k].lo });
-                w = w * if (b >> k) & 1 == 1 { uk } else { R::point(1.0) - uk };
+                w = w * if (b >> k) & 1 == 1 {
+                    uk
+                } else {
+                    R::point(1.0) - uk
+                };
             }
             s = s + w * R::point(mb);
         }
@@ -233,17 +253,22 @@ fn ub_mean_value(t: &[R]) -> Option<f64> {
             let mut w = R::point(1.0);
             let mut dw = R::point(1.0);
             for k in 0..d {
-                let wk = if (b >> k) & 1 == 1 { u[k] } else { R::point(1.0) - u[k] };
-                w = w * wk;
-                dw = dw * if k == j {
-                    if (b >> k) & 1 == 1 {
-                        du[k]
-                    } else {
-                        -du[k]
-                    }
+                let wk = if (b >> k) & 1 == 1 {
+                    u[k]
                 } else {
-                    wk
+                    R::point(1.0) - u[k]
                 };
+                w = w * wk;
+                dw = dw
+                    * if k == j {
+                        if (b >> k) & 1 == 1 {
+                            du[k]
+                        } else {
+                            -du[k]
+                        }
+                    } else {
+                        wk
+                    };
             }
             let dl = if sets[b].contains(&j) {
                 if (b >> j) & 1 == 1 {
@@ -329,7 +354,12 @@ pub fn prove_max_bound(d: usize, candidate: f64, min_width: f64) -> Proof {
         stack.push(a);
         stack.push(b);
     }
-    Proof { proved: true, boxes, best, failed_at: None }
+    Proof {
+        proved: true,
+        boxes,
+        best,
+        failed_at: None,
+    }
 }
 
 #[cfg(test)]

@@ -24,11 +24,19 @@ fn parts<S: Clone, const D: usize>(p: &[Deriv<S>; D]) -> [[S; D]; 3] {
 impl<S: Noise> Noise for Deriv<S> {
     fn snoise_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> Self {
         let [f, fu, fv] = parts(p);
-        Deriv::new(S::snoise_on(&f, lattice), S::snoise_on(&fu, lattice), S::snoise_on(&fv, lattice))
+        Deriv::new(
+            S::snoise_on(&f, lattice),
+            S::snoise_on(&fu, lattice),
+            S::snoise_on(&fv, lattice),
+        )
     }
     fn cellnoise_on<const D: usize>(p: &[Self; D]) -> Self {
         let [f, fu, fv] = parts(p);
-        Deriv::new(S::cellnoise_on(&f), S::cellnoise_on(&fu), S::cellnoise_on(&fv))
+        Deriv::new(
+            S::cellnoise_on(&f),
+            S::cellnoise_on(&fu),
+            S::cellnoise_on(&fv),
+        )
     }
 }
 

@@ -21,12 +21,20 @@ use super::Noise;
 
 /// `sum_{i < octaves} gain^i`, the bound of `|fbm|` and of `turbulence`.
 pub fn amplitude_sum(octaves: u32, gain: f32) -> f64 {
-    (0..octaves).map(|i| (gain as f64).abs().powi(i as i32)).sum()
+    (0..octaves)
+        .map(|i| (gain as f64).abs().powi(i as i32))
+        .sum()
 }
 
 #[inline]
 fn octave<S: Noise, const D: usize>(p: &[S; D], freq: f32) -> S {
-    let q: [S; D] = core::array::from_fn(|k| if freq == 1.0 { p[k].clone() } else { p[k].mul_f32(freq) });
+    let q: [S; D] = core::array::from_fn(|k| {
+        if freq == 1.0 {
+            p[k].clone()
+        } else {
+            p[k].mul_f32(freq)
+        }
+    });
     S::snoise_on(&q, &Lattice::PLAIN)
 }
 
@@ -50,7 +58,12 @@ pub fn fbm<S: Noise, const D: usize>(p: &[S; D], octaves: u32, lacunarity: f32, 
 }
 
 /// Turbulence: the sum of `|snoise|` over octaves, in `[0, amplitude_sum]`.
-pub fn turbulence<S: Noise, const D: usize>(p: &[S; D], octaves: u32, lacunarity: f32, gain: f32) -> S {
+pub fn turbulence<S: Noise, const D: usize>(
+    p: &[S; D],
+    octaves: u32,
+    lacunarity: f32,
+    gain: f32,
+) -> S {
     let mut sum = S::cst(0.0);
     let (mut amp, mut freq) = (1.0f32, 1.0f32);
     for _ in 0..octaves {
@@ -65,11 +78,21 @@ pub fn turbulence<S: Noise, const D: usize>(p: &[S; D], octaves: u32, lacunarity
 /// [`fbm`] of a point.
 #[inline]
 pub fn fbm3<S: Noise>(p: &Vec3<S>, octaves: u32, lacunarity: f32, gain: f32) -> S {
-    fbm(&[p.x.clone(), p.y.clone(), p.z.clone()], octaves, lacunarity, gain)
+    fbm(
+        &[p.x.clone(), p.y.clone(), p.z.clone()],
+        octaves,
+        lacunarity,
+        gain,
+    )
 }
 
 /// [`turbulence`] of a point.
 #[inline]
 pub fn turbulence3<S: Noise>(p: &Vec3<S>, octaves: u32, lacunarity: f32, gain: f32) -> S {
-    turbulence(&[p.x.clone(), p.y.clone(), p.z.clone()], octaves, lacunarity, gain)
+    turbulence(
+        &[p.x.clone(), p.y.clone(), p.z.clone()],
+        octaves,
+        lacunarity,
+        gain,
+    )
 }

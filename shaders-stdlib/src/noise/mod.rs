@@ -13,8 +13,10 @@
 //! | [`fractal::turbulence3`], [`fractal::fbm3`] | | sums over octaves with lacunarity and gain |
 //!
 //! `B_D` is a *proved* bound of the raw noise (see [`bound`]): `B = 1/2, 1,
-//! 1.0364, 1.545` for `D = 1..4`, so the full range is really used (the 3-D
-//! noise reaches `[0.0001, 0.9999]`), and no value can leave `[0, 1]`.
+//! 1.0364, 1.545` for `D = 1..4`, so no value can leave `[0, 1]`, and the range
+//! is well used: dense sampling reaches 100 %, 98 %, 97 % and 70 % of the
+//! bound in 1-, 2-, 3- and 4-D (in 4-D no cell of the permutation realises
+//! the worst gradient assignment).
 //!
 //! # Over ranges (the paper's section 3.2, and beyond)
 //! The [`Interval`] and [`Affine`] implementations enclose the noise of every
@@ -46,6 +48,10 @@
 //! [`Deriv<S>`]: affine_core::Deriv
 //! [`Grad<S>`]: affine_core::Grad
 
+// Per-axis data lives in parallel fixed-size arrays (`[f64; D]`, `[R; D]`,
+// `[Affine; D]`); index loops over `0..D` read more clearly than zips of three.
+#![allow(clippy::needless_range_loop)]
+
 use affine_core::{Scalar, Vec3};
 
 pub mod affine;
@@ -54,8 +60,8 @@ mod carriers;
 pub mod cell;
 pub mod cellnoise;
 pub mod fractal;
-pub mod perlin;
 pub mod periodic;
+pub mod perlin;
 mod point;
 pub mod range;
 pub mod rig;
@@ -97,7 +103,7 @@ pub trait Noise: Scalar {
     /// 1-D noise in `[0, 1]`.
     #[inline]
     fn noise1(x: &Self) -> Self {
-        Self::noise_on(&[x.clone()], &Lattice::PLAIN)
+        Self::noise_on(core::array::from_ref(x), &Lattice::PLAIN)
     }
     /// 2-D noise in `[0, 1]`.
     #[inline]
@@ -112,13 +118,16 @@ pub trait Noise: Scalar {
     /// 4-D noise of a point and a float (RenderMan's `noise(point, float)`), in `[0, 1]`.
     #[inline]
     fn noise4(p: &Vec3<Self>, w: &Self) -> Self {
-        Self::noise_on(&[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()], &Lattice::PLAIN)
+        Self::noise_on(
+            &[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()],
+            &Lattice::PLAIN,
+        )
     }
 
     /// 1-D signed noise in `[-1, 1]`.
     #[inline]
     fn snoise1(x: &Self) -> Self {
-        Self::snoise_on(&[x.clone()], &Lattice::PLAIN)
+        Self::snoise_on(core::array::from_ref(x), &Lattice::PLAIN)
     }
     /// 2-D signed noise in `[-1, 1]`.
     #[inline]
@@ -133,7 +142,10 @@ pub trait Noise: Scalar {
     /// 4-D signed noise in `[-1, 1]`.
     #[inline]
     fn snoise4(p: &Vec3<Self>, w: &Self) -> Self {
-        Self::snoise_on(&[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()], &Lattice::PLAIN)
+        Self::snoise_on(
+            &[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()],
+            &Lattice::PLAIN,
+        )
     }
 
     /// Vector-valued noise of a point (RenderMan's `vector noise(point)`): three
@@ -182,7 +194,7 @@ pub trait Noise: Scalar {
     /// 1-D cell noise in `[0, 1)`.
     #[inline]
     fn cellnoise1(x: &Self) -> Self {
-        Self::cellnoise_on(&[x.clone()])
+        Self::cellnoise_on(core::array::from_ref(x))
     }
     /// 2-D cell noise in `[0, 1)`.
     #[inline]
@@ -204,7 +216,7 @@ pub trait Noise: Scalar {
     /// (period rounded to an integer `>= 1`, as RenderMan requires integers).
     #[inline]
     fn pnoise1(x: &Self, period: f32) -> Self {
-        Self::noise_on(&[x.clone()], &Lattice::periodic([period]))
+        Self::noise_on(core::array::from_ref(x), &Lattice::periodic([period]))
     }
     /// 2-D periodic noise in `[0, 1]`.
     #[inline]
@@ -214,17 +226,26 @@ pub trait Noise: Scalar {
     /// 3-D periodic noise in `[0, 1]`, with one period per axis.
     #[inline]
     fn pnoise3(p: &Vec3<Self>, period: [f32; 3]) -> Self {
-        Self::noise_on(&[p.x.clone(), p.y.clone(), p.z.clone()], &Lattice::periodic(period))
+        Self::noise_on(
+            &[p.x.clone(), p.y.clone(), p.z.clone()],
+            &Lattice::periodic(period),
+        )
     }
     /// 4-D periodic noise in `[0, 1]`.
     #[inline]
     fn pnoise4(p: &Vec3<Self>, w: &Self, period: [f32; 4]) -> Self {
-        Self::noise_on(&[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()], &Lattice::periodic(period))
+        Self::noise_on(
+            &[p.x.clone(), p.y.clone(), p.z.clone(), w.clone()],
+            &Lattice::periodic(period),
+        )
     }
     /// 3-D periodic signed noise in `[-1, 1]`.
     #[inline]
     fn psnoise3(p: &Vec3<Self>, period: [f32; 3]) -> Self {
-        Self::snoise_on(&[p.x.clone(), p.y.clone(), p.z.clone()], &Lattice::periodic(period))
+        Self::snoise_on(
+            &[p.x.clone(), p.y.clone(), p.z.clone()],
+            &Lattice::periodic(period),
+        )
     }
 }
 

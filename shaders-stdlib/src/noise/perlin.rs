@@ -162,11 +162,17 @@ pub struct Lattice<const D: usize> {
 
 impl<const D: usize> Lattice<D> {
     /// The plain lattice: no shift, no period.
-    pub const PLAIN: Lattice<D> = Lattice { shift: [0; D], period: None };
+    pub const PLAIN: Lattice<D> = Lattice {
+        shift: [0; D],
+        period: None,
+    };
 
     /// A lattice shifted by `shift` cells.
     pub const fn shifted(shift: [i64; D]) -> Self {
-        Lattice { shift, period: None }
+        Lattice {
+            shift,
+            period: None,
+        }
     }
 
     /// The lattice of periodic noise, with periods rounded to integers `>= 1`
@@ -175,9 +181,16 @@ impl<const D: usize> Lattice<D> {
         let mut p = [1i64; D];
         for k in 0..D {
             let r = period[k].round();
-            p[k] = if r.is_finite() && r >= 1.0 { r.min(1.0e15) as i64 } else { 1 };
+            p[k] = if r.is_finite() && r >= 1.0 {
+                r.min(1.0e15) as i64
+            } else {
+                1
+            };
         }
-        Lattice { shift: [0; D], period: Some(p) }
+        Lattice {
+            shift: [0; D],
+            period: Some(p),
+        }
     }
 
     /// The table index (`0..256`) of integer coordinate `c` on axis `k`.
@@ -241,7 +254,9 @@ pub fn cell_index(x: f64) -> i64 {
 
 /// The numbers the noise formula runs on: `f32`, `f64`, and the rigorous
 /// interval of [`super::rig`]. Only ring operations, the fade and a lerp.
-pub trait Num: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> {
+pub trait Num:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
     /// The exact small constant `x` (gradient components, 0, 1).
     fn k(x: f32) -> Self;
     /// `fade(t) = 6t^5 - 15t^4 + 10t^3` for `t` in `[0, 1]`.
@@ -422,7 +437,10 @@ impl PointFloat for f64 {
 
 /// Split a point into its wrapped cell corners and local coordinates.
 #[inline(always)]
-fn locate<T: PointFloat, const D: usize>(p: &[T; D], lat: &Lattice<D>) -> ([[usize; 2]; D], [T; D]) {
+fn locate<T: PointFloat, const D: usize>(
+    p: &[T; D],
+    lat: &Lattice<D>,
+) -> ([[usize; 2]; D], [T; D]) {
     let mut i = [0i64; D];
     let mut t = *p;
     for k in 0..D {
@@ -495,7 +513,13 @@ mod tests {
             let grad = |h: usize, x: f64, y: f64, z: f64| {
                 let h = h & 15;
                 let u = if h < 8 { x } else { y };
-                let v = if h < 4 { y } else if h == 12 || h == 14 { x } else { z };
+                let v = if h < 4 {
+                    y
+                } else if h == 12 || h == 14 {
+                    x
+                } else {
+                    z
+                };
                 (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v })
             };
             let l = |t: f64, a: f64, b: f64| a + t * (b - a);
@@ -510,12 +534,24 @@ mod tests {
                 l(
                     v,
                     l(u, grad(p(aa), x, y, z), grad(p(ba), x - 1.0, y, z)),
-                    l(u, grad(p(ab), x, y - 1.0, z), grad(p(bb), x - 1.0, y - 1.0, z)),
+                    l(
+                        u,
+                        grad(p(ab), x, y - 1.0, z),
+                        grad(p(bb), x - 1.0, y - 1.0, z),
+                    ),
                 ),
                 l(
                     v,
-                    l(u, grad(p(aa + 1), x, y, z - 1.0), grad(p(ba + 1), x - 1.0, y, z - 1.0)),
-                    l(u, grad(p(ab + 1), x, y - 1.0, z - 1.0), grad(p(bb + 1), x - 1.0, y - 1.0, z - 1.0)),
+                    l(
+                        u,
+                        grad(p(aa + 1), x, y, z - 1.0),
+                        grad(p(ba + 1), x - 1.0, y, z - 1.0),
+                    ),
+                    l(
+                        u,
+                        grad(p(ab + 1), x, y - 1.0, z - 1.0),
+                        grad(p(bb + 1), x - 1.0, y - 1.0, z - 1.0),
+                    ),
                 ),
             )
         }

@@ -34,7 +34,10 @@ macro_rules! point_noise {
 
         impl NoiseGradient for $t {
             #[inline]
-            fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
+            fn snoise_grad_on<const D: usize>(
+                p: &[Self; D],
+                lattice: &Lattice<D>,
+            ) -> (Self, [Self; D]) {
                 let (v, mut g) = raw_grad_point(p, lattice);
                 for gk in g.iter_mut() {
                     *gk *= $inv[D - 1];

@@ -40,7 +40,10 @@ impl R {
     /// Smallest interval holding both.
     #[inline(always)]
     pub fn hull(self, o: R) -> R {
-        R { lo: self.lo.min(o.lo), hi: self.hi.max(o.hi) }
+        R {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
     }
     /// Intersection; both must enclose the same quantity, so it is non-empty
     /// in exact arithmetic (an empty result can only come from a bug, and we
@@ -80,9 +83,15 @@ impl R {
     #[inline(always)]
     pub fn scale(self, c: f64) -> R {
         if c >= 0.0 {
-            R { lo: mul_down(self.lo, c), hi: mul_up(self.hi, c) }
+            R {
+                lo: mul_down(self.lo, c),
+                hi: mul_up(self.hi, c),
+            }
         } else {
-            R { lo: mul_down(self.hi, c), hi: mul_up(self.lo, c) }
+            R {
+                lo: mul_down(self.hi, c),
+                hi: mul_up(self.lo, c),
+            }
         }
     }
     /// Clamp into `[a, b]` (both ends; `a <= b`).
@@ -98,7 +107,10 @@ impl Add for R {
     type Output = R;
     #[inline(always)]
     fn add(self, o: R) -> R {
-        R { lo: add_down(self.lo, o.lo), hi: add_up(self.hi, o.hi) }
+        R {
+            lo: add_down(self.lo, o.lo),
+            hi: add_up(self.hi, o.hi),
+        }
     }
 }
 
@@ -106,7 +118,10 @@ impl Sub for R {
     type Output = R;
     #[inline(always)]
     fn sub(self, o: R) -> R {
-        R { lo: sub_down(self.lo, o.hi), hi: sub_up(self.hi, o.lo) }
+        R {
+            lo: sub_down(self.lo, o.hi),
+            hi: sub_up(self.hi, o.lo),
+        }
     }
 }
 
@@ -114,7 +129,10 @@ impl Neg for R {
     type Output = R;
     #[inline(always)]
     fn neg(self) -> R {
-        R { lo: -self.hi, hi: -self.lo }
+        R {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
     }
 }
 
@@ -123,11 +141,20 @@ impl Mul for R {
     #[inline(always)]
     fn mul(self, o: R) -> R {
         if self.lo >= 0.0 && o.lo >= 0.0 {
-            return R { lo: mul_down(self.lo, o.lo), hi: mul_up(self.hi, o.hi) };
+            return R {
+                lo: mul_down(self.lo, o.lo),
+                hi: mul_up(self.hi, o.hi),
+            };
         }
         let (a, b, c, d) = (self.lo, self.hi, o.lo, o.hi);
-        let lo = mul_down(a, c).min(mul_down(a, d)).min(mul_down(b, c)).min(mul_down(b, d));
-        let hi = mul_up(a, c).max(mul_up(a, d)).max(mul_up(b, c)).max(mul_up(b, d));
+        let lo = mul_down(a, c)
+            .min(mul_down(a, d))
+            .min(mul_down(b, c))
+            .min(mul_down(b, d));
+        let hi = mul_up(a, c)
+            .max(mul_up(a, d))
+            .max(mul_up(b, c))
+            .max(mul_up(b, d));
         R { lo, hi }
     }
 }
@@ -178,13 +205,20 @@ impl Num for R {
         let q = if self.lo >= 0.0 && self.hi <= 1.0 {
             let (qa, qb) = (q_at(self.lo), q_at(self.hi));
             let lo = qa.lo.min(qb.lo).max(0.0);
-            let hi = if self.lo <= 0.5 && 0.5 <= self.hi { 0.25 } else { qa.hi.max(qb.hi) };
+            let hi = if self.lo <= 0.5 && 0.5 <= self.hi {
+                0.25
+            } else {
+                qa.hi.max(qb.hi)
+            };
             R { lo, hi }
         } else {
             let q = self * (R::point(1.0) - self);
             // q^2 >= 0 whatever q's sign.
             let m = q.mag();
-            return R { lo: 0.0, hi: mul_up(mul_up(m, m), 30.0) };
+            return R {
+                lo: 0.0,
+                hi: mul_up(mul_up(m, m), 30.0),
+            };
         };
         (q * q).scale(30.0)
     }
@@ -199,15 +233,21 @@ impl Num for R {
         if !(u.lo >= 0.0 && u.hi <= 1.0) {
             return a + u * (b - a);
         }
-        let at = |w: f64, x: f64, y: f64| {
-            let w = R::point(w);
-            R::point(x) + w * (R::point(y) - R::point(x))
+        // The minimum of `A.lo + u (B.lo - A.lo)` over `u` in `[u0, u1]` is at
+        // `u0` when the slope is non-negative and at `u1` otherwise; the
+        // bound itself in outward-rounded arithmetic (the slope rounded the
+        // way that keeps the bound valid for that endpoint).
+        let lo = {
+            let d = R::point(b.lo) - R::point(a.lo);
+            let w = if d.lo >= 0.0 { u.lo } else { u.hi };
+            (R::point(a.lo) + R::point(w) * d).lo
         };
-        let l0 = at(u.lo, a.lo, b.lo);
-        let l1 = at(u.hi, a.lo, b.lo);
-        let h0 = at(u.lo, a.hi, b.hi);
-        let h1 = at(u.hi, a.hi, b.hi);
-        R { lo: l0.lo.min(l1.lo), hi: h0.hi.max(h1.hi) }
+        let hi = {
+            let d = R::point(b.hi) - R::point(a.hi);
+            let w = if d.hi <= 0.0 { u.lo } else { u.hi };
+            (R::point(a.hi) + R::point(w) * d).hi
+        };
+        R { lo, hi }
     }
 }
 

@@ -134,7 +134,7 @@ pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
         .iter()
         .filter(|l| l.kind == LightKind::Ambient)
     {
-        c = c + l.color;
+        c += l.color;
     }
     lift_c(&c)
 }
@@ -147,7 +147,7 @@ pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
             continue;
         };
         let k = n.dot(&dir.normalize()).max(&T::cst(0.0));
-        c = c + lift_c::<T>(&l.color).scale(&k);
+        c += lift_c::<T>(&l.color).scale(&k);
     }
     c
 }
@@ -170,7 +170,7 @@ pub fn specular<T: Real>(
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         let h = (ln + v.clone()).normalize();
         let k = n.dot(&h).max(&T::cst(0.0)).powf(1.0 / roughness) * facing;
-        c = c + lift_c::<T>(&l.color).scale(&k);
+        c += lift_c::<T>(&l.color).scale(&k);
     }
     c
 }
@@ -193,7 +193,7 @@ pub fn phong<T: Real>(
         let ln = dir.normalize();
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         let k = r.dot(&ln).max(&T::cst(0.0)).powf(size) * facing;
-        c = c + lift_c::<T>(&l.color).scale(&k);
+        c += lift_c::<T>(&l.color).scale(&k);
     }
     c
 }

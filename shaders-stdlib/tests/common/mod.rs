@@ -104,20 +104,20 @@ pub fn encloses(iv: Interval, x: f64) -> bool {
 
 /// Check that interval and affine shading enclose `points` f64 samples in each of
 /// `regions` random regions; returns the mean enclosure widths (interval, affine).
-pub fn check_enclosures<Sh: Shader>(
+pub fn check_enclosures_with<Sh: Shader>(
     sh: &Sh,
+    lights: &Lights,
     seed: u64,
     regions: usize,
     points: usize,
     max_side: f64,
 ) -> (f64, f64) {
-    let lights = Lights::default();
     let mut rng = Rng::new(seed);
     let (mut wi, mut wa, mut n) = (0.0, 0.0, 0.0);
     for k in 0..regions {
         let r = Region::random(&mut rng, max_side);
-        let iv = channels(&interval(sh, r, &lights)).map(|x| x.bounds());
-        let af = channels(&affine(sh, r, &lights)).map(|x| x.bounds());
+        let iv = channels(&interval(sh, r, lights)).map(|x| x.bounds());
+        let af = channels(&affine(sh, r, lights)).map(|x| x.bounds());
         for c in 0..6 {
             if iv[c].width().is_finite() && af[c].width().is_finite() {
                 wi += iv[c].width();
@@ -127,7 +127,7 @@ pub fn check_enclosures<Sh: Shader>(
         }
         for _ in 0..points {
             let (u, v) = r.sample(&mut rng);
-            let p = channels(&point(sh, u, v, &lights));
+            let p = channels(&point(sh, u, v, lights));
             for c in 0..6 {
                 assert!(
                     encloses(iv[c], p[c]),
@@ -156,4 +156,15 @@ pub fn widths<S: Scalar>(c: &Color<S>) -> [f64; 3] {
         c.g.bounds().width(),
         c.b.bounds().width(),
     ]
+}
+
+/// [`check_enclosures_with`] under the default lights.
+pub fn check_enclosures<Sh: Shader>(
+    sh: &Sh,
+    seed: u64,
+    regions: usize,
+    points: usize,
+    max_side: f64,
+) -> (f64, f64) {
+    check_enclosures_with(sh, &Lights::default(), seed, regions, points, max_side)
 }

@@ -1,0 +1,159 @@
+//! A loop of one hot operation, for instruction counts under callgrind.
+//!
+//! `cargo run --release -p affine-core --example hot_ops -- <op> <n>` runs
+//! `n` repetitions of `<op>` on fixed operands (through `black_box`, so
+//! nothing is hoisted or dropped). Instructions per operation are the
+//! difference of two runs over their difference in `n`, which cancels the
+//! set-up:
+//!
+//! ```text
+//! valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/hot_ops iv_mul 1000000
+//! ```
+//!
+//! `hot_ops list` prints the operation names.
+
+use std::hint::black_box;
+
+use affine_core::{affine, Affine, Interval, Scalar};
+
+/// The affine pair of the `ops` bench: `n` shared symbols.
+fn affine_pair(n: usize) -> (Affine, Affine) {
+    let syms: Vec<Affine> = (0..n).map(|_| Affine::from_range(-1.0, 1.0)).collect();
+    let mut x = Affine::constant(0.6);
+    let mut y = Affine::constant(0.4);
+    for (k, s) in syms.iter().enumerate() {
+        x += s.mul_f32(0.2 / (k + 1) as f32);
+        y += s.mul_f32(-0.1 / (k + 2) as f32);
+    }
+    (x, y)
+}
+
+/// A form over exactly the given symbols with simple coefficients.
+fn form(c: f64, syms: &[Affine]) -> Affine {
+    let mut x = Affine::constant(c);
+    for (k, s) in syms.iter().enumerate() {
+        // Powers of two keep every step exact: exactly one term per symbol.
+        x += s * 2f64.powi(-(k as i32) - 1);
+    }
+    x
+}
+
+fn run_iv(n: u64, x: Interval, y: Interval, f: impl Fn(Interval, Interval) -> Interval) {
+    for _ in 0..n {
+        black_box(f(black_box(x), black_box(y)));
+    }
+}
+
+fn run_f32(n: u64, f: impl Fn(f32, f32) -> f32) {
+    for _ in 0..n {
+        black_box(f(black_box(0.6f32), black_box(0.4f32)));
+    }
+}
+
+fn run_aff(n: u64, x: &Affine, y: &Affine, f: impl Fn(&Affine, &Affine) -> Affine) {
+    for _ in 0..n {
+        black_box(f(black_box(x), black_box(y)));
+    }
+}
+
+const OPS: &[&str] = &[
+    "f32_add",
+    "f32_mul",
+    "iv_add",
+    "iv_sub",
+    "iv_mul_pp",
+    "iv_mul_pn",
+    "iv_mul_mixed",
+    "iv_mul_zero",
+    "iv_div",
+    "iv_add_f64",
+    "iv_mul_f64",
+    "iv_sqr",
+    "iv_sqrt",
+    "aff_add1",
+    "aff_add3",
+    "aff_add7",
+    "aff_sub3",
+    "aff_mul1",
+    "aff_mul3",
+    "aff_mul7",
+    "aff_mul15x8",
+    "aff_scale3",
+    "aff_shift3",
+    "aff_add_owned3",
+    "aff_clone7",
+    "aff_recip3",
+    "aff_sqrt3",
+    "aff_add_disjoint8x8",
+    "aff_mul2",
+    "aff_mul8",
+    "aff_mul16",
+];
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let op = args.get(1).map(String::as_str).unwrap_or("list");
+    let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1_000_000);
+    let ia = Interval::new(0.55, 0.65);
+    let ib = Interval::new(0.35, 0.45);
+    let neg = Interval::new(-0.45, -0.35);
+    let mixed = Interval::new(-0.35, 0.45);
+    affine::set_max_terms(16);
+    match op {
+        "list" => OPS.iter().for_each(|o| println!("{o}")),
+        "f32_add" => run_f32(n, |a, b| a + b),
+        "f32_mul" => run_f32(n, |a, b| a * b),
+        "iv_add" => run_iv(n, ia, ib, |a, b| a + b),
+        "iv_sub" => run_iv(n, ia, ib, |a, b| a - b),
+        "iv_mul_pp" => run_iv(n, ia, ib, |a, b| a * b),
+        "iv_mul_pn" => run_iv(n, ia, neg, |a, b| a * b),
+        "iv_mul_mixed" => run_iv(n, mixed, mixed, |a, b| a * b),
+        "iv_mul_zero" => run_iv(n, Interval::new(0.0, 1.0), ib, |a, b| a * b),
+        "iv_div" => run_iv(n, ia, ib, |a, b| a / b),
+        "iv_add_f64" => run_iv(n, ia, ib, |a, b| a + b.lo()),
+        "iv_mul_f64" => run_iv(n, ia, ib, |a, b| a * b.lo()),
+        "iv_sqr" => run_iv(n, mixed, ib, |a, _| a.sqr()),
+        "iv_sqrt" => run_iv(n, ia, ib, |a, _| a.sqrt()),
+        _ => {
+            let syms: Vec<Affine> = (0..16).map(|_| Affine::from_range(-1.0, 1.0)).collect();
+            let f1 = form(0.6, &syms[..1]);
+            let g1 = form(0.4, &syms[..1]);
+            let f3 = form(0.6, &syms[..3]);
+            let g3 = form(0.4, &syms[1..4]);
+            let f7 = form(0.6, &syms[..7]);
+            let g7 = form(0.4, &syms[2..9]);
+            let f15 = form(0.6, &syms[..15]);
+            let g8 = form(0.4, &syms[10..]);
+            let d8a = form(0.6, &syms[..8]);
+            let d8b = form(0.4, &syms[8..]);
+            assert_eq!((f3.len(), f7.len(), f15.len(), g8.len()), (3, 7, 15, 6));
+            match op {
+                "aff_add1" => run_aff(n, &f1, &g1, |a, b| a + b),
+                "aff_add3" => run_aff(n, &f3, &g3, |a, b| a + b),
+                "aff_add7" => run_aff(n, &f7, &g7, |a, b| a + b),
+                "aff_sub3" => run_aff(n, &f3, &g3, |a, b| a - b),
+                "aff_mul1" => run_aff(n, &f1, &g1, |a, b| a * b),
+                "aff_mul3" => run_aff(n, &f3, &g3, |a, b| a * b),
+                "aff_mul7" => run_aff(n, &f7, &g7, |a, b| a * b),
+                "aff_mul15x8" => {
+                    let g = form(0.4, &syms[8..]);
+                    assert_eq!(g.len(), 8);
+                    run_aff(n, &f15, &g, |a, b| a * b)
+                }
+                "aff_scale3" => run_aff(n, &f3, &g3, |a, _| a * 0.3f64),
+                "aff_shift3" => run_aff(n, &f3, &g3, |a, _| a + 0.3f64),
+                "aff_add_owned3" => run_aff(n, &f3, &g3, |a, b| a.clone() + b.clone()),
+                "aff_clone7" => run_aff(n, &f7, &g7, |a, _| a.clone()),
+                "aff_recip3" => run_aff(n, &f3, &g3, |_, b| Scalar::recip(b)),
+                "aff_sqrt3" => run_aff(n, &f3, &g3, |a, _| Scalar::sqrt(a)),
+                "aff_add_disjoint8x8" => run_aff(n, &d8a, &d8b, |a, b| a + b),
+                "aff_mul2" | "aff_mul8" | "aff_mul16" => {
+                    let k: usize = op[7..].parse().unwrap();
+                    let (x, y) = affine_pair(k);
+                    run_aff(n, &x, &y, |a, b| a * b)
+                }
+                _ => panic!("unknown op {op}; `hot_ops list` prints them"),
+            }
+        }
+    }
+}
