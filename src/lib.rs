@@ -49,3 +49,8 @@ pub mod prelude {
         ShadeInput, Shaded, Shader, Surface,
     };
 }
+
+/// The README's example, compiled and run as a doctest so the README stays true.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

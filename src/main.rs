@@ -75,5 +75,10 @@ fn main() {
             format!("{af:.6}"),
         );
     }
-    println!("Affine keeps the correlation between the uses of x; intervals do not.");
+    println!(
+        "Affine keeps the correlation between the uses of x (first three rows); on a monotone"
+    );
+    println!(
+        "expression (last row) intervals are already exact and affine approximations cost width."
+    );
 }
