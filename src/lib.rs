@@ -30,6 +30,17 @@ extern crate self as affine_shaders;
 pub use affine_core;
 pub use shaders_stdlib;
 
+pub mod bake;
+pub mod cli;
+pub mod figures;
+pub mod output;
+pub mod scene;
+pub mod surface;
+
+pub use bake::{bake, Bake, BakeOptions, Method, Stats, Texel};
+pub use scene::Scene;
+pub use surface::{SceneSurface, Sphere};
+
 /// The runtime path that `shader!` output names in crates depending on this facade.
 #[doc(hidden)]
 pub use shaders_stdlib as __rt;
@@ -42,6 +53,9 @@ pub use shaders_stdlib::{
 
 /// Everything a shader author and a caller need: `use affine_shaders::prelude::*;`.
 pub mod prelude {
+    pub use crate::bake::{bake, Bake, BakeOptions, Method, Texel};
+    pub use crate::scene::Scene;
+    pub use crate::surface::Sphere;
     pub use affine_core::affine::Affine;
     pub use affine_core::{Color, Deriv, Grad, Interval, Scalar, Vec3};
     pub use shaders_stdlib::{

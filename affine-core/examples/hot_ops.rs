@@ -14,6 +14,7 @@
 
 use std::hint::black_box;
 
+use affine_core::affine::{fresh_symbol, Symbol};
 use affine_core::{affine, Affine, Interval, Scalar};
 
 /// The affine pair of the `ops` bench: `n` shared symbols.
@@ -28,31 +29,34 @@ fn affine_pair(n: usize) -> (Affine, Affine) {
     (x, y)
 }
 
-/// A form over exactly the given symbols with simple coefficients.
-fn form(c: f64, syms: &[Affine]) -> Affine {
-    let mut x = Affine::constant(c);
-    for (k, s) in syms.iter().enumerate() {
-        // Powers of two keep every step exact: exactly one term per symbol.
-        x += s * 2f64.powi(-(k as i32) - 1);
-    }
+/// A form over exactly the given symbols, coefficients `0.3 / (k + 1)`.
+fn form(c: f64, syms: &[Symbol]) -> Affine {
+    let x = Affine::from_terms(
+        c,
+        syms.iter().enumerate().map(|(k, &s)| (s, 0.3 / (k + 1) as f64)),
+    );
+    assert_eq!(x.len(), syms.len());
     x
 }
 
 fn run_iv(n: u64, x: Interval, y: Interval, f: impl Fn(Interval, Interval) -> Interval) {
     for _ in 0..n {
-        black_box(f(black_box(x), black_box(y)));
+        let r = f(black_box(x), black_box(y));
+        black_box(&r);
     }
 }
 
 fn run_f32(n: u64, f: impl Fn(f32, f32) -> f32) {
     for _ in 0..n {
-        black_box(f(black_box(0.6f32), black_box(0.4f32)));
+        let r = f(black_box(0.6f32), black_box(0.4f32));
+        black_box(&r);
     }
 }
 
 fn run_aff(n: u64, x: &Affine, y: &Affine, f: impl Fn(&Affine, &Affine) -> Affine) {
     for _ in 0..n {
-        black_box(f(black_box(x), black_box(y)));
+        let r = f(black_box(x), black_box(y));
+        black_box(&r);
     }
 }
 
@@ -115,7 +119,7 @@ fn main() {
         "iv_sqr" => run_iv(n, mixed, ib, |a, _| a.sqr()),
         "iv_sqrt" => run_iv(n, ia, ib, |a, _| a.sqrt()),
         _ => {
-            let syms: Vec<Affine> = (0..16).map(|_| Affine::from_range(-1.0, 1.0)).collect();
+            let syms: Vec<Symbol> = (0..16).map(|_| fresh_symbol()).collect();
             let f1 = form(0.6, &syms[..1]);
             let g1 = form(0.4, &syms[..1]);
             let f3 = form(0.6, &syms[..3]);
@@ -123,11 +127,9 @@ fn main() {
             let f7 = form(0.6, &syms[..7]);
             let g7 = form(0.4, &syms[2..9]);
             let f15 = form(0.6, &syms[..15]);
-            let g8 = form(0.4, &syms[10..]);
-            let d8a = form(0.6, &syms[..8]);
+                        let d8a = form(0.6, &syms[..8]);
             let d8b = form(0.4, &syms[8..]);
-            assert_eq!((f3.len(), f7.len(), f15.len(), g8.len()), (3, 7, 15, 6));
-            match op {
+                        match op {
                 "aff_add1" => run_aff(n, &f1, &g1, |a, b| a + b),
                 "aff_add3" => run_aff(n, &f3, &g3, |a, b| a + b),
                 "aff_add7" => run_aff(n, &f7, &g7, |a, b| a + b),
@@ -137,14 +139,13 @@ fn main() {
                 "aff_mul7" => run_aff(n, &f7, &g7, |a, b| a * b),
                 "aff_mul15x8" => {
                     let g = form(0.4, &syms[8..]);
-                    assert_eq!(g.len(), 8);
                     run_aff(n, &f15, &g, |a, b| a * b)
                 }
                 "aff_scale3" => run_aff(n, &f3, &g3, |a, _| a * 0.3f64),
                 "aff_shift3" => run_aff(n, &f3, &g3, |a, _| a + 0.3f64),
                 "aff_add_owned3" => run_aff(n, &f3, &g3, |a, b| a.clone() + b.clone()),
                 "aff_clone7" => run_aff(n, &f7, &g7, |a, _| a.clone()),
-                "aff_recip3" => run_aff(n, &f3, &g3, |_, b| Scalar::recip(b)),
+                "aff_recip3" => run_aff(n, &f3, &g3, |a, _| Scalar::recip(a)),
                 "aff_sqrt3" => run_aff(n, &f3, &g3, |a, _| Scalar::sqrt(a)),
                 "aff_add_disjoint8x8" => run_aff(n, &d8a, &d8b, |a, b| a + b),
                 "aff_mul2" | "aff_mul8" | "aff_mul16" => {

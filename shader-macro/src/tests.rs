@@ -270,3 +270,151 @@ fn architecture_example() {
     println!("{out}");
     assert!(out.contains("pub struct Stripes"));
 }
+
+/// Whether `hay` contains `needle`, ignoring whitespace (the pretty-printer breaks lines).
+fn has(hay: &str, needle: &str) -> bool {
+    // Also drop the trailing commas it adds when it breaks a list.
+    let squash = |x: &str| {
+        x.split_whitespace()
+            .collect::<String>()
+            .replace(",>", ">")
+            .replace(",)", ")")
+    };
+    squash(hay).contains(&squash(needle))
+}
+
+#[test]
+fn spline_transform_and_noise_lower_to_the_runtime() {
+    let b = shade_body(quote! {
+        surface a() {
+            let Q = transform("shader", P);
+            let R = transform("object", "camera", P);
+            let n = noise(Q) + snoise(s, t) + cellnoise(s) + noise(Q, t);
+            let c = spline("bspline", n, color(0.0, 0.0, 0.0), Cs, Cs, color(1.0, 1.0, 1.0));
+            let f = spline(t, 0.0, 1.0, 2.0, 3.0);
+            Ci = c * f + cnoise(R) * pnoise(Q, point(4.0, 4.0, 4.0)) * turbulence(Q, 3);
+        }
+    });
+    println!("{b}");
+    assert!(
+        has(&b, "__input.spaces.transform::<S>(rt::Space::Shader"),
+        "{b}"
+    );
+    assert!(
+        has(
+            &b,
+            "__input.spaces.transform2::<S>(rt::Space::Object, rt::Space::Camera"
+        ),
+        "{b}"
+    );
+    assert!(has(&b, "<S as rt::noise::Noise>::noise3("), "{b}");
+    assert!(has(&b, "<S as rt::noise::Noise>::snoise2("), "{b}");
+    assert!(has(&b, "<S as rt::noise::Noise>::cellnoise1("), "{b}");
+    assert!(has(&b, "<S as rt::noise::Noise>::noise4("), "{b}");
+    assert!(has(&b, "<S as rt::noise::Noise>::vnoise3("), "{b}");
+    assert!(
+        has(
+            &b,
+            "rt::builtins::spline::spline_color::<S>(rt::builtins::spline::Basis::BSpline"
+        ),
+        "{b}"
+    );
+    assert!(
+        has(
+            &b,
+            "rt::builtins::spline::spline::<S>(rt::builtins::spline::Basis::CatmullRom"
+        ),
+        "{b}"
+    );
+    assert!(has(&b, "pnoise3("), "{b}");
+    assert!(has(&b, "rt::noise::fractal::turbulence3::<S>("), "{b}");
+}
+
+#[test]
+fn uniform_noise_and_splines_stay_f32() {
+    let b = shade_body(quote! {
+        surface a(k: f32 = 0.3) {
+            Ci = color(noise(k), spline(k, 0.0, 1.0, 0.0, 1.0), 0.0) * s;
+        }
+    });
+    assert!(has(&b, "<f32 as rt::noise::Noise>::noise1("), "{b}");
+    assert!(has(&b, "rt::builtins::spline::spline::<f32>("), "{b}");
+}
+
+#[test]
+fn filterstep_takes_the_derivatives_of_its_second_argument_only() {
+    let a = crate::analyze::tests::analyzed(quote! {
+        surface a() {
+            let e = t * 0.5;
+            let x = s * 4.0;
+            Ci = filterstep(e, x);
+        }
+    });
+    let name = |n: &str| a.shader.vars.iter().position(|v| v.name == n).unwrap();
+    assert!(a.cone.var[name("x")]);
+    assert!(!a.cone.var[name("e")]);
+    let b = shade_body(quote! {
+        surface a() { Ci = filterstep(0.5, s * 4.0); }
+    });
+    assert!(
+        has(
+            &b,
+            "rt::builtins::filterstep::filterstep::<S, rt::Deriv<S>>("
+        ),
+        "{b}"
+    );
+}
+
+#[test]
+fn new_builtin_misuse_is_reported() {
+    use crate::analyze::tests::errors_of;
+    let cases = [
+        (
+            quote! { surface a() { Ci = spline("nurbs", s, 0.0, 1.0, 2.0, 3.0); } },
+            "unknown spline basis",
+        ),
+        (
+            quote! { surface a() { Ci = spline(s, 0.0, 1.0, 2.0); } },
+            "at least 4 knots",
+        ),
+        (
+            quote! { surface a() { Ci = spline("bezier", s, 0.0, 1.0, 2.0, 3.0, 4.0); } },
+            "4 + 3k knots",
+        ),
+        (
+            quote! { surface a() { Ci = spline(s, 0.0, Cs, 2.0, P); } },
+            "knots of `spline` must be of one type",
+        ),
+        (
+            quote! { surface a() { let Q = transform("eye", P); Ci = Cs * Q.x; } },
+            "unknown space",
+        ),
+        (
+            quote! { surface a() { Ci = Cs * vnoise(s, t).x; } },
+            "`vnoise` takes",
+        ),
+        (
+            quote! { surface a() { Ci = Cs * pnoise(P, point(s, s, s)); } },
+            "must be uniform",
+        ),
+        (
+            quote! { surface a() { Ci = Cs * turbulence(P, s); } },
+            "must be uniform",
+        ),
+        (
+            quote! { surface a() { Ci = Cs * filterstep(s, 0.5); } },
+            "uniform",
+        ),
+        (
+            quote! { surface a(p: Point = transform("object", point(0.0, 0.0, 0.0))) { Ci = Cs; } },
+            "default",
+        ),
+    ];
+    for (src, want) in cases {
+        let errs = errors_of(src.clone());
+        assert!(
+            errs.iter().any(|e| e.contains(want)),
+            "{src}: expected an error containing {want:?}, got {errs:?}"
+        );
+    }
+}

@@ -4,6 +4,12 @@
 //!
 //! `cargo bench -p shaders-stdlib --bench noise`; the ratio of
 //! `noise_rs_perlin_f64` to `ours_f32` is the speed-up reported in the docs.
+//!
+//! Measured on the shared 2-core development machine (2026-12-14, under
+//! varying load from parallel builds): ours_f32 25-31 ns per point, ours_f64
+//! 38-43 ns, noise-rs `Perlin` 160-165 ns, so **5.3-6.3x faster** in the two
+//! quiet runs (4x in a loaded one); an Interval texel box 4.6 us, an Affine
+//! texel (three coordinates over two symbols) 10 us.
 
 use affine_core::affine::Affine;
 use affine_core::{Interval, Vec3};

@@ -27,8 +27,10 @@
 
 extern crate self as shaders_stdlib;
 
+pub mod builtins;
 pub mod noise;
 pub mod runtime;
+pub mod shaders;
 
 pub use runtime::*;
 

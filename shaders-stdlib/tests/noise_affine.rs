@@ -70,9 +70,23 @@ impl<const D: usize> Input<D> {
     /// Joint soundness: for every sampled input-symbol vector, the point value
     /// is within the free radius of the form's input-symbol part.
     fn check(&self, y: &Affine, f: impl Fn(&[f64; D]) -> f64, rng: &mut Rng, n: usize, what: &str) {
+        self.check_tol(y, f, rng, n, what, TOL)
+    }
+    /// [`Input::check`] with a tolerance for the rounding of the sample points.
+    fn check_tol(
+        &self,
+        y: &Affine,
+        f: impl Fn(&[f64; D]) -> f64,
+        rng: &mut Rng,
+        n: usize,
+        what: &str,
+        tol: f64,
+    ) {
         let m = self.syms.len();
-        for s in 0..n + (1 << m) {
-            let e: Vec<f64> = if s < (1 << m) {
+        // Every vertex of the symbol box (up to 8 symbols), then random points.
+        let vertices = if m <= 8 { 1usize << m } else { 0 };
+        for s in 0..n + vertices {
+            let e: Vec<f64> = if s < vertices {
                 (0..m)
                     .map(|j| if (s >> j) & 1 == 1 { 1.0 } else { -1.0 })
                     .collect()
@@ -83,12 +97,12 @@ impl<const D: usize> Input<D> {
             let v = f(&p);
             let (yv, free) = self.eval(y, &e);
             assert!(
-                (v - yv).abs() <= free + TOL,
+                (v - yv).abs() <= free + tol,
                 "{what}: c={:?} p={p:?} v={v} form={yv} free={free} y={y:?}",
                 self.c
             );
             let b = y.bounds();
-            assert!(b.lo() - TOL <= v && v <= b.hi() + TOL);
+            assert!(b.lo() - tol <= v && v <= b.hi() + tol);
         }
     }
 }
@@ -424,7 +438,106 @@ fn eroded_magnitude_and_its_derivative() {
             v[v.len() / 2]
         };
         let (mp, dp, mb, db) = (median(0), median(1), median(2), median(3));
+        let mean = |k: usize| rows.iter().map(|r| r[k]).sum::<f64>() / rows.len() as f64;
+        println!(
+        "eroded at {res}^2, mean widths: magnitude paper {:.3e} best {:.3e}; Du(magnitude) paper {:.3e} best {:.3e}",
+        mean(0), mean(2), mean(1), mean(3)
+    );
         println!("eroded at {res}^2, median widths: magnitude paper {mp:.3e} best {mb:.3e}; Du(magnitude) paper {dp:.3e} best {db:.3e}");
         assert!(mb <= mp * 1.0001 && db < dp, "{mp} {mb} {dp} {db}");
     }
+}
+
+/// Stress: far from the origin (1e3 to 1e12), tiny and huge widths, and
+/// inputs with more symbols than the term cap (condensation).
+#[test]
+fn stress_magnitudes_widths_and_many_symbols() {
+    let mut rng = Rng(4242);
+    for n in 0..300 {
+        let scale = [1e3, 1e6, 1e9, 1e12, -1e7][n % 5];
+        let c: [f64; 3] = core::array::from_fn(|_| scale + rng.range(-50.0, 50.0));
+        let r = [1e-12, 1e-6, 1e-3, 0.3, 30.0][(n / 5) % 5];
+        let m = [1, 3, 24][n % 3];
+        let inp = Input::new(&mut rng, c, [r; 3], m);
+        // A sample point `c + a e` computed in f64 is off by a few ulps of
+        // |c|, and the noise slope is below 10: that is the sampling's own
+        // precision far from the origin.
+        let tol = TOL + scale.abs() * 1e-14;
+        let y = Affine::snoise_on(&inp.x, &Lattice::PLAIN);
+        inp.check_tol(
+            &y,
+            |p| f64::snoise_on(p, &Lattice::PLAIN),
+            &mut rng,
+            30,
+            "stress",
+            tol,
+        );
+        let ivs: [Interval; 3] = core::array::from_fn(|k| inp.x[k].bounds());
+        let e = Interval::snoise_on(&ivs, &Lattice::PLAIN);
+        for _ in 0..30 {
+            let e_in: Vec<f64> = (0..m).map(|_| rng.range(-1.0, 1.0)).collect();
+            let v = f64::snoise_on(&inp.point(&e_in), &Lattice::PLAIN);
+            assert!(e.lo() - tol <= v && v <= e.hi() + tol, "{e:?} {v}");
+        }
+    }
+}
+
+/// The effect on `bluemarble`'s turbulence `sum scale * noise(PP / scale)`
+/// (`scale = 1, 1/2, ..., 1/64`; `noise = 0.5 + 0.5 snoise`) over texels of a
+/// 512 x 512 texture on the unit sphere scaled by 4: median widths of the sum
+/// with every octave's noise by the paper's method and by `Best`.
+#[test]
+fn bluemarble_turbulence_width() {
+    fn turb(pp: &[Affine; 3], method: Method) -> Affine {
+        let mut t = Affine::constant(0.0);
+        let mut scale = 1.0f32;
+        for _ in 0..7 {
+            let q: [Affine; 3] = core::array::from_fn(|k| pp[k].mul_f32(1.0 / scale));
+            let n = snoise_affine(&q, &Lattice::PLAIN, method)
+                .mul_f32(0.5)
+                .add_f32(0.5);
+            t += n.mul_f32(scale);
+            scale *= 0.5;
+        }
+        t
+    }
+    let mut rng = Rng(777);
+    let du = 1.0 / 512.0;
+    let (mut wp, mut wb) = (Vec::new(), Vec::new());
+    for _ in 0..150 {
+        let (u0, v0) = (
+            rng.range(0.0, 511.0).floor() * du,
+            rng.range(40.0, 471.0).floor() * du,
+        );
+        for (j, method) in [Method::Paper, Method::Best].iter().enumerate() {
+            let u = Affine::from_range(u0, u0 + du);
+            let v = Affine::from_range(v0, v0 + du);
+            let (th, ph) = (
+                u.mul_f32(std::f32::consts::TAU),
+                v.mul_f32(std::f32::consts::PI),
+            );
+            let s = ph.sin();
+            let pp = [
+                (s.clone() * th.cos()).mul_f32(4.0),
+                (s * th.sin()).mul_f32(4.0),
+                ph.cos().mul_f32(4.0),
+            ];
+            let w = turb(&pp, *method).bounds().width();
+            if j == 0 {
+                wp.push(w)
+            } else {
+                wb.push(w)
+            }
+        }
+    }
+    wp.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    wb.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let (mp, mb) = (wp[wp.len() / 2], wb[wb.len() / 2]);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let p90 = |v: &[f64]| v[v.len() * 9 / 10];
+    println!(
+        "bluemarble turbulence at 512^2, width: median paper {mp:.3e} best {mb:.3e}; mean paper {:.3e} best {:.3e}; 90th pct paper {:.3e} best {:.3e}",
+        mean(&wp), mean(&wb), p90(&wp), p90(&wb)
+    );
+    assert!(mb <= mp);
 }

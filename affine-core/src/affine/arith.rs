@@ -27,11 +27,11 @@
 
 use core::cell::Cell;
 
-use super::eft::{sub_hi, two_sum};
+use super::eft::{down, mul_down, mul_up, sub_hi, two_sum, up};
 use super::terms::{is_pow2, map_finish, merge_finish, scale_pow2, ErrAcc};
 use super::Affine;
 use crate::interval::Decoration;
-use crate::round::{add_down, mul_down, mul_up};
+use crate::round::{MIN_SUBNORMAL, UNIT_ROUNDOFF};
 
 /// `-x`: exact.
 pub(crate) fn neg(x: &Affine) -> Affine {
@@ -217,15 +217,33 @@ pub(crate) fn div_scalar(x: &Affine, c: f64) -> Affine {
 
 /// `x * y` with the better quadratic-term estimate (see the module docs).
 pub(crate) fn mul(x: &Affine, y: &Affine) -> Affine {
-    mul_impl(x, y, true)
+    mul_impl::<true>(x, y)
 }
 
 /// `x * y` with the paper's estimate `|X Y| <= u v`.
 pub(crate) fn mul_trivial(x: &Affine, y: &Affine) -> Affine {
-    mul_impl(x, y, false)
+    mul_impl::<false>(x, y)
 }
 
-fn mul_impl(x: &Affine, y: &Affine, better: bool) -> Affine {
+/// A lower bound of the exact `P = sum_i |a_i b_i|` from its round-to-nearest
+/// evaluation `p` over `n` products: each product is `|a_i b_i| (1 + d) + t`
+/// with `|d| <= u`, `|t| <= eta / 2` (`eta` the smallest subnormal), and the
+/// recursive sum of non-negative terms adds at most `n - 1` more factors
+/// `(1 + d)`, so `p <= (P + n eta / 2) (1 + u)^n` and
+/// `P >= p (1 - n u) - n eta / 2 >= p (1 - (2n + 2) u) - n eta`. The factor
+/// `1 - k 2^-53` (`k` even, below 2^52) is exact, and both remaining
+/// operations are rounded down. Clamped at 0.
+#[inline]
+fn sum_lower_bound(p: f64, n: usize) -> f64 {
+    if p == 0.0 {
+        return 0.0;
+    }
+    let k = (2 * n + 2) as f64;
+    let f = 1.0 - k * UNIT_ROUNDOFF;
+    down(mul_down(p, f) - n as f64 * MIN_SUBNORMAL).max(0.0)
+}
+
+fn mul_impl<const BETTER: bool>(x: &Affine, y: &Affine) -> Affine {
     let dec = x.dec.combine(y.dec);
     if x.entire || y.entire {
         return Affine::entire_with(dec);
@@ -238,8 +256,10 @@ fn mul_impl(x: &Affine, y: &Affine, better: bool) -> Affine {
     }
     let (x0, y0) = (x.x0, y.x0);
     let (u, v) = (x.radius(), y.radius());
-    // Lower bounds of P = sum of positive xi*yi and N = sum of |negative xi*yi|.
-    let (p_lo, n_lo) = (Cell::new(0.0f64), Cell::new(0.0f64));
+    // P = sum of positive xi*yi and N = sum of |negative xi*yi|, summed in
+    // round-to-nearest (bounded below once, by `sum_lower_bound`), and the
+    // number of shared symbols.
+    let (p_rn, n_rn, shared) = (Cell::new(0.0f64), Cell::new(0.0f64), Cell::new(0usize));
     merge_finish(
         &x.terms,
         &y.terms,
@@ -262,20 +282,41 @@ fn mul_impl(x: &Affine, y: &Affine, better: bool) -> Affine {
             acc.rounded(q);
             let (s, e) = two_sum(p, q);
             acc.exact(e);
-            if better {
-                let d = mul_down(a.abs(), b.abs());
-                let sum = if (a > 0.0) == (b > 0.0) { &p_lo } else { &n_lo };
-                sum.set(add_down(sum.get(), d));
+            if BETTER {
+                let d = a * b;
+                // d > 0: a positive diagonal product; otherwise |d| goes to N
+                // (a zero product adds nothing either way).
+                if d > 0.0 {
+                    p_rn.set(p_rn.get() + d);
+                } else {
+                    n_rn.set(n_rn.get() - d);
+                }
+                shared.set(shared.get() + 1);
             }
             s
         },
         |acc| {
-            // Q in [q_lo, q_hi]; centre it and keep the half-width as error.
+            // Q in [-(uv - P), uv - N]: centre it at s ~ (P - N) / 2 and keep
+            // the half-width max(uv - N - s, s + uv - P) = uv + max(s - P,
+            // -N - s) as error, with P, N replaced by their lower bounds
+            // (which only widens). Any s is sound; each rounded-to-nearest
+            // difference is within half an ulp, so stepping their maximum
+            // up, then the sum with uv, bounds the half-width.
             let uv = mul_up(u, v);
-            let q_hi = sub_hi(uv, n_lo.get().max(0.0));
-            let q_lo = -sub_hi(uv, p_lo.get().max(0.0));
-            let shift = 0.5 * q_hi + 0.5 * q_lo;
-            acc.bound(sub_hi(q_hi, shift).max(sub_hi(shift, q_lo)));
+            let (p_lo, n_lo) = if BETTER {
+                let k = shared.get();
+                (sum_lower_bound(p_rn.get(), k), sum_lower_bound(n_rn.get(), k))
+            } else {
+                (0.0, 0.0)
+            };
+            let (shift, rad) = if p_lo == 0.0 && n_lo == 0.0 {
+                (0.0, uv)
+            } else {
+                let s = 0.5 * (p_lo - n_lo);
+                let d = up((s - p_lo).max(-n_lo - s));
+                (s, up(uv + d).max(0.0))
+            };
+            acc.bound(rad);
             let p0 = x0 * y0;
             acc.rounded(p0);
             let (z0, e) = two_sum(p0, shift);

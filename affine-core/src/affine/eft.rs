@@ -11,7 +11,43 @@
 //! the approximated functions); the hot coefficient loops bound products by
 //! `u |p|` instead, which needs no FMA.
 
-use crate::round::{down, up};
+/// `f64::next_up` with one branch-free path for every input: `x + 0.0`
+/// turns `-0` into `+0`; then, in the integer image of the bits, positive
+/// floats step away from zero and negative ones towards it (`(b >> 63) | 1`
+/// is `+1` or `-1`), which is the next float up for every finite `x` and for
+/// `-inf`, zeros and subnormals included. `+inf` and NaN are returned
+/// unchanged (one comparison). Bit for bit the result of `f64::next_up`
+/// (test `fast_steps_match_std`), without its separate NaN, infinity and
+/// zero branches.
+#[inline(always)]
+pub(crate) fn up(x: f64) -> f64 {
+    let r = x + 0.0;
+    let b = r.to_bits() as i64;
+    let n = f64::from_bits(b.wrapping_add((b >> 63) | 1) as u64);
+    if r < f64::INFINITY {
+        n
+    } else {
+        r
+    }
+}
+
+/// `f64::next_down`, as `-up(-x)` (the float line is symmetric).
+#[inline(always)]
+pub(crate) fn down(x: f64) -> f64 {
+    -up(-x)
+}
+
+/// Upper bound of the exact `a * b`: one step up from the rounded product.
+#[inline(always)]
+pub(crate) fn mul_up(a: f64, b: f64) -> f64 {
+    up(a * b)
+}
+
+/// Lower bound of the exact `a * b`: one step down from the rounded product.
+#[inline(always)]
+pub(crate) fn mul_down(a: f64, b: f64) -> f64 {
+    down(a * b)
+}
 
 /// Below this magnitude (2^-969) an FMA residual may underflow, so the
 /// exact-error tricks are not used and the result is stepped both ways.
@@ -153,6 +189,50 @@ mod tests {
         let (lo, hi) = mul_lh(0.1, 0.1);
         assert!(lo < hi);
         assert!(0.1f64.mul_add(0.1, -lo) >= 0.0 && 0.1f64.mul_add(0.1, -hi) <= 0.0);
+    }
+
+    #[test]
+    fn fast_steps_match_std() {
+        let mut vals = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            -0.1,
+            f64::MAX,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::from_bits(2),
+            -f64::from_bits(2),
+            f64::MIN_POSITIVE.next_down(),
+            -3e-310,
+            1e300,
+            2.0,
+            -2.0,
+            0.5,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let mut r = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..10_000 {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            let v = f64::from_bits(r);
+            if !v.is_nan() {
+                vals.push(v);
+            }
+        }
+        for v in vals {
+            assert_eq!(up(v).to_bits(), v.next_up().to_bits(), "up({v:e})");
+            assert_eq!(down(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
+        }
+        assert!(up(f64::NAN).is_nan() && down(f64::NAN).is_nan());
+        assert!(up(-f64::NAN).is_nan() && down(-f64::NAN).is_nan());
     }
 
     #[test]

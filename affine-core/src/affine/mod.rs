@@ -110,12 +110,12 @@ pub struct Affine {
 impl Clone for Affine {
     #[inline]
     fn clone(&self) -> Affine {
-        let mut out = Affine::empty(self.dec);
-        out.x0 = self.x0;
-        out.entire = self.entire;
-        // A counted loop of plain writes: cheaper than memcpy calls for a few terms.
-        out.terms.extend(self.terms.iter().copied());
-        out
+        // Built in place by an out-of-line call, which saves copying the
+        // whole 280-byte form out of a local on return.
+        let mut out = core::mem::MaybeUninit::<Affine>::uninit();
+        terms::clone_into(&mut out, self);
+        // SAFETY: `clone_into` always initialises `out` (its first statement).
+        unsafe { out.assume_init() }
     }
 }
 
@@ -310,7 +310,7 @@ impl Affine {
         match self.terms.as_slice() {
             [] => 0.0,
             [(_, c)] => c.abs(),
-            [first, rest @ ..] => rest.iter().fold(first.1.abs(), |r, t| add_hi(r, t.1.abs())),
+            [first, rest @ ..] => radius_sum(first.1.abs(), rest),
         }
     }
 
@@ -379,6 +379,30 @@ impl Affine {
         }
         let r = self.radius();
         (sub_lo(self.x0, r), add_hi(self.x0, r))
+    }
+}
+
+/// An upper bound of `r0 + sum |c|` over `rest`, exact when every partial
+/// sum is: the sum in round-to-nearest `s` with the TwoSum error `e_k` of each
+/// addition (the exact sum is `s + sum e_k`), and `E = sum |e_k|` summed in
+/// round-to-nearest, which is at least `(sum |e_k|) / (1 + gamma_n)`, so
+/// `s + up(E (1 + 2^-20))` rounded up bounds the exact radius for every
+/// `n < 2^31` terms. No branch per term; one rounding step at the end instead
+/// of one per inexact addition. An overflow gives `+inf`.
+#[inline]
+fn radius_sum(r0: f64, rest: &[terms::Term]) -> f64 {
+    let (mut s, mut e) = (r0, 0.0f64);
+    for t in rest {
+        let (s2, err) = eft::two_sum(s, t.1.abs());
+        s = s2;
+        e += err.abs();
+    }
+    if !(s < f64::INFINITY) {
+        f64::INFINITY
+    } else if e == 0.0 {
+        s
+    } else {
+        add_hi(s, eft::up(e * (1.0 + 1.0 / 1048576.0)))
     }
 }
 

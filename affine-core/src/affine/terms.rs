@@ -7,15 +7,16 @@
 //! inline scratch buffer and is condensed back under the cap, so with the
 //! default cap no operation allocates.
 
+use core::mem::MaybeUninit;
 use core::sync::atomic::{AtomicUsize, Ordering};
 
 use smallvec::{Array, SmallVec};
 
-use super::eft::add_hi;
+use super::eft::{add_hi, up};
 use super::symbols::{fresh_symbol, Symbol};
 use super::Affine;
 use crate::interval::Decoration;
-use crate::round::{up, MIN_SUBNORMAL, UNIT_ROUNDOFF};
+use crate::round::{MIN_SUBNORMAL, UNIT_ROUNDOFF};
 
 /// One noise term: `(symbol, coefficient)`.
 pub(crate) type Term = (Symbol, f64);
@@ -62,15 +63,27 @@ pub fn max_terms() -> usize {
 
 /// Accumulates an upper bound on a sum of non-negative error magnitudes.
 ///
-/// `rn` is summed in round-to-nearest: for `n` non-negative terms the computed
-/// sum is at least `S / (1 + gamma_n)`, `gamma_n = n u / (1 - n u)`, so
-/// multiplying by `1 + 2^-20` and stepping up bounds `S` for every
-/// `n < 2^31` terms. `hi` collects bounds that are already rounded up.
-/// A NaN or infinite contribution makes the total non-finite, which the
-/// form assembly turns into the entire form.
+/// Three round-to-nearest sums: `rn` of exact errors `|e|` (TwoSum
+/// remainders), `abs` of the magnitudes `|r|` of rounded results, and the
+/// count `n` of those results. The rounding error of one round-to-nearest
+/// result `r` is at most `u |r|` (`u = 2^-53`, relative to the computed
+/// value) plus half the smallest subnormal (underflow), so the errors are
+/// bounded by `rn + u abs + n eta` (`eta = MIN_SUBNORMAL`; the spare half
+/// `eta` per result also covers an underflow of `u abs`). For `m`
+/// non-negative terms a round-to-nearest sum is at least `S / (1 + gamma_m)`,
+/// `gamma_m = m u / (1 - m u)`, so multiplying the combination by
+/// `1 + 2^-20` and stepping up bounds it for every `m < 2^31` terms. `hi`
+/// collects bounds that are already rounded up. A NaN or infinite
+/// contribution makes the total non-finite, which the form assembly turns
+/// into the entire form.
+///
+/// Summing `|r|` and multiplying by `u` once (instead of adding
+/// `u |r| + eta` per result) saves two flops per coefficient.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct ErrAcc {
     rn: f64,
+    abs: f64,
+    n: u64,
     hi: f64,
 }
 
@@ -86,25 +99,33 @@ impl ErrAcc {
 
     /// The result `r` of one round-to-nearest operation: its error is at most
     /// `u |r|` (relative to the computed value) plus half the smallest
-    /// subnormal (underflow); `MIN_SUBNORMAL` also covers the scaling below.
+    /// subnormal (underflow).
     #[inline(always)]
     pub(crate) fn rounded(&mut self, r: f64) {
-        self.rn += r.abs() * UNIT_ROUNDOFF + MIN_SUBNORMAL;
+        self.abs += r.abs();
+        self.n += 1;
     }
 
     /// A bound `b >= 0` already rounded up (an approximation error).
     #[inline]
     pub(crate) fn bound(&mut self, b: f64) {
-        self.hi = add_hi(self.hi, b);
+        // The first bound is taken as is (0 + b is exact).
+        self.hi = if self.hi == 0.0 { b } else { add_hi(self.hi, b) };
     }
 
     /// The accumulated bound (0 when nothing was added).
     #[inline]
     pub(crate) fn total(&self) -> f64 {
-        if self.rn == 0.0 {
+        // `abs * u` is exact unless it underflows (covered by the spare half
+        // eta per result); `n * eta` is exact for n < 2^53 (no
+        // process makes 2^53 coefficients in one operation).
+        let rn = self.rn + (self.abs * UNIT_ROUNDOFF + self.n as f64 * MIN_SUBNORMAL);
+        if rn == 0.0 {
             self.hi
+        } else if self.hi == 0.0 {
+            up(rn * SUM_SLACK)
         } else {
-            add_hi(up(self.rn * SUM_SLACK), self.hi)
+            add_hi(up(rn * SUM_SLACK), self.hi)
         }
     }
 }
@@ -130,6 +151,10 @@ pub(crate) fn scale_pow2(c: f64, x: f64, acc: &mut ErrAcc) -> f64 {
 /// Merges two sorted term lists into `out`: `fx` maps a coefficient found only
 /// in `x`, `fy` one only in `y`, `fxy` a shared one; each records its rounding
 /// in `acc`. Zero results are dropped.
+///
+/// The kernel reserves room for every term once and then writes through a
+/// raw pointer: each result is stored unconditionally and the length moves
+/// on only when it is non-zero (no capacity check or branch per term).
 #[inline(always)]
 pub(crate) fn merge_into<A: Array<Item = Term>>(
     x: &[Term],
@@ -141,31 +166,53 @@ pub(crate) fn merge_into<A: Array<Item = Term>>(
     mut fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
 ) {
     out.reserve(x.len() + y.len());
+    let mut n = out.len();
+    let p = out.as_mut_ptr();
     let (mut i, mut j) = (0, 0);
-    while i < x.len() && j < y.len() {
-        let (sx, cx) = x[i];
-        let (sy, cy) = y[j];
-        if sx < sy {
-            push_nz(out, sx, fx(cx, acc));
+    // SAFETY: `reserve` made room for `n + x.len() + y.len()` terms, and every
+    // iteration writes at index `n` after consuming at least one input term,
+    // so `n < n0 + i + j + 1 <= capacity` at each write. `Term` is `Copy`, so
+    // the unused slots written past the final length need no drop, and the
+    // first `n` slots are initialised when `set_len` runs. `i < x.len()` and
+    // `j < y.len()` guard every unchecked read.
+    unsafe {
+        while i < x.len() && j < y.len() {
+            let (sx, cx) = *x.get_unchecked(i);
+            let (sy, cy) = *y.get_unchecked(j);
+            let t = if sx < sy {
+                i += 1;
+                (sx, fx(cx, acc))
+            } else if sy < sx {
+                j += 1;
+                (sy, fy(cy, acc))
+            } else {
+                i += 1;
+                j += 1;
+                (sx, fxy(cx, cy, acc))
+            };
+            p.add(n).write(t);
+            n += usize::from(t.1 != 0.0);
+        }
+        while i < x.len() {
+            let (s, c) = *x.get_unchecked(i);
+            let c = fx(c, acc);
+            p.add(n).write((s, c));
+            n += usize::from(c != 0.0);
             i += 1;
-        } else if sy < sx {
-            push_nz(out, sy, fy(cy, acc));
-            j += 1;
-        } else {
-            push_nz(out, sx, fxy(cx, cy, acc));
-            i += 1;
+        }
+        while j < y.len() {
+            let (s, c) = *y.get_unchecked(j);
+            let c = fy(c, acc);
+            p.add(n).write((s, c));
+            n += usize::from(c != 0.0);
             j += 1;
         }
-    }
-    for &(s, c) in &x[i..] {
-        push_nz(out, s, fx(c, acc));
-    }
-    for &(s, c) in &y[j..] {
-        push_nz(out, s, fy(c, acc));
+        out.set_len(n);
     }
 }
 
-/// Maps one sorted term list into `out`, dropping zero results.
+/// Maps one sorted term list into `out`, dropping zero results (the
+/// one-list [`merge_into`], with the same unchecked writes).
 #[inline(always)]
 pub(crate) fn map_into<A: Array<Item = Term>>(
     x: &[Term],
@@ -174,15 +221,17 @@ pub(crate) fn map_into<A: Array<Item = Term>>(
     mut f: impl FnMut(f64, &mut ErrAcc) -> f64,
 ) {
     out.reserve(x.len());
-    for &(s, c) in x {
-        push_nz(out, s, f(c, acc));
-    }
-}
-
-#[inline(always)]
-fn push_nz<A: Array<Item = Term>>(out: &mut SmallVec<A>, s: Symbol, c: f64) {
-    if c != 0.0 {
-        out.push((s, c));
+    let mut n = out.len();
+    let p = out.as_mut_ptr();
+    // SAFETY: as in `merge_into`: room for `n + x.len()` terms, one write per
+    // input term at index `n <= n0 + k`, `Term` is `Copy`.
+    unsafe {
+        for &(s, c) in x {
+            let c = f(c, acc);
+            p.add(n).write((s, c));
+            n += usize::from(c != 0.0);
+        }
+        out.set_len(n);
     }
 }
 
@@ -243,16 +292,21 @@ pub(crate) fn finish_in_place(out: &mut Affine, err: f64) {
 
 /// Assembles a form from the wide scratch buffer (long merges): the cap is
 /// enforced there, then the terms move into inline storage.
-pub(crate) fn finish_wide(x0: f64, mut terms: Wide, err: f64, dec: Decoration) -> Affine {
+pub(crate) fn finish_wide(x0: f64, terms: Wide, err: f64, dec: Decoration) -> Affine {
     let mut out = Affine::empty(dec);
+    finish_wide_into(&mut out, x0, terms, err);
+    out
+}
+
+/// [`finish_wide`] into an empty form `out` (which keeps its decoration).
+fn finish_wide_into(out: &mut Affine, x0: f64, mut terms: Wide, err: f64) {
     if !(x0.is_finite() && err.is_finite()) {
         out.entire = true;
-        return out;
+        return;
     }
     cap_and_insert(&mut terms, err, max_terms());
     out.x0 = x0;
     out.terms.extend_from_slice(&terms);
-    out
 }
 
 /// Appends the error term (if `err > 0`) and enforces the cap `cap >= 1`:
@@ -267,6 +321,12 @@ pub(crate) fn cap_and_insert<A: Array<Item = Term>>(terms: &mut SmallVec<A>, err
         }
         return;
     }
+    condense_and_insert(terms, err, cap);
+}
+
+/// The over-the-cap path of [`cap_and_insert`], out of line.
+#[inline(never)]
+fn condense_and_insert<A: Array<Item = Term>>(terms: &mut SmallVec<A>, err: f64, cap: usize) {
     let removed = condense(terms, cap.max(1) - 1);
     insert_sorted(terms, fresh_symbol(), add_hi(removed, err));
 }
@@ -281,27 +341,26 @@ pub(crate) fn merge_finish(
     x: &[Term],
     y: &[Term],
     dec: Decoration,
-    mut acc: ErrAcc,
+    acc: ErrAcc,
     fx: impl FnMut(f64, &mut ErrAcc) -> f64,
     fy: impl FnMut(f64, &mut ErrAcc) -> f64,
     fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
     center: impl FnOnce(&mut ErrAcc) -> f64,
 ) -> Affine {
-    if x.len() + y.len() <= INLINE {
-        let mut out = Affine::empty(dec);
-        merge_into(x, y, &mut out.terms, &mut acc, fx, fy, fxy);
-        out.x0 = center(&mut acc);
-        finish_in_place(&mut out, acc.total());
-        out
-    } else {
-        merge_wide(x, y, dec, acc, fx, fy, fxy, center)
-    }
+    let mut out = MaybeUninit::<Affine>::uninit();
+    merge_finish_into(&mut out, x, y, dec, acc, fx, fy, fxy, center);
+    // SAFETY: `merge_finish_into` always initialises `out` (its first statement).
+    unsafe { out.assume_init() }
 }
 
-/// The long-merge path of [`merge_finish`], kept out of line.
+/// [`merge_finish`] writing into the caller's slot. Out of line on purpose:
+/// a call that fills a `&mut MaybeUninit` is what lets the optimizer build
+/// the form straight in the caller's return place, instead of in a local
+/// copied out on return (a 280-byte copy, about a fifth of a short `+`).
 #[allow(clippy::too_many_arguments)] // reason: as merge_finish
 #[inline(never)]
-fn merge_wide(
+fn merge_finish_into(
+    slot: &mut MaybeUninit<Affine>,
     x: &[Term],
     y: &[Term],
     dec: Decoration,
@@ -310,11 +369,34 @@ fn merge_wide(
     fy: impl FnMut(f64, &mut ErrAcc) -> f64,
     fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
     center: impl FnOnce(&mut ErrAcc) -> f64,
-) -> Affine {
-    let mut out = Wide::new();
-    merge_into(x, y, &mut out, &mut acc, fx, fy, fxy);
+) {
+    let out = slot.write(Affine::empty(dec));
+    if x.len() + y.len() <= INLINE {
+        merge_into(x, y, &mut out.terms, &mut acc, fx, fy, fxy);
+        out.x0 = center(&mut acc);
+        finish_in_place(out, acc.total());
+    } else {
+        merge_wide(out, x, y, acc, fx, fy, fxy, center);
+    }
+}
+
+/// The long-merge path of [`merge_finish`], kept out of line.
+#[allow(clippy::too_many_arguments)] // reason: as merge_finish
+#[inline(never)]
+fn merge_wide(
+    out: &mut Affine,
+    x: &[Term],
+    y: &[Term],
+    mut acc: ErrAcc,
+    fx: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fy: impl FnMut(f64, &mut ErrAcc) -> f64,
+    fxy: impl FnMut(f64, f64, &mut ErrAcc) -> f64,
+    center: impl FnOnce(&mut ErrAcc) -> f64,
+) {
+    let mut wide = Wide::new();
+    merge_into(x, y, &mut wide, &mut acc, fx, fy, fxy);
     let x0 = center(&mut acc);
-    finish_wide(x0, out, acc.total(), dec)
+    finish_wide_into(out, x0, wide, acc.total());
 }
 
 /// Maps `x`'s terms and finishes the form (the one-operand [`merge_finish`]).
@@ -322,15 +404,41 @@ fn merge_wide(
 pub(crate) fn map_finish(
     x: &[Term],
     dec: Decoration,
-    mut acc: ErrAcc,
+    acc: ErrAcc,
     f: impl FnMut(f64, &mut ErrAcc) -> f64,
     center: impl FnOnce(&mut ErrAcc) -> f64,
 ) -> Affine {
-    let mut out = Affine::empty(dec);
+    let mut out = MaybeUninit::<Affine>::uninit();
+    map_finish_into(&mut out, x, dec, acc, f, center);
+    // SAFETY: `map_finish_into` always initialises `out` (its first statement).
+    unsafe { out.assume_init() }
+}
+
+/// [`map_finish`] into the caller's slot, out of line for the reason given
+/// at [`merge_finish_into`].
+#[inline(never)]
+fn map_finish_into(
+    slot: &mut MaybeUninit<Affine>,
+    x: &[Term],
+    dec: Decoration,
+    mut acc: ErrAcc,
+    f: impl FnMut(f64, &mut ErrAcc) -> f64,
+    center: impl FnOnce(&mut ErrAcc) -> f64,
+) {
+    let out = slot.write(Affine::empty(dec));
     map_into(x, &mut out.terms, &mut acc, f);
     out.x0 = center(&mut acc);
-    finish_in_place(&mut out, acc.total());
-    out
+    finish_in_place(out, acc.total());
+}
+
+/// A copy of `x` built in the caller's slot (see [`merge_finish_into`]):
+/// [`Affine`]'s `Clone`.
+#[inline(never)]
+pub(crate) fn clone_into(slot: &mut MaybeUninit<Affine>, x: &Affine) {
+    let out = slot.write(Affine::empty(x.dec));
+    out.x0 = x.x0;
+    out.entire = x.entire;
+    out.terms.extend_from_slice(&x.terms);
 }
 
 #[cfg(test)]

@@ -24,26 +24,31 @@
 use core::convert::identity;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use super::bound::{down_nz, hi_of, lift, lo_of, quot_hi, quot_lo, up_nz, ENTIRE_OD};
+use super::bound::{
+    down_fin, hi_of, lift, lo_of, quot_hi, quot_lo, sum_hi, sum_lo, up_fin, ENTIRE_OD,
+};
 use super::{Decoration, Interval};
 use crate::counter::{count, Op};
 
-/// `[a, b] + [c, d] = [a + c, b + d]`. A sum that rounds to zero is exact.
+/// `[a, b] + [c, d] = [a + c, b + d]`; each endpoint steps outward only
+/// when its sum was inexact ([`sum_lo`], [`sum_hi`]: TwoSum), so exactly
+/// representable results stay exact.
 #[inline]
 pub(super) fn add(x: Interval, y: Interval) -> Interval {
     Interval::raw(
-        lo_of(x.lo + y.lo, true),
-        hi_of(x.hi + y.hi, true),
+        sum_lo(x.lo, y.lo),
+        sum_hi(x.hi, y.hi),
         x.dec.combine(y.dec),
     )
 }
 
-/// `[a, b] - [c, d] = [a - d, b - c]`.
+/// `[a, b] - [c, d] = [a - d, b - c]` (negation is exact), exact when
+/// representable as for [`add`].
 #[inline]
 pub(super) fn sub(x: Interval, y: Interval) -> Interval {
     Interval::raw(
-        lo_of(x.lo - y.hi, true),
-        hi_of(x.hi - y.lo, true),
+        sum_lo(x.lo, -y.hi),
+        sum_hi(x.hi, -y.lo),
         x.dec.combine(y.dec),
     )
 }
@@ -59,17 +64,21 @@ pub(super) fn neg(x: Interval) -> Interval {
 /// The product is bilinear, so its extremes over the box are at corners.
 /// Rounding is monotone, so the rounded minimum is the minimum of the rounded
 /// products and one step down bounds it. Two things leave this fast path for
-/// the cold one, which bounds each corner exactly: a NaN corner (`0 * inf`,
-/// which IEEE 1788 counts as `0 * (arbitrarily large real) = 0`; the sum of
-/// the corners is NaN then, or also on `inf - inf`, which only costs time),
-/// and a zero extreme (exact, or an underflow whose sign tells the exact
-/// side). The fast path compares with plain `<`/`>` (one `minsd`/`maxsd`
-/// each), which is right once NaN is excluded.
-#[inline]
+/// the cold one, which bounds each corner exactly: a non-finite corner (a
+/// NaN `0 * inf`, which IEEE 1788 counts as `0 * (arbitrarily large real) =
+/// 0`, or an infinite one; the sum of the corners is then not finite, nor
+/// when it overflows, which only costs time), and a zero extreme (exact, or
+/// an underflow whose sign tells the exact side). So the fast path steps
+/// finite non-zero extremes only ([`down_fin`], [`up_fin`]: no infinity
+/// test), and compares with plain `<`/`>` (one `minsd`/`maxsd` each), which
+/// is right once NaN is excluded. Always inlined: the fast path is a few
+/// dozen instructions, and a call (24-byte operands and result through
+/// memory) cost a fifth of it.
+#[inline(always)]
 pub(super) fn mul(x: Interval, y: Interval) -> Interval {
     let (p1, p2, p3, p4) = (x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi);
     let dec = x.dec.combine(y.dec);
-    if (p1 + p2 + p3 + p4).is_nan() {
+    if !((p1 + p2) + (p3 + p4)).is_finite() {
         return Interval::raw(mul_lo_slow(x, y), mul_hi_slow(x, y), dec);
     }
     let min = |a: f64, b: f64| if a < b { a } else { b };
@@ -77,12 +86,12 @@ pub(super) fn mul(x: Interval, y: Interval) -> Interval {
     let m = min(min(p1, p2), min(p3, p4));
     let mm = max(max(p1, p2), max(p3, p4));
     let lo = if m != 0.0 {
-        down_nz(m)
+        down_fin(m)
     } else {
         mul_lo_slow(x, y)
     };
     let hi = if mm != 0.0 {
-        up_nz(mm)
+        up_fin(mm)
     } else {
         mul_hi_slow(x, y)
     };
@@ -195,7 +204,7 @@ pub(super) fn div_by_zero(x: Interval, y: Interval) -> Interval {
 #[inline]
 pub(super) fn add_f64(x: Interval, c: f64) -> Interval {
     if c.is_finite() {
-        Interval::raw(lo_of(x.lo + c, true), hi_of(x.hi + c, true), x.dec)
+        Interval::raw(sum_lo(x.lo, c), sum_hi(x.hi, c), x.dec)
     } else {
         add(x, lift(c))
     }
@@ -205,7 +214,7 @@ pub(super) fn add_f64(x: Interval, c: f64) -> Interval {
 #[inline]
 pub(super) fn sub_f64(x: Interval, c: f64) -> Interval {
     if c.is_finite() {
-        Interval::raw(lo_of(x.lo - c, true), hi_of(x.hi - c, true), x.dec)
+        Interval::raw(sum_lo(x.lo, -c), sum_hi(x.hi, -c), x.dec)
     } else {
         sub(x, lift(c))
     }
@@ -215,7 +224,7 @@ pub(super) fn sub_f64(x: Interval, c: f64) -> Interval {
 #[inline]
 pub(super) fn rsub_f64(c: f64, x: Interval) -> Interval {
     if c.is_finite() {
-        Interval::raw(lo_of(c - x.hi, true), hi_of(c - x.lo, true), x.dec)
+        Interval::raw(sum_lo(c, -x.hi), sum_hi(c, -x.lo), x.dec)
     } else {
         sub(lift(c), x)
     }
@@ -505,8 +514,18 @@ pub(super) mod tests {
         assert_eq!((iv(0.0, 1.0) * iv(0.0, 1.0)).lo(), 0.0);
         assert_eq!((iv(0.0, 1.0) / iv(1.0, 3.0)).lo(), 0.0);
         assert_eq!((iv(-1.0, 0.0) * 3.0f64).hi(), 0.0);
+        // Exactly representable sums and differences are not widened.
         let d = iv(2.0, 3.0) - iv(2.0, 3.0);
-        assert_eq!((d.lo().next_up(), d.hi().next_down()), (-1.0, 1.0));
+        assert_eq!((d.lo(), d.hi()), (-1.0, 1.0));
+        let d = iv(1.0, 2.0) - iv(1.0, 2.0);
+        assert_eq!(d.width(), 2.0);
+        assert_eq!(iv(0.5, 1.0) + iv(0.25, 2.0), iv(0.75, 3.0));
+        assert_eq!(iv(1.0, 2.0) + 1.0f32, iv(2.0, 3.0));
+        assert_eq!(3.0f64 - iv(1.0, 2.0), iv(1.0, 2.0));
+        assert_eq!(iv(1.0, 2.0) - 0.5f64, iv(0.5, 1.5));
+        // An inexact one still steps outward.
+        let s = iv(0.1, 0.1) + iv(0.2, 0.2);
+        assert!(s.lo() < s.hi() && s.lo().next_up() == s.hi());
         // A product that underflows is bounded away from the wrong side only.
         let p = iv(1e-200, 1e-200) * iv(1e-200, 1e-200);
         assert!(p.lo() == 0.0 && p.hi() > 0.0);

@@ -60,6 +60,21 @@ pub(super) fn down_nz(r: f64) -> f64 {
     }
 }
 
+/// `next_up(r)` for a finite non-zero `r` ([`up_nz`] without the `+inf`
+/// test; `up_fin(f64::MAX)` is `+inf`, right).
+#[inline(always)]
+pub(super) fn up_fin(r: f64) -> f64 {
+    let b = r.to_bits() as i64;
+    f64::from_bits(b.wrapping_add((b >> 63) | 1) as u64)
+}
+
+/// `next_down(r)` for a finite non-zero `r`; see [`up_fin`].
+#[inline(always)]
+pub(super) fn down_fin(r: f64) -> f64 {
+    let b = r.to_bits() as i64;
+    f64::from_bits(b.wrapping_sub((b >> 63) | 1) as u64)
+}
+
 /// A lower bound of the exact value of one rounded `*`, `/` or sum whose
 /// rounded result is `r` (not NaN). `exact0`: the exact value is known to be
 /// zero when `r` is (an operand was zero, or the operation was a sum).
@@ -84,6 +99,41 @@ pub(super) fn hi_of(r: f64, exact0: bool) -> f64 {
         0.0
     } else {
         MIN_SUBNORMAL
+    }
+}
+
+/// Lower bound of the exact `a + b` (not `+inf + -inf`), exact whenever the
+/// sum is representable: Knuth's TwoSum gives the error `e` of `s = fl(a +
+/// b)` exactly (`a + b = s + e`, round to nearest, no overflow), so `s` is
+/// already a lower bound when `e >= 0`, and one step down is when `e < 0`.
+/// An overflow or an infinite operand makes `e` NaN, which also steps:
+/// `down(+inf) = MAX` below an overflowed sum, `-inf` stays. A sum that rounds
+/// to zero is exact (`e = 0`), so `down_nz` only ever sees a non-zero `s`.
+/// Five flops more than `lo_of(a + b)`, for `[1, 2] - [1, 2] = [-1, 1]`
+/// exactly instead of one ulp wider on each side.
+#[inline(always)]
+pub(super) fn sum_lo(a: f64, b: f64) -> f64 {
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    if e >= 0.0 {
+        s
+    } else {
+        down_nz(s)
+    }
+}
+
+/// Upper bound of the exact `a + b`, exact whenever the sum is representable;
+/// see [`sum_lo`].
+#[inline(always)]
+pub(super) fn sum_hi(a: f64, b: f64) -> f64 {
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    if e <= 0.0 {
+        s
+    } else {
+        up_nz(s)
     }
 }
 
@@ -221,7 +271,37 @@ mod tests {
         for v in vals {
             assert_eq!(up_nz(v).to_bits(), v.next_up().to_bits(), "up({v:e})");
             assert_eq!(down_nz(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
+            if v.is_finite() {
+                assert_eq!(up_fin(v).to_bits(), v.next_up().to_bits(), "up({v:e})");
+                assert_eq!(down_fin(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
+            }
         }
+    }
+
+    #[test]
+    fn sums_step_only_when_inexact() {
+        assert_eq!((sum_lo(1.0, -2.0), sum_hi(2.0, -1.0)), (-1.0, 1.0));
+        assert_eq!((sum_lo(0.5, 0.25), sum_hi(0.5, 0.25)), (0.75, 0.75));
+        assert_eq!((sum_lo(1.0, -1.0), sum_hi(-1.0, 1.0)), (0.0, 0.0));
+        // 0.1 + 0.2 is not a double: the bounds bracket it one ulp apart.
+        let (l, h) = (sum_lo(0.1, 0.2), sum_hi(0.1, 0.2));
+        assert!(l < h && l.next_up() == h);
+        // 1 + 2^-60 rounds down to 1: only the upper bound moves.
+        let t = 2f64.powi(-60);
+        assert_eq!((sum_lo(1.0, t), sum_hi(1.0, t)), (1.0, 1.0f64.next_up()));
+        assert_eq!((sum_lo(1.0, -t), sum_hi(1.0, -t)), (1.0f64.next_down(), 1.0));
+        // Overflow and infinite operands.
+        assert_eq!(sum_lo(f64::MAX, f64::MAX), f64::MAX);
+        assert_eq!(sum_hi(f64::MAX, f64::MAX), f64::INFINITY);
+        assert_eq!(sum_lo(-f64::MAX, -f64::MAX), f64::NEG_INFINITY);
+        assert_eq!(sum_hi(-f64::MAX, -f64::MAX), -f64::MAX);
+        assert_eq!(sum_lo(f64::NEG_INFINITY, 1.0), f64::NEG_INFINITY);
+        assert_eq!(sum_hi(f64::INFINITY, 1.0), f64::INFINITY);
+        assert_eq!(sum_hi(f64::NEG_INFINITY, 1.0), -f64::MAX);
+        assert_eq!(sum_lo(f64::INFINITY, -1.0), f64::MAX);
+        // Subnormal sums are exact.
+        let m = MIN_SUBNORMAL;
+        assert_eq!((sum_lo(m, m), sum_hi(m, -3.0 * m)), (2.0 * m, -2.0 * m));
     }
 
     #[test]

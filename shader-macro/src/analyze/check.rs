@@ -400,10 +400,23 @@ impl Checker<'_> {
             return;
         }
         let Some(value) = self.expr(&init.expr, out) else {
-            // Bind the name anyway so later uses do not cascade into "unknown variable".
+            // Bind the name anyway so later uses do not cascade into "unknown variable",
+            // with the type a failed built-in call would have had (`.x` of a failed
+            // `transform(...)` is then no second error).
+            let guess = match &*init.expr {
+                syn::Expr::Call(c) => match &*c.func {
+                    syn::Expr::Path(p) => p
+                        .path
+                        .get_ident()
+                        .and_then(|id| Builtin::from_name(&id.to_string()))
+                        .and_then(Builtin::result_hint),
+                    _ => None,
+                },
+                _ => None,
+            };
             let v = self.new_var(
                 &name,
-                declared.unwrap_or(Ty::Float),
+                declared.or(guess).unwrap_or(Ty::Float),
                 true,
                 VarKind::Local,
                 pi.ident.span(),
@@ -1177,7 +1190,9 @@ impl Checker<'_> {
                 .report(id.span(), Problem::UnknownFunction { name, suggestion });
             return None;
         };
-        if self.constant && (b.is_derivative() || b.is_lighting() || b == Builtin::Ambient) {
+        if self.constant
+            && (b.is_derivative() || b.is_lighting() || b.is_transform() || b == Builtin::Ambient)
+        {
             self.errors.report(span, Problem::BadDefault);
             return None;
         }
@@ -1189,11 +1204,15 @@ impl Checker<'_> {
                 return None;
             }
         };
-        let args = args
+        let args: Vec<Expr> = args
             .into_iter()
             .zip(sig.args)
             .map(|(a, t)| self.convert(a, t))
             .collect();
+        if let Err((i, m)) = b.check_args(&args) {
+            self.errors.report(args[i].span, Problem::BadCall(m));
+            return None;
+        }
         Some(self.node(sig.ret, span, ExprKind::Call(b, args)))
     }
 

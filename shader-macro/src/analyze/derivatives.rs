@@ -113,7 +113,7 @@ fn collect<'a>(
 fn find_seeds<'a>(e: &'a Expr, seeds: &mut Vec<(&'static str, &'a Expr)>) {
     if let ExprKind::Call(b, args) = &e.kind {
         if b.is_derivative() {
-            for a in args {
+            for a in &args[b.derivative_args(args.len())] {
                 seeds.push((b.name(), a));
             }
         }

@@ -8,7 +8,6 @@
 //! condition varies): uniformity is a fixpoint over assignments, since a variable
 //! can turn varying late (`m += noise(P)` in a loop).
 
-use crate::analyze::builtins::Builtin;
 use crate::ast::{Block, CmpOp, Expr, ExprKind, Shader, Stmt};
 use crate::report::{Errors, Problem};
 
@@ -177,7 +176,7 @@ fn report_expr(e: &Expr, u: &Uniformity, errors: &mut Errors) {
             errors.report(n.span, Problem::VaryingEquality)
         }
         ExprKind::Call(b, args) => {
-            for &i in b.uniform_args() {
+            for &i in b.uniform_args(args.len()) {
                 if let Some(a) = args.get(i) {
                     if u.varying(a) {
                         errors.report(
@@ -191,11 +190,7 @@ fn report_expr(e: &Expr, u: &Uniformity, errors: &mut Errors) {
                 }
             }
             if b.is_derivative() {
-                let checked: &[Expr] = if *b == Builtin::Deriv {
-                    args
-                } else {
-                    &args[..1]
-                };
+                let checked: &[Expr] = &args[b.derivative_args(args.len())];
                 for a in checked {
                     if !u.varying(a) {
                         errors.report(a.span, Problem::UniformDerivative(b.name()));

@@ -627,6 +627,139 @@ impl<'a> Emitter<'a> {
                 let gv = self.derivative(false, Ty::Float, &g, sp);
                 quote_spanned!(sp=> (#fu / #gu + #fv / #gv))
             }
+            B::Filterstep => {
+                // filterstep(edge, x): the box-filtered step with x's derivatives
+                // (builtins::filterstep); a plain `S` value like `Du`.
+                let d = self.scalar(Level::D);
+                let edge = self.expr_at(&args[0], Level::S).tokens;
+                let x = self.expr_at(&args[1], Level::D).tokens;
+                quote_spanned!(sp=> #rt::builtins::filterstep::filterstep::<S, #d>(&#edge, &#x, &__g.du, &__g.dv))
+            }
+            B::Spline => {
+                let off = usize::from(args[0].ty == Ty::Str);
+                let basis = match &args[0].kind {
+                    ExprKind::Str(name) if off == 1 => crate::analyze::builtins::SPLINE_BASES
+                        .iter()
+                        .find(|(n, _, _)| n == name)
+                        .map_or("CatmullRom", |(_, v, _)| v),
+                    _ => "CatmullRom",
+                };
+                let basis = Ident::new(basis, sp);
+                let x = self.expr_at(&args[off], level).tokens;
+                let knots: Vec<TokenStream> = args[off + 1..]
+                    .iter()
+                    .map(|a| owned(&self.expr_at(a, level)))
+                    .collect();
+                let f = if args[off + 1].ty == Ty::Color {
+                    quote!(spline_color)
+                } else {
+                    quote!(spline)
+                };
+                quote_spanned!(sp=> #rt::builtins::spline::#f::<#t>(#rt::builtins::spline::Basis::#basis, &#x, &[#(#knots),*]))
+            }
+            B::Transform | B::Vtransform | B::Ntransform => {
+                let spaces: Vec<Ident> = args[..args.len() - 1]
+                    .iter()
+                    .map(|a| {
+                        let v = match &a.kind {
+                            ExprKind::Str(name) => crate::analyze::builtins::SPACES
+                                .iter()
+                                .find(|(n, _)| n == name)
+                                .map_or("Current", |(_, v)| v),
+                            _ => "Current",
+                        };
+                        Ident::new(v, sp)
+                    })
+                    .collect();
+                let p = self.expr_at(&args[args.len() - 1], level).tokens;
+                let base = b.name();
+                let m = if spaces.len() == 2 {
+                    format_ident!("{}2", base)
+                } else {
+                    format_ident!("{}", base)
+                };
+                quote_spanned!(sp=> __input.spaces.#m::<#t>(#(#rt::Space::#spaces,)* &#p))
+            }
+            B::Fresnel => {
+                let vals: Vec<TokenStream> =
+                    args.iter().map(|a| self.expr_at(a, level).tokens).collect();
+                let (i, n, eta) = (&vals[0], &vals[1], &vals[2]);
+                quote_spanned!(sp=> #rt::builtins::geometric::fresnel::<#t>(&#i, &#n, &#eta))
+            }
+            B::Xcomp | B::Ycomp | B::Zcomp => {
+                let x = self.expr_at(&args[0], level).tokens;
+                let m = Ident::new(b.name(), sp);
+                quote_spanned!(sp=> #rt::builtins::geometric::#m(&#x))
+            }
+            B::Noise | B::Snoise | B::Cellnoise | B::Vnoise | B::Cnoise => {
+                let vals: Vec<TokenStream> =
+                    args.iter().map(|a| self.expr_at(a, level).tokens).collect();
+                let dim: usize = match (args.len(), args[0].ty) {
+                    (1, Ty::Vec3) => 3,
+                    (1, _) => 1,
+                    (_, Ty::Vec3) => 4,
+                    _ => 2,
+                };
+                let stem = match b {
+                    B::Noise => "noise",
+                    B::Snoise => "snoise",
+                    B::Cellnoise => "cellnoise",
+                    _ => "vnoise",
+                };
+                let m = format_ident!("{}{}", stem, dim);
+                let call = quote_spanned!(sp=> <#t as #rt::noise::Noise>::#m(#(&#vals),*));
+                if b == B::Cnoise {
+                    quote_spanned!(sp=> { let __v = #call; #rt::Color::<#t>::new(__v.x, __v.y, __v.z) })
+                } else {
+                    call
+                }
+            }
+            B::Pnoise => {
+                // The periods are uniform (`uniform_args`): plain f32s.
+                let n = args.len() / 2;
+                let vals: Vec<TokenStream> = args[..n]
+                    .iter()
+                    .map(|a| self.expr_at(a, level).tokens)
+                    .collect();
+                let per: Vec<TokenStream> = args[n..].iter().map(|a| self.expr(a).tokens).collect();
+                let three = args[0].ty == Ty::Vec3;
+                match (n, three) {
+                    (1, false) => {
+                        let (x, px) = (&vals[0], &per[0]);
+                        quote_spanned!(sp=> <#t as #rt::noise::Noise>::pnoise1(&#x, #px))
+                    }
+                    (1, true) => {
+                        let (p, pp) = (&vals[0], &per[0]);
+                        quote_spanned!(sp=> <#t as #rt::noise::Noise>::pnoise3(&#p, [#pp.x, #pp.y, #pp.z]))
+                    }
+                    (_, false) => {
+                        let (x, y, px, py) = (&vals[0], &vals[1], &per[0], &per[1]);
+                        quote_spanned!(sp=> <#t as #rt::noise::Noise>::pnoise2(&#x, &#y, #px, #py))
+                    }
+                    (_, true) => {
+                        let (p, w, pp, pw) = (&vals[0], &vals[1], &per[0], &per[1]);
+                        quote_spanned!(sp=> <#t as #rt::noise::Noise>::pnoise4(&#p, &#w, [#pp.x, #pp.y, #pp.z, #pw]))
+                    }
+                }
+            }
+            B::Turbulence | B::Fbm => {
+                // turbulence(p, octaves) / fbm(p, octaves): lacunarity 2, gain 1/2
+                // (the Companion's sums); octaves uniform, 6 when omitted.
+                let p = self.expr_at(&args[0], level).tokens;
+                let oct = match args.get(1) {
+                    Some(o) => {
+                        let o = self.expr(o).tokens;
+                        quote!(((#o).max(0.0) as u32))
+                    }
+                    None => quote!(6u32),
+                };
+                let m = if b == B::Turbulence {
+                    quote!(turbulence3)
+                } else {
+                    quote!(fbm3)
+                };
+                quote_spanned!(sp=> #rt::noise::fractal::#m::<#t>(&#p, #oct, 2.0f32, 0.5f32))
+            }
             B::Calculatenormal | B::Area => {
                 // calculatenormal(P) = Du(P) x Dv(P); area(P) = |calculatenormal(P)|.
                 let p = self.expr_at(&args[0], Level::D).tokens;

@@ -11,7 +11,7 @@
 //! apply unchanged.
 //!
 //! These free functions are the generic forms of the
-//! [`Noise::pnoise1`](super::Noise::pnoise1) family, for any dimension.
+//! [`Noise::pnoise1`] family, for any dimension.
 
 use super::perlin::Lattice;
 use super::Noise;

@@ -17,29 +17,101 @@ mod lights;
 mod shader;
 mod surface;
 
+pub use crate::builtins::transform::{Space, Spaces, Xform};
 pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
-pub use surface::{shade, Plane, Surface};
+pub use surface::{shade, shade_input, Plane, Surface};
 
-use affine_core::{Deriv, Grad, Interval, Scalar};
+use affine_core::{affine::Affine, Deriv, Grad, Interval, Scalar};
+
+use crate::noise::{Lattice, Noise, NoiseGradient};
 
 /// The number types shaders run on: `f32`, `f64`, `Interval`, `Affine`, and the
 /// derivative carriers `Deriv<S>` / `Grad<S>` over any of them.
 ///
-/// It adds nothing to [`Scalar`] yet; it exists so that the runtime (noise, in a later
-/// version) can dispatch per number type without touching `affine-core`.
+/// Beside [`Scalar`] it requires the noise ([`Noise`]) and its gradient
+/// ([`NoiseGradient`], which `Grad<S>`'s noise needs for the chain rule), and adds
+/// two queries the built-ins use to split work over a range (splines per segment):
+/// [`Real::extent`] and [`Real::unknown`].
 #[diagnostic::on_unimplemented(
     message = "`{Self}` is not a number type shaders run on",
     label = "shaders run on `f32`, `f64`, `Interval`, `Affine`, `Deriv<S>` and `Grad<S>`",
     note = "implement `shaders_stdlib::Real` (and `affine_core::Scalar`) for a new number type"
 )]
-pub trait Real: Scalar {}
+pub trait Real: Scalar + Noise + NoiseGradient {
+    /// An enclosure of every value this stands for: [`Scalar::bounds`] for plain
+    /// types; for `Deriv<S>` the hull of its three evaluations (at `(u, v)`,
+    /// `(u + du, v)`, `(u, v + dv)`), which is what a piecewise function (a spline)
+    /// must cover to treat each of them right. `Grad<S>` is local at its value:
+    /// its main value's bounds.
+    fn extent(&self) -> Interval {
+        self.bounds()
+    }
 
-impl Real for f32 {}
-impl Real for f64 {}
-impl Real for Interval {}
-impl Real for affine_core::affine::Affine {}
-impl<S: Real> Real for Deriv<S> {}
-impl<S: Real> Real for Grad<S> {}
+    /// A value that may be anything: NaN on points, the entire line on range
+    /// types (`bounds()` of it is entire). Used where a quantity is not carried
+    /// (the second derivatives of noise on `Grad<Grad<S>>`).
+    fn unknown() -> Self;
+}
+
+impl Real for f32 {
+    fn unknown() -> Self {
+        f32::NAN
+    }
+}
+impl Real for f64 {
+    fn unknown() -> Self {
+        f64::NAN
+    }
+}
+impl Real for Interval {
+    fn unknown() -> Self {
+        Interval::entire()
+    }
+}
+impl Real for Affine {
+    fn unknown() -> Self {
+        Affine::entire()
+    }
+}
+impl<S: Real> Real for Deriv<S> {
+    fn extent(&self) -> Interval {
+        let (a, b, c) = (self.f.extent(), self.fu.extent(), self.fv.extent());
+        Interval::new(
+            a.lo().min(b.lo()).min(c.lo()),
+            a.hi().max(b.hi()).max(c.hi()),
+        )
+    }
+    fn unknown() -> Self {
+        Deriv::new(S::unknown(), S::unknown(), S::unknown())
+    }
+}
+impl<S: Real> Real for Grad<S> {
+    fn unknown() -> Self {
+        Grad::new(S::unknown(), S::unknown(), S::unknown())
+    }
+}
+
+/// The noise gradient on `Grad<S>`, so that `Grad<S>` is a [`Real`] (its own noise
+/// needs only `S`'s gradient; this impl exists for the trait bound). The value and
+/// its first partials are exact (the chain rule with `S`'s noise gradient); the
+/// gradient components are returned *without* their own partials, which would be
+/// second derivatives of the noise (the Hessian): those are [`Real::unknown`]
+/// (NaN on points, entire on ranges), never a wrong finite number. Generated code
+/// never asks for them: derivatives are one level deep in `shader!`.
+impl<S: Real> NoiseGradient for Grad<S> {
+    fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
+        let f: [S; D] = core::array::from_fn(|k| p[k].f.clone());
+        let (v, g) = S::snoise_grad_on(&f, lattice);
+        let mut du = g[0].clone() * p[0].du.clone();
+        let mut dv = g[0].clone() * p[0].dv.clone();
+        for k in 1..D {
+            du = du + g[k].clone() * p[k].du.clone();
+            dv = dv + g[k].clone() * p[k].dv.clone();
+        }
+        let grads = core::array::from_fn(|k| Grad::new(g[k].clone(), S::unknown(), S::unknown()));
+        (Grad::new(v, du, dv), grads)
+    }
+}

@@ -3,7 +3,7 @@
 
 use affine_core::{affine::Affine, Color, Deriv, Grad, Interval};
 
-use super::{Globals, Lights, Needs, Real};
+use super::{Globals, Lights, Needs, Real, Spaces};
 
 /// The result of shading: RenderMan's `Ci` (colour) and `Oi` (opacity).
 #[derive(Clone, Debug, PartialEq)]
@@ -26,6 +26,9 @@ pub struct ShadeInput<'a, S> {
     pub grad: Option<Globals<Grad<S>>>,
     /// The lights.
     pub lights: &'a Lights,
+    /// The coordinate systems `transform` and its kin map to (identity by default:
+    /// see [`Spaces`]).
+    pub spaces: Spaces,
 }
 
 impl<'a, S> ShadeInput<'a, S> {
@@ -36,7 +39,14 @@ impl<'a, S> ShadeInput<'a, S> {
             deriv: None,
             grad: None,
             lights,
+            spaces: Spaces::IDENTITY,
         }
+    }
+
+    /// The same input with these coordinate systems.
+    pub fn with_spaces(mut self, spaces: Spaces) -> Self {
+        self.spaces = spaces;
+        self
     }
 }
 

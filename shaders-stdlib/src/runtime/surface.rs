@@ -2,7 +2,9 @@
 
 use affine_core::{Color, Deriv, Grad, Vec3};
 
-use super::{DerivKind, GlobalSet, Globals, Lights, Real, ShadeInput, Shaded, Shader};
+use super::{
+    DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput, Shaded, Shader, Spaces,
+};
 
 /// A parametric surface: the globals as functions of the parameters `(u, v)`.
 ///
@@ -14,12 +16,21 @@ pub trait Surface {
     /// The globals at `(u, v)` with parameter steps `du`, `dv`. Only the members of
     /// `needs` have to be meaningful.
     fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T>;
+
+    /// The coordinate systems of the scene this surface is seen in (what
+    /// `transform("object", P)` and the others use). Every space coincides with
+    /// world space unless the surface says otherwise.
+    fn spaces(&self) -> Spaces {
+        Spaces::IDENTITY
+    }
 }
 
 /// The reference surface: the unit square of the plane `z = 0`, seen from a fixed eye.
 ///
 /// `P = (u, v, 0)`, `s = u`, `t = v`, `N = Ng = (0, 0, 1)`, `dPdu = (1, 0, 0)`,
-/// `dPdv = (0, 1, 0)`, `I = P - E`, `Cs`/`Os` from the fields.
+/// `dPdv = (0, 1, 0)`, `I = P - E`, `Cs`/`Os` from the fields. Object and shader
+/// space are world space; camera space looks from the eye at the square's centre
+/// with `+y` up.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plane {
     /// The eye position `E`.
@@ -64,6 +75,10 @@ impl Surface for Plane {
         g.os = Color::cst(self.opacity[0], self.opacity[1], self.opacity[2]);
         g
     }
+
+    fn spaces(&self) -> Spaces {
+        Spaces::IDENTITY.look_at(self.eye, [0.5, 0.5, 0.0], [0.0, 1.0, 0.0])
+    }
 }
 
 fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
@@ -93,9 +108,29 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
-    let needs = Sh::NEEDS;
+    shader.shade(&shade_input(Sh::NEEDS, surface, u, v, du, dv, lights))
+}
+
+/// The input a shader with these `needs` reads on `surface` at `(u, v)`: the
+/// globals, their derivative copies when `needs.deriv` is not empty (as
+/// `Deriv` or `Grad` by `needs.kind`), the lights and the surface's spaces. What
+/// [`shade`] passes; for a [`DynShader`](super::DynShader) from a registry, call
+/// `shade_input(sh.needs(), ...)` and then `sh.shade_interval(&input)` or its kin.
+pub fn shade_input<'a, Su, S>(
+    needs: Needs,
+    surface: &Su,
+    u: S,
+    v: S,
+    du: f32,
+    dv: f32,
+    lights: &'a Lights,
+) -> ShadeInput<'a, S>
+where
+    Su: Surface + ?Sized,
+    S: Real,
+{
     let globals = with_lights(surface.globals(&u, &v, du, dv, needs.read), lights);
-    let mut input = ShadeInput::new(globals, lights);
+    let mut input = ShadeInput::new(globals, lights).with_spaces(surface.spaces());
     if !needs.deriv.is_empty() {
         match needs.kind {
             DerivKind::Deriv => {
@@ -116,5 +151,5 @@ where
             }
         }
     }
-    shader.shade(&input)
+    input
 }

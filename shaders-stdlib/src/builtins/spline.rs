@@ -1,0 +1,283 @@
+//! `spline(basis, x, k0, k1, ...)`: RenderMan's cubic splines through knots, for
+//! floats and colours, with the bases `"catmullrom"` (the default), `"bspline"`,
+//! `"bezier"`, `"hermite"` and `"linear"`.
+//!
+//! # Definition (RISpec 3.2, section 15.1)
+//! A basis is a 4x4 matrix `M` and a step. With `n` knots there are
+//! `nseg = (n - 4) / step + 1` segments; `x` is clamped to `[0, 1]`, `u = x * nseg`,
+//! the segment is `i = min(floor(u), nseg - 1)` and the local parameter
+//! `t = u - i`. The value is `[t^3 t^2 t 1] M [k_{i step} .. k_{i step + 3}]^T`.
+//! Catmull-Rom and linear interpolate `k_1 .. k_{n-2}` (the first and last knots
+//! only shape the ends); B-spline approximates; Bezier takes 3 knots per segment
+//! (shared ends), Hermite 2 (value, tangent pairs).
+//!
+//! # Over ranges: per segment
+//! A range `x` may cover several segments. Each covered segment `i` is evaluated
+//! with `t_i = clamp(u - i, 0, 1)` (for the points of `x` inside segment `i` the
+//! clamp is the identity, so the piece encloses them), as a Horner polynomial in
+//! the scalar's own arithmetic (on affine forms the result stays correlated with
+//! `x`'s symbols). The pieces are merged left to right with the mask
+//! `step(i, u)` and [`Scalar::select`](affine_core::Scalar::select): on points
+//! that picks the segment exactly, on ranges it takes the hull / affine join of
+//! the pieces that can occur. Which segments are covered comes from
+//! [`Real::extent`](crate::Real::extent), so a `Deriv` carrier's three
+//! evaluations are each in a covered segment.
+
+use affine_core::Color;
+
+use crate::Real;
+
+/// A spline basis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Basis {
+    /// Catmull-Rom (interpolating; RenderMan's default).
+    CatmullRom,
+    /// Uniform cubic B-spline (approximating, C2).
+    BSpline,
+    /// Cubic Bezier (3 knots per segment).
+    Bezier,
+    /// Cubic Hermite (value, tangent pairs: 2 knots per segment).
+    Hermite,
+    /// Piecewise linear between `k_1 .. k_{n-2}`.
+    Linear,
+}
+
+impl Basis {
+    /// Every basis with its RenderMan name.
+    pub const ALL: [(Basis, &'static str); 5] = [
+        (Basis::CatmullRom, "catmull-rom"),
+        (Basis::BSpline, "b-spline"),
+        (Basis::Bezier, "bezier"),
+        (Basis::Hermite, "hermite"),
+        (Basis::Linear, "linear"),
+    ];
+
+    /// The basis called `name`. Accepts RenderMan's spellings (`"catmull-rom"`,
+    /// `"catmullrom"`, `"b-spline"`, `"bspline"`, `"bezier"`, `"hermite"`, `"linear"`).
+    pub fn from_name(name: &str) -> Option<Basis> {
+        match name {
+            "catmull-rom" | "catmullrom" => Some(Basis::CatmullRom),
+            "b-spline" | "bspline" => Some(Basis::BSpline),
+            "bezier" => Some(Basis::Bezier),
+            "hermite" => Some(Basis::Hermite),
+            "linear" => Some(Basis::Linear),
+            _ => None,
+        }
+    }
+
+    /// Knots consumed per segment after the first four.
+    pub fn step(self) -> usize {
+        match self {
+            Basis::Bezier => 3,
+            Basis::Hermite => 2,
+            _ => 1,
+        }
+    }
+
+    /// Whether `n` knots make whole segments (`n >= 4`, `(n - 4) % step == 0`).
+    pub fn valid_knots(self, n: usize) -> bool {
+        n >= 4 && (n - 4) % self.step() == 0
+    }
+
+    /// The number of segments for `n` valid knots.
+    pub fn segments(self, n: usize) -> usize {
+        (n - 4) / self.step() + 1
+    }
+
+    /// The basis matrix, rows for `t^3, t^2, t, 1`. Every entry is a small
+    /// dyadic or a sixth; the sixths are applied as `/ 6` (see [`Basis::divisor`])
+    /// so every coefficient here is an exact `f32`.
+    pub fn matrix(self) -> [[f32; 4]; 4] {
+        match self {
+            // RISpec's RiCatmullRomBasis, times 2 (divisor 2).
+            Basis::CatmullRom => [
+                [-1.0, 3.0, -3.0, 1.0],
+                [2.0, -5.0, 4.0, -1.0],
+                [-1.0, 0.0, 1.0, 0.0],
+                [0.0, 2.0, 0.0, 0.0],
+            ],
+            // RiBSplineBasis times 6 (divisor 6).
+            Basis::BSpline => [
+                [-1.0, 3.0, -3.0, 1.0],
+                [3.0, -6.0, 3.0, 0.0],
+                [-3.0, 0.0, 3.0, 0.0],
+                [1.0, 4.0, 1.0, 0.0],
+            ],
+            Basis::Bezier => [
+                [-1.0, 3.0, -3.0, 1.0],
+                [3.0, -6.0, 3.0, 0.0],
+                [-3.0, 3.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0, 0.0],
+            ],
+            // Control points (p0, r0, p1, r1).
+            Basis::Hermite => [
+                [2.0, 1.0, -2.0, 1.0],
+                [-3.0, -2.0, 3.0, -1.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0, 0.0],
+            ],
+            Basis::Linear => [
+                [0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0],
+                [0.0, -1.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+            ],
+        }
+    }
+
+    /// What [`Basis::matrix`] must be divided by.
+    pub fn divisor(self) -> f32 {
+        match self {
+            Basis::CatmullRom => 2.0,
+            Basis::BSpline => 6.0,
+            _ => 1.0,
+        }
+    }
+}
+
+/// `sum_k c_k x_k` over the non-zero `c_k` (exact coefficients).
+fn combo<T: Real>(c: &[f32; 4], k: &[T]) -> Option<T> {
+    let mut acc: Option<T> = None;
+    for (ci, ki) in c.iter().zip(k) {
+        if *ci == 0.0 {
+            continue;
+        }
+        let term = if *ci == 1.0 {
+            ki.clone()
+        } else {
+            ki.mul_f32(*ci)
+        };
+        acc = Some(match acc {
+            None => term,
+            Some(a) => a + term,
+        });
+    }
+    acc
+}
+
+/// One segment: `[t^3 t^2 t 1] M k / divisor` by Horner, skipping zero rows.
+fn segment<T: Real>(basis: Basis, t: &T, k: &[T]) -> T {
+    let m = basis.matrix();
+    let mut acc: Option<T> = None;
+    for row in &m {
+        let c = combo(row, k);
+        acc = match (acc, c) {
+            (None, c) => c,
+            (Some(a), None) => Some(a * t.clone()),
+            (Some(a), Some(c)) => Some(a * t.clone() + c),
+        };
+    }
+    let v = acc.unwrap_or_else(|| T::cst(0.0));
+    match basis.divisor() {
+        1.0 => v,
+        d => v.div_f32(d),
+    }
+}
+
+/// The segment parameter `u = clamp(x, 0, 1) * nseg` and the covered segments.
+fn locate<T: Real>(x: &T, nseg: usize) -> (T, usize, usize) {
+    let u = x.clamp(0.0, 1.0).mul_f32(nseg as f32);
+    let e = u.extent();
+    let last = nseg - 1;
+    let seg = |y: f64| -> usize {
+        if y.is_nan() || y <= 0.0 {
+            0
+        } else {
+            (y.floor() as usize).min(last)
+        }
+    };
+    // NaN bounds (a NaN point) cover every segment: the result is NaN as the input.
+    let (i0, i1) = if e.lo().is_nan() || e.hi().is_nan() {
+        (0, last)
+    } else {
+        (seg(e.lo()), seg(e.hi()))
+    };
+    (u, i0, i1)
+}
+
+/// A float spline through `knots` (at least 4, whole segments: see
+/// [`Basis::valid_knots`]; the macro checks this at compile time).
+///
+/// # Panics
+/// If the knot count is not valid for the basis.
+///
+/// ```
+/// use shaders_stdlib::builtins::spline::{spline, Basis};
+/// let k = [0.0f64, 1.0, 2.0, 3.0, 4.0];
+/// // Catmull-Rom through evenly spaced knots is linear between k1 and k3.
+/// assert!((spline(Basis::CatmullRom, &0.25, &k) - 1.5).abs() < 1e-12);
+/// ```
+pub fn spline<T: Real>(basis: Basis, x: &T, knots: &[T]) -> T {
+    assert!(
+        basis.valid_knots(knots.len()),
+        "spline: {} knots do not make whole {basis:?} segments",
+        knots.len()
+    );
+    let nseg = basis.segments(knots.len());
+    let (u, i0, i1) = locate(x, nseg);
+    let piece = |i: usize| {
+        let t = u.sub_f32(i as f32).clamp(0.0, 1.0);
+        let s = i * basis.step();
+        segment(basis, &t, &knots[s..s + 4])
+    };
+    let mut r = piece(i0);
+    for i in i0 + 1..=i1 {
+        let m = T::step(&T::cst(i as f32), &u);
+        r = T::select(&m, &piece(i), &r);
+    }
+    r
+}
+
+/// A colour spline: the float spline per channel, sharing the segment search.
+///
+/// # Panics
+/// If the knot count is not valid for the basis.
+pub fn spline_color<T: Real>(basis: Basis, x: &T, knots: &[Color<T>]) -> Color<T> {
+    assert!(
+        basis.valid_knots(knots.len()),
+        "spline: {} knots do not make whole {basis:?} segments",
+        knots.len()
+    );
+    let nseg = basis.segments(knots.len());
+    let (u, i0, i1) = locate(x, nseg);
+    let piece = |i: usize| {
+        let t = u.sub_f32(i as f32).clamp(0.0, 1.0);
+        let s = i * basis.step();
+        let ch = |f: fn(&Color<T>) -> T| {
+            let k: [T; 4] = core::array::from_fn(|j| f(&knots[s + j]));
+            segment(basis, &t, &k)
+        };
+        Color::new(
+            ch(|c| c.r.clone()),
+            ch(|c| c.g.clone()),
+            ch(|c| c.b.clone()),
+        )
+    };
+    let mut r = piece(i0);
+    for i in i0 + 1..=i1 {
+        let m = T::step(&T::cst(i as f32), &u);
+        r = Color::select(&m, &piece(i), &r);
+    }
+    r
+}
+
+/// A float spline with uniform (`f32`) knots, lifted once.
+///
+/// # Panics
+/// If the knot count is not valid for the basis.
+pub fn spline_uniform<T: Real>(basis: Basis, x: &T, knots: &[f32]) -> T {
+    let k: Vec<T> = knots.iter().map(|&k| T::cst(k)).collect();
+    spline(basis, x, &k)
+}
+
+/// A colour spline with uniform knots, lifted once.
+///
+/// # Panics
+/// If the knot count is not valid for the basis.
+pub fn spline_color_uniform<T: Real>(basis: Basis, x: &T, knots: &[Color<f32>]) -> Color<T> {
+    let k: Vec<Color<T>> = knots
+        .iter()
+        .map(|c| Color::new(T::cst(c.r), T::cst(c.g), T::cst(c.b)))
+        .collect();
+    spline_color(basis, x, &k)
+}

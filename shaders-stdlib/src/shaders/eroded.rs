@@ -1,0 +1,28 @@
+//! `eroded` (the paper's figure 7): a surface eaten away by noise, with the
+//! normal of the noise-displaced point.
+
+use crate::shader;
+
+shader! {
+    /// The Companion's `eroded`: `magnitude = sum 4 |0.5 - noise(W size)| / size` over
+    /// six octaves (`size = 4, 8, ..., 128`; a uniform loop), cubed and scaled by `Km`;
+    /// the normal is `calculatenormal(P - magnitude * normalize(N))` (derivatives of a
+    /// noise-valued expression); opacity `smoothstep(0.0001, 0.003, magnitude)`;
+    /// ambient plus specular. Defaults are the Companion's (SHADERS.md). Divided
+    /// differences (`Deriv`), the paper's carrier.
+    pub surface eroded(Ks: f32 = 0.4, Ka: f32 = 0.1, Km: f32 = 0.3, roughness: f32 = 0.25) {
+        let W = transform("object", P);
+        let mut size = 4.0;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        magnitude = magnitude * magnitude * magnitude * Km;
+        let Nn = calculatenormal(P - magnitude * normalize(N));
+        let Nf = faceforward(normalize(Nn), I);
+        let V = -normalize(I);
+        Oi = smoothstep(0.0001, 0.003, magnitude);
+        Ci = Oi * Cs * (Ka * ambient() + Ks * specular(Nf, V, roughness));
+    }
+}

@@ -1,0 +1,218 @@
+//! Every classic shader of the registry on random `(s, t)` regions of the
+//! reference plane and of a unit sphere (the figures' geometry, where `N` varies and
+//! `faceforward` flips), sides from 1e-4 to 0.25, and on texel-sized regions
+//! (1/512): the f64 point samples inside each region lie inside the interval and
+//! the affine enclosures of `Ci` and `Oi`; no NaN bounds, no panics. Prints the
+//! median affine / interval width ratio per shader.
+
+use shaders_stdlib::shaders::{registry, Entry};
+use shaders_stdlib::{
+    shade_input, Affine, Color, GlobalSet, Globals, Interval, Lights, Plane, Real, Scalar, Shaded,
+    Surface, Vec3,
+};
+
+/// The unit sphere over the unit square (`theta = 2 pi (u - 1/2)` around `y`,
+/// `phi = pi (v - 1/2)`), eye on `+z`: the figures' parametrization, test-local.
+struct Sphere;
+
+impl Surface for Sphere {
+    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, _: GlobalSet) -> Globals<T> {
+        use std::f32::consts::PI;
+        let mut g = Globals::zero();
+        let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
+        let phi = v.sub_f32(0.5).mul_f32(PI);
+        let (st, ct, sp, cp) = (theta.sin(), theta.cos(), phi.sin(), phi.cos());
+        let n = Vec3::new(cp.clone() * st.clone(), sp.clone(), cp.clone() * ct.clone());
+        let e = Vec3::cst(0.0, 1.0, 3.872_983_3);
+        g.i = n.clone() - e.clone();
+        g.e = e;
+        g.p = n.clone();
+        g.ng = n.clone();
+        g.n = n;
+        g.dpdu = Vec3::new(
+            (cp.clone() * ct.clone()).mul_f32(2.0 * PI),
+            T::cst(0.0),
+            -(cp.clone() * st.clone()).mul_f32(2.0 * PI),
+        );
+        g.dpdv = Vec3::new(
+            -(sp.clone() * st).mul_f32(PI),
+            cp.mul_f32(PI),
+            -(sp * ct).mul_f32(PI),
+        );
+        g.s = u.clone();
+        g.t = v.clone();
+        g.u = u.clone();
+        g.v = v.clone();
+        g.du = T::cst(du);
+        g.dv = T::cst(dv);
+        g.cs = Color::cst(1.0, 1.0, 1.0);
+        g.os = Color::cst(1.0, 1.0, 1.0);
+        g
+    }
+}
+
+/// xorshift64*: deterministic, so failures reproduce.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+const DU: f32 = 1.0 / 512.0;
+
+fn six<S: Clone>(s: &Shaded<S>) -> [S; 6] {
+    let c = |c: &Color<S>| [c.r.clone(), c.g.clone(), c.b.clone()];
+    let [a, b, d] = c(&s.ci);
+    let [e, f, g] = c(&s.oi);
+    [a, b, d, e, f, g]
+}
+
+fn encloses(iv: Interval, x: f64) -> bool {
+    // The point sample's own f64 rounding (it is not an enclosure).
+    let tol = 1e-9 * (1.0 + x.abs());
+    iv.lo() - tol <= x && x <= iv.hi() + tol
+}
+
+/// Region sides: log-uniform in `[1e-4, 0.25]`, or one texel of a 512 x 512 bake.
+#[derive(Clone, Copy)]
+enum Sides {
+    Random,
+    Texel,
+}
+
+fn check<Su: Surface>(e: &Entry, plane: &Su, sides: Sides, regions: usize, points: usize) -> f64 {
+    let sh = (e.make)();
+    let needs = sh.needs();
+    let lights = Lights::default();
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ e.name.len() as u64);
+    let mut ratios = Vec::new();
+    for k in 0..regions {
+        let side = |rng: &mut Rng| match sides {
+            Sides::Random => 10f64.powf(rng.range(-4.0, 0.25f64.log10())),
+            Sides::Texel => 1.0 / 512.0,
+        };
+        let (w, h) = (side(&mut rng), side(&mut rng));
+        let (u0, v0) = (rng.range(0.0, 1.0 - w), rng.range(0.0, 1.0 - h));
+        let (u1, v1) = (u0 + w, v0 + h);
+        let iv = sh.shade_interval(&shade_input(
+            needs,
+            plane,
+            Interval::new(u0, u1),
+            Interval::new(v0, v1),
+            DU,
+            DU,
+            &lights,
+        ));
+        let af = sh.shade_affine(&shade_input(
+            needs,
+            plane,
+            Affine::from_range(u0, u1),
+            Affine::from_range(v0, v1),
+            DU,
+            DU,
+            &lights,
+        ));
+        let iv = six(&iv).map(|x| x.bounds());
+        let af = six(&af).map(|x| x.bounds());
+        for c in 0..6 {
+            assert!(
+                !iv[c].lo().is_nan()
+                    && !iv[c].hi().is_nan()
+                    && !af[c].lo().is_nan()
+                    && !af[c].hi().is_nan(),
+                "{}: region {k}: NaN bounds in channel {c}: {:?} {:?}",
+                e.name,
+                iv[c],
+                af[c]
+            );
+            if iv[c].width() > 1e-12 && iv[c].width().is_finite() && af[c].width().is_finite() {
+                ratios.push(af[c].width() / iv[c].width());
+            }
+        }
+        for _ in 0..points {
+            let (u, v) = (rng.range(u0, u1), rng.range(v0, v1));
+            let p = six(&sh.shade_f64(&shade_input(needs, plane, u, v, DU, DU, &lights)));
+            for c in 0..6 {
+                assert!(
+                    encloses(iv[c], p[c]),
+                    "{}: region {k} [{u0}, {u1}] x [{v0}, {v1}]: interval channel {c} {:?} misses {} at ({u}, {v})",
+                    e.name, iv[c], p[c]
+                );
+                assert!(
+                    encloses(af[c], p[c]),
+                    "{}: region {k} [{u0}, {u1}] x [{v0}, {v1}]: affine channel {c} {:?} misses {} at ({u}, {v})",
+                    e.name, af[c], p[c]
+                );
+            }
+        }
+    }
+    ratios.sort_by(f64::total_cmp);
+    let median = ratios.get(ratios.len() / 2).copied().unwrap_or(f64::NAN);
+    eprintln!(
+        "{:>10} {:>6}: median AA/IA width ratio {median:.3} over {} channels",
+        e.name,
+        match sides {
+            Sides::Random => "random",
+            Sides::Texel => "texel",
+        },
+        ratios.len()
+    );
+    median
+}
+
+macro_rules! sound {
+    ($($test:ident => $name:literal,)*) => {$(
+        #[test]
+        fn $test() {
+            let e = shaders_stdlib::shaders::find($name).expect("registered");
+            // Fewer regions in unoptimized builds; CI runs the full counts (--release).
+            let k = if cfg!(debug_assertions) { 8 } else { 1 };
+            check(e, &Plane::default(), Sides::Random, 200 / k, 16);
+            check(e, &Sphere, Sides::Random, 200 / k, 16);
+            check(e, &Sphere, Sides::Texel, 1000 / k, 64);
+        }
+    )*};
+}
+
+sound! {
+    screen_is_sound => "screen",
+    wood_is_sound => "wood",
+    bluemarble_is_sound => "bluemarble",
+    bump_is_sound => "bump",
+    eroded_is_sound => "eroded",
+    matte_is_sound => "matte",
+    metal_is_sound => "metal",
+    plastic_is_sound => "plastic",
+    checker_is_sound => "checker",
+    brick_is_sound => "brick",
+    granite_is_sound => "granite",
+    stripes_is_sound => "stripes",
+}
+
+#[test]
+fn every_registered_shader_has_a_soundness_test() {
+    let tested = [
+        "screen",
+        "wood",
+        "bluemarble",
+        "bump",
+        "eroded",
+        "matte",
+        "metal",
+        "plastic",
+        "checker",
+        "brick",
+        "granite",
+        "stripes",
+    ];
+    for e in registry() {
+        assert!(tested.contains(&e.name), "{} has no soundness test", e.name);
+    }
+}

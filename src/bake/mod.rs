@@ -1,0 +1,561 @@
+//! Baking a shader into a texture with guaranteed per-texel bounds.
+//!
+//! An `N x N` texture over `(s, t)` in `[0, 1]^2`: texel `(i, j)` covers
+//! `[i/N, (i+1)/N] x [j/N, (j+1)/N]` (`j` along `t`). Each texel is evaluated on a
+//! [`Method`] and stored as a [`Texel`]: its mean (the affine centre), its enclosure,
+//! and a guaranteed bound on its *mean* (see [`restrict`]).
+//!
+//! - **Flat mode** evaluates every cell. With `rate = R > 1` every texel is split into
+//!   `R x R` sample cells (the paper's "sampled at twice the rate" is `R = 2`); the
+//!   statistics count the sample cells and the texel merges its cells
+//!   ([`Texel::merge`]). The derivative steps stay one texel, `du = dv = 1/N`, so the
+//!   shaded function (e.g. blue marble's octave count) does not change with `R`.
+//! - **Hierarchical mode** (`threshold = Some(E)`, paper section 1) starts from cells
+//!   of `16 x 16` sample cells, evaluates each over its whole area and accepts it when
+//!   every channel's error is below `E`; otherwise it splits it into four and goes
+//!   on, down to single sample cells (evaluated exactly as in flat mode). An accepted
+//!   coarse affine cell fills each of its sample cells with the form *restricted* to
+//!   that cell (tighter than the coarse enclosure); a coarse interval cell fills them
+//!   with its enclosure. [`Stats::evaluations_saved`] counts what that saved.
+//! - Tiles of `16 x 16` sample cells run in parallel (rayon); every value depends
+//!   only on its cell's coordinates and the seed, so 1 and N threads give the same
+//!   bake bit for bit. A progress bar shows on a terminal when asked for.
+//! - The **soundness check** takes `check_samples` random `f64` point samples per
+//!   sample cell (with the bake's `du`, `dv`) and counts the colour values inside the
+//!   cell's enclosure, widened by `1e-9 * (1 + |x|)` for the `f64` evaluation's own
+//!   rounding. `f64` rather than `f32` samples: `f32` rounding differs from the exact
+//!   real result by about `1e-7` relative, more than a tight enclosure's width.
+
+mod check;
+mod hier;
+pub mod rng;
+mod texel;
+
+use std::fmt;
+use std::io::IsTerminal;
+use std::str::FromStr;
+use std::time::Instant;
+
+use affine_core::{affine::Affine, Interval};
+use rayon::prelude::*;
+use serde::Serialize;
+use shaders_stdlib::DynShader;
+
+use crate::Scene;
+pub use texel::{affine_texel, interval_texel, restrict, InputSymbol, Texel};
+
+/// How a texel is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// One `f32` point sample at the cell centre (no bound at all).
+    Point,
+    /// `K` random `f32` point samples: their average and their range (estimates).
+    MonteCarlo(u32),
+    /// Interval arithmetic: guaranteed, no correlations.
+    Interval,
+    /// Affine arithmetic: guaranteed, first-order correlations kept.
+    Affine,
+}
+
+impl Method {
+    /// The valid spellings, for messages.
+    pub const CHOICES: &'static str = "point, mc:K (K from 1 to 65536), interval, affine";
+
+    /// Whether the method's enclosures are guaranteed.
+    pub fn guaranteed(&self) -> bool {
+        matches!(self, Method::Interval | Method::Affine)
+    }
+
+    /// Shader evaluations per cell.
+    pub fn evaluations_per_cell(&self) -> u64 {
+        match self {
+            Method::MonteCarlo(k) => *k as u64,
+            _ => 1,
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Method::Point => write!(f, "point"),
+            Method::MonteCarlo(k) => write!(f, "mc:{k}"),
+            Method::Interval => write!(f, "interval"),
+            Method::Affine => write!(f, "affine"),
+        }
+    }
+}
+
+impl FromStr for Method {
+    type Err = String;
+
+    /// `point`, `mc:K` (`1 <= K <= 65536`), `interval`, `affine`; the error names
+    /// the valid choices.
+    fn from_str(s: &str) -> Result<Method, String> {
+        let bad = || format!("invalid method '{s}': valid methods are {}", Method::CHOICES);
+        match s {
+            "point" => Ok(Method::Point),
+            "interval" => Ok(Method::Interval),
+            "affine" => Ok(Method::Affine),
+            _ => {
+                let k = s.strip_prefix("mc:").ok_or_else(bad)?;
+                match k.parse::<u32>() {
+                    Ok(k) if (1..=65536).contains(&k) => Ok(Method::MonteCarlo(k)),
+                    _ => Err(bad()),
+                }
+            }
+        }
+    }
+}
+
+/// What to bake and how.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BakeOptions {
+    /// Texels per side, `N`.
+    pub size: u32,
+    /// The method.
+    pub method: Method,
+    /// `Some(E)`: hierarchical mode with error threshold `E` (interval or affine only).
+    pub threshold: Option<f64>,
+    /// Sample cells per texel side (1 = one evaluation region per texel).
+    pub rate: u32,
+    /// Random `f64` point samples per sample cell for the soundness check (0: none).
+    pub check_samples: u32,
+    /// Worker threads (`None`: rayon's default).
+    pub threads: Option<usize>,
+    /// Show a progress bar (only when stderr is a terminal).
+    pub progress: bool,
+    /// The seed of every random sample (Monte Carlo and the check).
+    pub seed: u64,
+}
+
+impl Default for BakeOptions {
+    /// 64 x 64, affine, flat, rate 1, 4 check samples per texel, seed 1.
+    fn default() -> BakeOptions {
+        BakeOptions {
+            size: 64,
+            method: Method::Affine,
+            threshold: None,
+            rate: 1,
+            check_samples: 4,
+            threads: None,
+            progress: false,
+            seed: 1,
+        }
+    }
+}
+
+impl BakeOptions {
+    /// Why these options cannot be baked, if they cannot.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(1..=MAX_SIZE).contains(&self.size) {
+            return Err(format!(
+                "size {} is out of range: use 1 to {MAX_SIZE}",
+                self.size
+            ));
+        }
+        if !(1..=8).contains(&self.rate) {
+            return Err(format!("rate {} is out of range: use 1 to 8", self.rate));
+        }
+        if self.size as u64 * self.rate as u64 > MAX_SIZE as u64 * 2 {
+            return Err(format!(
+                "size {} at rate {} is too many samples: size x rate must be at most {}",
+                self.size,
+                self.rate,
+                MAX_SIZE * 2
+            ));
+        }
+        if let Some(e) = self.threshold {
+            if !(e.is_finite() && e > 0.0) {
+                return Err(format!(
+                    "invalid threshold '{e}': use a positive number such as 0.01"
+                ));
+            }
+            if !self.method.guaranteed() {
+                return Err(format!(
+                    "a threshold (hierarchical mode) needs a guaranteed method: interval or affine, not {}",
+                    self.method
+                ));
+            }
+        }
+        if self.threads == Some(0) {
+            return Err("threads must be at least 1".to_string());
+        }
+        Ok(())
+    }
+}
+
+/// The largest texture side accepted.
+pub const MAX_SIZE: u32 = 4096;
+
+/// Sample cells per tile side (and the hierarchical root cell).
+pub const TILE: u32 = 16;
+
+/// The statistics of a bake (`SHADER_stats.json`; DESIGN.md section 8).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    /// The shader's name.
+    pub shader: String,
+    /// The method, as spelled on the command line.
+    pub method: String,
+    /// `"flat"` or `"hierarchical"`.
+    pub mode: String,
+    /// Texels per side.
+    pub size: u32,
+    /// Sample cells per texel side.
+    pub rate: u32,
+    /// The hierarchical threshold, if any.
+    pub threshold: Option<f64>,
+    /// Fraction of colour values (sample cells x channels) with error `< 0.05`.
+    pub within_5: f64,
+    /// Fraction of colour values with error `< 0.01`.
+    pub within_1: f64,
+    /// Fraction of checked point samples (colour values) inside their cell's
+    /// enclosure; `null` when no sample was checked.
+    pub sound: Option<f64>,
+    /// The precision of the soundness check's point samples.
+    pub sound_precision: String,
+    /// How many colour values the check compared.
+    pub checked: u64,
+    /// Mean enclosure width over the bounded colour values.
+    pub mean_error: f64,
+    /// Mean width of the bound on the texel mean over the bounded colour values.
+    pub mean_bound_width: f64,
+    /// Colour values whose enclosure is unbounded.
+    pub unbounded: u64,
+    /// Shader evaluations done.
+    pub evaluations: u64,
+    /// Shader evaluations flat mode would do (cells x evaluations per cell).
+    pub flat_evaluations: u64,
+    /// `flat_evaluations - evaluations` (negative when subdivision cost more).
+    pub evaluations_saved: i64,
+    /// Wall time of the bake (not the check), seconds.
+    pub seconds: f64,
+    /// `seconds` per sample cell, in microseconds.
+    pub micros_per_cell: f64,
+    /// Wall time of the soundness check, seconds.
+    pub check_seconds: f64,
+    /// Worker threads used.
+    pub threads: usize,
+}
+
+/// A baked texture.
+#[derive(Clone, Debug)]
+pub struct Bake {
+    /// The options it was baked with.
+    pub options: BakeOptions,
+    /// `M x M` sample cells (`M = size * rate`), row-major, row `j` along `t`.
+    pub cells: Vec<Texel>,
+    /// Its statistics.
+    pub stats: Stats,
+}
+
+impl Bake {
+    /// Texels per side.
+    pub fn size(&self) -> u32 {
+        self.options.size
+    }
+
+    /// Sample cells per side.
+    pub fn cells_per_side(&self) -> u32 {
+        self.options.size * self.options.rate
+    }
+
+    /// Sample cell `(i, j)`.
+    pub fn cell(&self, i: u32, j: u32) -> &Texel {
+        &self.cells[(j * self.cells_per_side() + i) as usize]
+    }
+
+    /// Texel `(i, j)`: its sample cells merged ([`Texel::merge`]).
+    pub fn texel(&self, i: u32, j: u32) -> Texel {
+        let r = self.options.rate;
+        let parts: Vec<Texel> = (0..r * r)
+            .map(|k| *self.cell(i * r + k % r, j * r + k / r))
+            .collect();
+        Texel::merge(&parts)
+    }
+
+    /// Every texel, row-major.
+    pub fn texels(&self) -> Vec<Texel> {
+        let n = self.size();
+        (0..n * n).map(|k| self.texel(k % n, k / n)).collect()
+    }
+}
+
+/// The evaluation context of one bake.
+pub(crate) struct Ctx<'a> {
+    pub scene: &'a Scene,
+    pub shader: &'a dyn DynShader,
+    /// Sample cells per side.
+    pub m: u32,
+    /// The derivative step, one texel.
+    pub du: f32,
+    pub method: Method,
+    pub seed: u64,
+}
+
+/// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
+/// (flat and hierarchical cells share their edges bit for bit).
+pub(crate) fn edge(k: u32, m: u32) -> f64 {
+    k as f64 / m as f64
+}
+
+impl Ctx<'_> {
+    fn span(&self, k0: u32, k1: u32) -> [f64; 2] {
+        [edge(k0, self.m), edge(k1, self.m)]
+    }
+
+    /// The colour of a point sample in `f32`.
+    fn point(&self, u: f64, v: f64) -> [f64; 3] {
+        let r = self
+            .scene
+            .shade_dyn::<f32>(self.shader, &(u as f32), &(v as f32), self.du, self.du);
+        [r.ci.r as f64, r.ci.g as f64, r.ci.b as f64]
+    }
+
+    /// The colour of a point sample in `f64` (the soundness check).
+    pub(crate) fn point_f64(&self, u: f64, v: f64) -> [f64; 3] {
+        let r = self
+            .scene
+            .shade_dyn::<f64>(self.shader, &u, &v, self.du, self.du);
+        [r.ci.r, r.ci.g, r.ci.b]
+    }
+
+    /// The interval colour over cells `[i0, i1) x [j0, j1)`.
+    pub(crate) fn interval(&self, i: [u32; 2], j: [u32; 2]) -> [Interval; 3] {
+        let [a0, a1] = self.span(i[0], i[1]);
+        let [b0, b1] = self.span(j[0], j[1]);
+        let u = Interval::new(a0, a1);
+        let v = Interval::new(b0, b1);
+        let r = self.scene.shade_dyn(self.shader, &u, &v, self.du, self.du);
+        [r.ci.r, r.ci.g, r.ci.b]
+    }
+
+    /// The affine colour over cells `[i0, i1) x [j0, j1)` and its input symbols.
+    pub(crate) fn affine(
+        &self,
+        i: [u32; 2],
+        j: [u32; 2],
+    ) -> ([Affine; 3], InputSymbol, InputSymbol) {
+        let [a0, a1] = self.span(i[0], i[1]);
+        let [b0, b1] = self.span(j[0], j[1]);
+        let u = Affine::from_range(a0, a1);
+        let v = Affine::from_range(b0, b1);
+        let (su, sv) = (InputSymbol::of(&u), InputSymbol::of(&v));
+        let r = self.scene.shade_dyn(self.shader, &u, &v, self.du, self.du);
+        let c = r.ci;
+        ([c.r, c.g, c.b], su, sv)
+    }
+
+    /// Cell `(i, j)` on the flat method.
+    pub(crate) fn cell(&self, i: u32, j: u32) -> Texel {
+        let a = self.span(i, i + 1);
+        let b = self.span(j, j + 1);
+        match self.method {
+            Method::Point => Texel::exact(self.point(0.5 * (a[0] + a[1]), 0.5 * (b[0] + b[1]))),
+            Method::MonteCarlo(k) => {
+                let mut rng = rng::SplitMix::new(self.seed, (j as u64) << 32 | i as u64, 1);
+                let mut t = Texel::exact([0.0; 3]);
+                t.lo = [f64::INFINITY; 3];
+                t.hi = [f64::NEG_INFINITY; 3];
+                for _ in 0..k {
+                    let u = a[0] + (a[1] - a[0]) * rng.unit();
+                    let v = b[0] + (b[1] - b[0]) * rng.unit();
+                    let x = self.point(u, v);
+                    for c in 0..3 {
+                        t.mean[c] += x[c] / k as f64;
+                        t.lo[c] = t.lo[c].min(x[c]);
+                        t.hi[c] = t.hi[c].max(x[c]);
+                    }
+                }
+                t.mean_lo = t.lo;
+                t.mean_hi = t.hi;
+                t
+            }
+            Method::Interval => interval_texel(self.interval([i, i + 1], [j, j + 1])),
+            Method::Affine => {
+                let (ci, su, sv) = self.affine([i, i + 1], [j, j + 1]);
+                affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
+            }
+        }
+    }
+}
+
+/// One tile's cells `[i0, i1) x [j0, j1)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tile {
+    pub i: [u32; 2],
+    pub j: [u32; 2],
+}
+
+pub(crate) fn tiles(m: u32) -> Vec<Tile> {
+    let mut out = Vec::new();
+    for j0 in (0..m).step_by(TILE as usize) {
+        for i0 in (0..m).step_by(TILE as usize) {
+            out.push(Tile {
+                i: [i0, (i0 + TILE).min(m)],
+                j: [j0, (j0 + TILE).min(m)],
+            });
+        }
+    }
+    out
+}
+
+fn progress_bar(show: bool, len: usize, what: &str) -> indicatif::ProgressBar {
+    if !(show && std::io::stderr().is_terminal()) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(len as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{msg:>24} [{bar:40}] {pos}/{len} tiles ({eta} left)",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Bakes `shader` in `scene` with `options`.
+///
+/// # Panics
+/// If the options are invalid ([`BakeOptions::validate`] says why).
+pub fn bake(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Bake {
+    if let Err(e) = options.validate() {
+        panic!("bake: {e}");
+    }
+    match options.threads {
+        Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
+            Ok(pool) => pool.install(|| bake_here(scene, shader, options)),
+            Err(_) => bake_here(scene, shader, options),
+        },
+        None => bake_here(scene, shader, options),
+    }
+}
+
+fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Bake {
+    let m = options.size * options.rate;
+    let ctx = Ctx {
+        scene,
+        shader,
+        m,
+        du: 1.0 / options.size as f32,
+        method: options.method,
+        seed: options.seed,
+    };
+    let tiles = tiles(m);
+    let bar = progress_bar(options.progress, tiles.len(), shader.name());
+    let start = Instant::now();
+    let results: Vec<(Vec<Texel>, u64)> = tiles
+        .par_iter()
+        .map(|tile| {
+            let out = match options.threshold {
+                Some(e) => hier::tile(&ctx, tile, e),
+                None => flat_tile(&ctx, tile),
+            };
+            bar.inc(1);
+            out
+        })
+        .collect();
+    let seconds = start.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+
+    let mut cells = vec![Texel::exact([0.0; 3]); (m * m) as usize];
+    let mut evaluations = 0;
+    for (tile, (texels, evals)) in tiles.iter().zip(results) {
+        evaluations += evals;
+        let w = tile.i[1] - tile.i[0];
+        for (k, t) in texels.into_iter().enumerate() {
+            let (i, j) = (tile.i[0] + k as u32 % w, tile.j[0] + k as u32 / w);
+            cells[(j * m + i) as usize] = t;
+        }
+    }
+
+    let check_start = Instant::now();
+    let (checked, inside) = check::check(&ctx, &cells, options.check_samples);
+    let check_seconds = check_start.elapsed().as_secs_f64();
+
+    let stats = stats_of(
+        shader.name(),
+        options,
+        &cells,
+        evaluations,
+        seconds,
+        (checked, inside, check_seconds),
+    );
+    Bake {
+        options: options.clone(),
+        cells,
+        stats,
+    }
+}
+
+fn flat_tile(ctx: &Ctx<'_>, tile: &Tile) -> (Vec<Texel>, u64) {
+    let mut out = Vec::with_capacity(((tile.i[1] - tile.i[0]) * (tile.j[1] - tile.j[0])) as usize);
+    for j in tile.j[0]..tile.j[1] {
+        for i in tile.i[0]..tile.i[1] {
+            out.push(ctx.cell(i, j));
+        }
+    }
+    let n = out.len() as u64 * ctx.method.evaluations_per_cell();
+    (out, n)
+}
+
+fn stats_of(
+    name: &str,
+    o: &BakeOptions,
+    cells: &[Texel],
+    evaluations: u64,
+    seconds: f64,
+    (checked, inside, check_seconds): (u64, u64, f64),
+) -> Stats {
+    let values = cells.len() as f64 * 3.0;
+    let (mut w5, mut w1, mut unbounded) = (0u64, 0u64, 0u64);
+    let (mut err_sum, mut mean_sum, mut bounded) = (0.0, 0.0, 0u64);
+    for t in cells {
+        for (e, mw) in t.error().into_iter().zip(t.mean_width()) {
+            if e < 0.05 {
+                w5 += 1;
+            }
+            if e < 0.01 {
+                w1 += 1;
+            }
+            if e.is_finite() && mw.is_finite() {
+                err_sum += e;
+                mean_sum += mw;
+                bounded += 1;
+            } else {
+                unbounded += 1;
+            }
+        }
+    }
+    let flat_evaluations = cells.len() as u64 * o.method.evaluations_per_cell();
+    Stats {
+        shader: name.to_string(),
+        method: o.method.to_string(),
+        mode: if o.threshold.is_some() { "hierarchical" } else { "flat" }.to_string(),
+        size: o.size,
+        rate: o.rate,
+        threshold: o.threshold,
+        within_5: w5 as f64 / values,
+        within_1: w1 as f64 / values,
+        sound: (checked > 0).then(|| inside as f64 / checked as f64),
+        sound_precision: "f64".to_string(),
+        checked,
+        mean_error: err_sum / bounded.max(1) as f64,
+        mean_bound_width: mean_sum / bounded.max(1) as f64,
+        unbounded,
+        evaluations,
+        flat_evaluations,
+        evaluations_saved: flat_evaluations as i64 - evaluations as i64,
+        seconds,
+        micros_per_cell: seconds * 1e6 / cells.len() as f64,
+        check_seconds,
+        threads: rayon::current_num_threads(),
+    }
+}
+
+/// A single `f64` value of `x` is inside `[lo, hi]` up to the check's tolerance.
+pub(crate) fn inside(x: f64, lo: f64, hi: f64) -> bool {
+    let tol = 1e-9 * (1.0 + x.abs());
+    x >= lo - tol && x <= hi + tol
+}

@@ -1,0 +1,228 @@
+//! The texel record and the affine restriction that fills it.
+
+use affine_core::{affine::Affine, affine::Symbol, Interval};
+
+/// One texel (or one sample cell) of a bake, per colour channel `r, g, b` of `Ci`.
+///
+/// For the guaranteed methods (`interval`, `affine`) `[lo, hi]` encloses every value
+/// the shader takes at a point of the cell and `[mean_lo, mean_hi]` encloses the
+/// cell's exact *mean* (its integral over the cell divided by the area). For `point`
+/// and `mc:K` they are only the sampled estimates (no guarantee).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Texel {
+    /// The representative value: the affine centre, the interval midpoint, the
+    /// Monte Carlo average, or the point sample.
+    pub mean: [f64; 3],
+    /// Lower ends of the enclosures.
+    pub lo: [f64; 3],
+    /// Upper ends of the enclosures.
+    pub hi: [f64; 3],
+    /// Lower ends of the bounds on the cell's mean.
+    pub mean_lo: [f64; 3],
+    /// Upper ends of the bounds on the cell's mean.
+    pub mean_hi: [f64; 3],
+}
+
+impl Texel {
+    /// A texel whose every bound is the one value `x` per channel.
+    pub fn exact(x: [f64; 3]) -> Texel {
+        Texel {
+            mean: x,
+            lo: x,
+            hi: x,
+            mean_lo: x,
+            mean_hi: x,
+        }
+    }
+
+    /// The error per channel: the enclosure width `hi - lo` (infinite if unbounded).
+    pub fn error(&self) -> [f64; 3] {
+        [0, 1, 2].map(|c| self.hi[c] - self.lo[c])
+    }
+
+    /// The largest error over the channels.
+    pub fn max_error(&self) -> f64 {
+        self.error().into_iter().fold(0.0, f64::max)
+    }
+
+    /// The width of the mean bound per channel.
+    pub fn mean_width(&self) -> [f64; 3] {
+        [0, 1, 2].map(|c| self.mean_hi[c] - self.mean_lo[c])
+    }
+
+    /// The texel covering `parts` (the sub-cells of one texel, equal areas): the
+    /// hull of their enclosures, the average of their means, and the average of
+    /// their mean bounds (the mean over the union of equal areas is the average
+    /// of the parts' means), rounded outward.
+    pub fn merge(parts: &[Texel]) -> Texel {
+        if parts.len() == 1 {
+            return parts[0];
+        }
+        let k = parts.len() as f64;
+        let mut t = parts[0];
+        for c in 0..3 {
+            let mut lo = f64::INFINITY;
+            let mut hi = f64::NEG_INFINITY;
+            let mut mean = 0.0;
+            let mut mb = Interval::point(0.0);
+            for p in parts {
+                lo = lo.min(p.lo[c]);
+                hi = hi.max(p.hi[c]);
+                mean += p.mean[c];
+                mb = mb + interval_of(p.mean_lo[c], p.mean_hi[c]);
+            }
+            let mb = mb / k;
+            t.lo[c] = lo;
+            t.hi[c] = hi;
+            t.mean[c] = mean / k;
+            t.mean_lo[c] = mb.lo();
+            t.mean_hi[c] = mb.hi();
+        }
+        t
+    }
+}
+
+/// `[lo, hi]` as an interval; a reversed or NaN pair (never produced here) becomes
+/// the entire line rather than a panic.
+pub(crate) fn interval_of(lo: f64, hi: f64) -> Interval {
+    Interval::try_new(lo, hi).unwrap_or_else(|_| Interval::entire())
+}
+
+/// How a region's input was made: `x = center + radius * e` over one symbol `e`
+/// (or a constant when the side is a single value).
+#[derive(Clone, Copy, Debug)]
+pub struct InputSymbol {
+    /// The symbol, if the input has one.
+    pub symbol: Option<Symbol>,
+    /// The centre.
+    pub center: f64,
+    /// The radius (0 for a constant).
+    pub radius: f64,
+}
+
+impl InputSymbol {
+    /// Reads the symbol, centre and radius of an input made by `Affine::from_range`.
+    pub fn of(x: &Affine) -> InputSymbol {
+        match x.terms() {
+            [(s, r)] => InputSymbol {
+                symbol: Some(*s),
+                center: x.center(),
+                radius: r.abs(),
+            },
+            _ => InputSymbol {
+                symbol: None,
+                center: x.center(),
+                radius: 0.0,
+            },
+        }
+    }
+
+    /// The values of the symbol `e` for which `center + radius*e` lies in `[a, b]`,
+    /// and the mean of `e` over them, both as enclosures, clipped to `[-1, 1]`.
+    ///
+    /// `e = (x - center) / radius` is affine in `x`, so over `x` uniform in `[a, b]`
+    /// it is uniform in `[(a - c)/r, (b - c)/r]` with mean `((a + b)/2 - c)/r`.
+    fn range_and_mean(&self, a: f64, b: f64) -> (Interval, Interval) {
+        let unit = Interval::new(-1.0, 1.0);
+        if self.radius == 0.0 {
+            return (unit, Interval::point(0.0));
+        }
+        let c = Interval::point(self.center);
+        let r = Interval::point(self.radius);
+        let clip = |x: Interval| x.intersect(unit).unwrap_or(unit);
+        let range = clip((interval_of(a, b) - c) / r);
+        let mid = (Interval::point(a) + Interval::point(b)) * Interval::point(0.5);
+        let mean = clip((mid - c) / r);
+        (range, mean)
+    }
+}
+
+/// A form restricted to the sub-rectangle `[a0, a1] x [b0, b1]` of the region its
+/// inputs `u` (symbol `su`) and `v` (symbol `sv`) span: `(estimate, enclosure,
+/// mean bound)`.
+///
+/// With `x = x0 + xu*eu + xv*ev + sum_k xk*ek`, every `ek` (approximation and rounding
+/// symbols) is some function of the point with values in `[-1, 1]`, so over the
+/// sub-rectangle `x` lies in `x0 + xu*Eu + xv*Ev + [-R, R]`, `R = sum |xk|`, with
+/// `Eu`, `Ev` the symbols' ranges there, and the mean of `x` over it (the point
+/// uniform in the sub-rectangle) lies in `x0 + xu*mean(eu) + xv*mean(ev) + [-R, R]`:
+/// the input symbols average out, the others may not. All in outward-rounded
+/// interval arithmetic. With the whole region as the sub-rectangle this is the
+/// paper's range and the mean bound of the texel.
+pub fn restrict(
+    x: &Affine,
+    su: &InputSymbol,
+    sv: &InputSymbol,
+    [a0, a1]: [f64; 2],
+    [b0, b1]: [f64; 2],
+) -> (f64, Interval, Interval) {
+    if x.is_entire() {
+        return (0.0, Interval::entire(), Interval::entire());
+    }
+    let (eu, mu) = su.range_and_mean(a0, a1);
+    let (ev, mv) = sv.range_and_mean(b0, b1);
+    let mut range = Interval::point(x.center());
+    let mut mean = range;
+    let mut est = x.center();
+    let mut rest = Interval::point(0.0);
+    for &(s, c) in x.terms() {
+        let k = Interval::point(c);
+        if Some(s) == su.symbol {
+            range = range + k * eu;
+            mean = mean + k * mu;
+            est += c * mu.mid();
+        } else if Some(s) == sv.symbol {
+            range = range + k * ev;
+            mean = mean + k * mv;
+            est += c * mv.mid();
+        } else {
+            rest = rest + Interval::new(-c.abs(), c.abs());
+        }
+    }
+    let range = range + rest;
+    let mean = mean + rest;
+    // The form's own bounds also hold on every sub-rectangle: keep the tighter.
+    let range = range.intersect(x.bounds()).unwrap_or(range);
+    let est = est.clamp(range.lo(), range.hi());
+    (est, range, mean)
+}
+
+/// The texel of an affine colour restricted to a sub-rectangle (see [`restrict`]).
+pub fn affine_texel(
+    ci: [&Affine; 3],
+    su: &InputSymbol,
+    sv: &InputSymbol,
+    a: [f64; 2],
+    b: [f64; 2],
+) -> Texel {
+    let mut t = Texel::exact([0.0; 3]);
+    for c in 0..3 {
+        let (est, range, mean) = restrict(ci[c], su, sv, a, b);
+        t.mean[c] = est;
+        t.lo[c] = range.lo();
+        t.hi[c] = range.hi();
+        t.mean_lo[c] = mean.lo();
+        t.mean_hi[c] = mean.hi();
+    }
+    t
+}
+
+/// The texel of an interval colour: the enclosure, its midpoint as the estimate,
+/// and the enclosure as the mean bound (an interval keeps no correlation to use).
+pub fn interval_texel(ci: [Interval; 3]) -> Texel {
+    let mut t = Texel::exact([0.0; 3]);
+    for c in 0..3 {
+        let b = ci[c];
+        let mid = if b.is_bounded() {
+            b.mid()
+        } else {
+            0.0_f64.clamp(b.lo(), b.hi())
+        };
+        t.mean[c] = mid;
+        t.lo[c] = b.lo();
+        t.hi[c] = b.hi();
+        t.mean_lo[c] = b.lo();
+        t.mean_hi[c] = b.hi();
+    }
+    t
+}

@@ -1,0 +1,347 @@
+//! The command line (DESIGN.md section 8).
+//!
+//! ```text
+//! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
+//! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine]
+//!                            [--threshold E] [--rate R] [--check K] [--threads T] [--out DIR]
+//! affine-shaders compare SHADER [--size N]
+//! affine-shaders list
+//! affine-shaders figures [--size N] [--out DIR]
+//! ```
+//!
+//! Bad input (an unknown shader, a size of 0 or above the maximum, a bad method or
+//! threshold, an output folder that cannot be written) prints one line naming the
+//! problem and the valid choices and exits with code 2 before anything is written.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::{error::ErrorKind, Parser, Subcommand};
+use shaders_stdlib::shaders::{find, registry, Entry};
+
+use crate::bake::{bake, BakeOptions, Method, MAX_SIZE};
+use crate::figures::{bake_figure, section_plot, table, FIGURES};
+use crate::output::{check_writable, write_all};
+use crate::Scene;
+
+/// Bake procedural shaders into textures with guaranteed per-texel bounds.
+#[derive(Debug, Parser)]
+#[command(name = "affine-shaders", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Bake one shader: DIR/SHADER.png, _error.png, _sphere.png, _bounds.exr, _stats.json.
+    Bake {
+        /// The shader's name (see `list`).
+        shader: String,
+        /// Texels per side.
+        #[arg(long, default_value = "512")]
+        size: String,
+        /// point, mc:K (K random samples), interval or affine.
+        #[arg(long, default_value = "affine")]
+        method: String,
+        /// Hierarchical mode: subdivide cells whose error is not below E.
+        #[arg(long)]
+        threshold: Option<String>,
+        /// Sample cells per texel side (2 = twice the rate).
+        #[arg(long, default_value = "1")]
+        rate: String,
+        /// Random f64 point samples per sample cell for the soundness check.
+        #[arg(long, default_value = "4")]
+        check: String,
+        /// Worker threads (default: one per core).
+        #[arg(long)]
+        threads: Option<String>,
+        /// The output folder.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Point, Monte Carlo, interval and affine side by side: time, error, soundness.
+    Compare {
+        /// The shader's name (see `list`).
+        shader: String,
+        /// Texels per side.
+        #[arg(long, default_value = "64")]
+        size: String,
+    },
+    /// The shaders this build knows.
+    List,
+    /// Every paper figure and the stats table (what running without arguments does).
+    Figures {
+        /// Texels per side.
+        #[arg(long, default_value = "512")]
+        size: String,
+        /// The output folder.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+}
+
+/// A failure: the message (one line) and the exit code.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Failure {
+    /// The message, without the `error: ` prefix.
+    pub message: String,
+    /// The exit code: 2 for bad input, 1 for a failure while working.
+    pub code: i32,
+}
+
+fn bad(message: String) -> Failure {
+    Failure { message, code: 2 }
+}
+
+fn names() -> String {
+    registry().iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
+}
+
+fn shader_entry(name: &str) -> Result<&'static Entry, Failure> {
+    find(name).ok_or_else(|| bad(format!("unknown shader '{name}': valid shaders are {}", names())))
+}
+
+fn parse_size(s: &str) -> Result<u32, Failure> {
+    match s.parse::<u64>() {
+        Ok(n) if (1..=MAX_SIZE as u64).contains(&n) => Ok(n as u32),
+        Ok(n) => Err(bad(format!(
+            "size {n} is out of range: use a whole number from 1 to {MAX_SIZE}"
+        ))),
+        Err(_) => Err(bad(format!(
+            "invalid size '{s}': use a whole number from 1 to {MAX_SIZE}"
+        ))),
+    }
+}
+
+fn parse_count(what: &str, s: &str, lo: u32, hi: u32) -> Result<u32, Failure> {
+    match s.parse::<u32>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(bad(format!(
+            "invalid {what} '{s}': use a whole number from {lo} to {hi}"
+        ))),
+    }
+}
+
+fn parse_threshold(s: &str) -> Result<f64, Failure> {
+    match s.parse::<f64>() {
+        Ok(e) if e.is_finite() && e > 0.0 => Ok(e),
+        _ => Err(bad(format!(
+            "invalid threshold '{s}': use a positive number such as 0.01"
+        ))),
+    }
+}
+
+fn writable(dir: &Path) -> Result<(), Failure> {
+    check_writable(dir)
+        .map_err(|e| bad(format!("cannot write to output folder '{}': {e}", dir.display())))
+}
+
+fn io_failure(e: std::io::Error) -> Failure {
+    Failure {
+        message: format!("writing the outputs failed: {e}"),
+        code: 1,
+    }
+}
+
+/// Runs the command line on `args` (without the program name); prints to stdout.
+pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
+    let argv = std::iter::once("affine-shaders".to_string()).chain(args);
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(c) => c,
+        Err(e) => match e.kind() {
+            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                print!("{e}");
+                return Ok(());
+            }
+            kind => return Err(bad(clap_line(&e.to_string(), kind))),
+        },
+    };
+    match cli.command {
+        None => figures("512", Path::new("out")),
+        Some(Command::Figures { size, out }) => figures(&size, &out),
+        Some(Command::List) => {
+            for e in registry() {
+                let fig = e.figure.map_or(String::new(), |f| format!(" (figure {f})"));
+                println!("{:<12} {}{fig}", e.name, e.summary);
+            }
+            Ok(())
+        }
+        Some(Command::Bake {
+            shader,
+            size,
+            method,
+            threshold,
+            rate,
+            check,
+            threads,
+            out,
+        }) => {
+            let entry = shader_entry(&shader)?;
+            let size = parse_size(&size)?;
+            let method: Method = method.parse().map_err(bad)?;
+            let threshold = threshold.as_deref().map(parse_threshold).transpose()?;
+            let rate = parse_count("rate", &rate, 1, 8)?;
+            let check_samples = parse_count("check", &check, 0, 4096)?;
+            let threads = threads
+                .as_deref()
+                .map(|t| parse_count("threads", t, 1, 1024).map(|n| n as usize))
+                .transpose()?;
+            let options = BakeOptions {
+                size,
+                method,
+                threshold,
+                rate,
+                check_samples,
+                threads,
+                progress: true,
+                ..BakeOptions::default()
+            };
+            options.validate().map_err(bad)?;
+            writable(&out)?;
+            let scene = Scene::default();
+            let shader = (entry.make)();
+            let b = bake(&scene, shader.as_ref(), &options);
+            let files = write_all(&scene, &b, &out).map_err(io_failure)?;
+            let s = &b.stats;
+            println!(
+                "{} {} {}x{} ({}): within_5 {:.4}, within_1 {:.4}, sound {}, {} evaluations (flat {}), {:.2} s",
+                s.shader,
+                s.method,
+                s.size,
+                s.size,
+                s.mode,
+                s.within_5,
+                s.within_1,
+                s.sound.map_or("-".to_string(), |x| format!("{x:.6}")),
+                s.evaluations,
+                s.flat_evaluations,
+                s.seconds
+            );
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            Ok(())
+        }
+        Some(Command::Compare { shader, size }) => {
+            let entry = shader_entry(&shader)?;
+            let size = parse_size(&size)?;
+            compare(entry, size);
+            Ok(())
+        }
+    }
+}
+
+/// The one line of a clap error: its message lines before the usage, joined, with
+/// the valid commands added where a command was wrong.
+fn clap_line(rendered: &str, kind: ErrorKind) -> String {
+    let msg: Vec<&str> = rendered
+        .lines()
+        .take_while(|l| !l.starts_with("Usage:"))
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    let mut line = msg.join(" ");
+    if let Some(rest) = line.strip_prefix("error: ") {
+        line = rest.to_string();
+    }
+    if kind == ErrorKind::InvalidSubcommand {
+        line += " (valid commands: bake, compare, list, figures)";
+    }
+    line
+}
+
+/// `compare`: one bake per method, printed as a table.
+fn compare(entry: &Entry, size: u32) {
+    let scene = Scene::default();
+    let shader = (entry.make)();
+    let methods: Vec<(String, Method, Option<f64>)> = vec![
+        ("point".into(), Method::Point, None),
+        ("mc:4".into(), Method::MonteCarlo(4), None),
+        ("mc:16".into(), Method::MonteCarlo(16), None),
+        ("mc:64".into(), Method::MonteCarlo(64), None),
+        ("mc:256".into(), Method::MonteCarlo(256), None),
+        ("mc:1024".into(), Method::MonteCarlo(1024), None),
+        ("interval".into(), Method::Interval, None),
+        ("affine".into(), Method::Affine, None),
+        ("affine, hier. 0.01".into(), Method::Affine, Some(0.01)),
+    ];
+    println!(
+        "{} at {size}x{size}: time per texel, error stats, and the fraction of f64 point samples inside each texel's range",
+        entry.name
+    );
+    println!(
+        "| method | us/texel | within_5 | within_1 | sound | evaluations |\n|---|---|---|---|---|---|"
+    );
+    for (label, method, threshold) in methods {
+        let o = BakeOptions {
+            size,
+            method,
+            threshold,
+            check_samples: 16,
+            progress: true,
+            ..BakeOptions::default()
+        };
+        let b = bake(&scene, shader.as_ref(), &o);
+        let s = &b.stats;
+        println!(
+            "| {label} | {:.2} | {:.4} | {:.4} | {} | {} |",
+            s.micros_per_cell,
+            s.within_5,
+            s.within_1,
+            s.sound.map_or("-".to_string(), |x| format!("{x:.4}")),
+            s.evaluations
+        );
+    }
+    println!("point and mc:K give estimates, not bounds: their 'sound' is how often the estimated range holds the samples.");
+}
+
+/// No arguments / `figures`: every figure into `out`, then the table.
+fn figures(size: &str, out: &Path) -> Result<(), Failure> {
+    let size = parse_size(size)?;
+    for fig in FIGURES {
+        shader_entry(fig.shader)?;
+    }
+    writable(out)?;
+    let scene = Scene::default();
+    let start = Instant::now();
+    let mut rows = Vec::new();
+    for fig in FIGURES {
+        eprintln!("figure {}: {} at {size}x{size}, rate {}", fig.number, fig.stem, fig.rate);
+        let (flat, hier, files) =
+            bake_figure(&scene, &fig, size, out, Some(0.01), true).map_err(io_failure)?;
+        for f in files {
+            println!("wrote {}", f.display());
+        }
+        rows.push((fig, flat, hier));
+    }
+    eprintln!("figure 5: the blue-marble cross-section");
+    let (files, w1, w2) = section_plot(&scene, size, out).map_err(io_failure)?;
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    let t = table(&rows);
+    let note = format!(
+        "Affine, flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
+         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).\n\
+         Figure 5 (out/bluemarble_section.png): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
+         Total {:.1} s.\n",
+        start.elapsed().as_secs_f64()
+    );
+    println!("\n{t}\n{note}");
+    crate::output::write_atomic(&out.join("table.md"), format!("{t}\n{note}").as_bytes())
+        .map_err(io_failure)?;
+    Ok(())
+}
+
+/// The binary's entry: runs [`run`] on the process arguments, prints a failure
+/// as one `error: ...` line on stderr, and returns the exit code.
+pub fn main() -> i32 {
+    match run(std::env::args().skip(1)) {
+        Ok(()) => 0,
+        Err(f) => {
+            eprintln!("error: {}", f.message);
+            f.code
+        }
+    }
+}

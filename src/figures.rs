@@ -1,0 +1,307 @@
+//! The paper's figures: what each bakes, the paper's numbers, and the figure 5 plot.
+//!
+//! Every figure is baked on [`Scene::default`] with the affine method at 512 x 512
+//! (flat mode: every texel evaluated, so the statistics are the per-texel range
+//! sizes the paper reports). Figure 4 is baked at 1x and at 2x rate (each texel
+//! split into 2 x 2 sample cells, the statistics over the sample cells); figure 5
+//! is the blue-marble cross-section plot ([`section_plot`]).
+
+use std::path::{Path, PathBuf};
+
+use affine_core::{affine::Affine, Interval};
+use shaders_stdlib::shaders::find;
+
+use crate::bake::{bake, Bake, BakeOptions, Method};
+use crate::output::{write_atomic, write_named, Canvas};
+use crate::Scene;
+
+/// One baked figure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Figure {
+    /// The paper's figure number.
+    pub number: u32,
+    /// The stem of the output files (`out/STEM.png`, ...).
+    pub stem: &'static str,
+    /// The shader's registry name.
+    pub shader: &'static str,
+    /// Sample cells per texel side.
+    pub rate: u32,
+    /// The paper's `(< 5 %, < 1 %)` fractions.
+    pub paper: (f64, f64),
+    /// What the figure shows.
+    pub remark: &'static str,
+}
+
+/// The baked figures of the paper (figure 5 is the plot, [`section_plot`]).
+pub const FIGURES: [Figure; 6] = [
+    Figure {
+        number: 2,
+        stem: "screen",
+        shader: "screen",
+        rate: 1,
+        paper: (0.91, 0.90),
+        remark: "screen, with illumination",
+    },
+    Figure {
+        number: 3,
+        stem: "wood",
+        shader: "wood",
+        rate: 1,
+        paper: (0.98, 0.93),
+        remark: "wood (noise at fixed frequency)",
+    },
+    Figure {
+        number: 4,
+        stem: "bluemarble",
+        shader: "bluemarble",
+        rate: 1,
+        paper: (0.81, 0.59),
+        remark: "blue marble (turbulence)",
+    },
+    Figure {
+        number: 4,
+        stem: "bluemarble_2x",
+        shader: "bluemarble",
+        rate: 2,
+        paper: (0.92, 0.82),
+        remark: "blue marble, twice the rate",
+    },
+    Figure {
+        number: 6,
+        stem: "bump",
+        shader: "bump",
+        rate: 1,
+        paper: (0.98, 0.94),
+        remark: "sine-wave bump (calculatenormal)",
+    },
+    Figure {
+        number: 7,
+        stem: "eroded",
+        shader: "eroded",
+        rate: 1,
+        paper: (0.77, 0.53),
+        remark: "eroded (noise + derivatives)",
+    },
+];
+
+/// The options of a figure's bake at `size`.
+pub fn figure_options(fig: &Figure, size: u32, progress: bool) -> BakeOptions {
+    BakeOptions {
+        size,
+        method: Method::Affine,
+        rate: fig.rate,
+        progress,
+        ..BakeOptions::default()
+    }
+}
+
+/// Bakes `fig` at `size` and writes its five files into `out`; with
+/// `Some(threshold)` also bakes it hierarchically (nothing written) to count the
+/// evaluations hierarchical mode saves. Returns the flat bake, the hierarchical
+/// one, and the files.
+pub fn bake_figure(
+    scene: &Scene,
+    fig: &Figure,
+    size: u32,
+    out: &Path,
+    threshold: Option<f64>,
+    progress: bool,
+) -> std::io::Result<(Bake, Option<Bake>, Vec<PathBuf>)> {
+    let entry = find(fig.shader).ok_or_else(|| {
+        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
+    })?;
+    let shader = (entry.make)();
+    let options = figure_options(fig, size, progress);
+    let flat = bake(scene, shader.as_ref(), &options);
+    let files = write_named(scene, &flat, out, fig.stem)?;
+    let hier = threshold.map(|e| {
+        let o = BakeOptions {
+            threshold: Some(e),
+            check_samples: 0,
+            ..options
+        };
+        bake(scene, shader.as_ref(), &o)
+    });
+    Ok((flat, hier, files))
+}
+
+/// One enclosure of the cross-section: `u` range and the channel's bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SectionCell {
+    /// The cell's `u` range.
+    pub u: [f64; 2],
+    /// The enclosure of the plotted channel over the cell.
+    pub bounds: Interval,
+}
+
+/// The blue-marble cross-section of figure 5: `u` in `[u0, u1]` at `v = v`, the
+/// blue channel of `Ci`: `(true curve as (u, value) f64 samples, affine enclosures
+/// of cells of one texel, of half a texel)`, with `du = dv = 1/size`.
+pub fn section(
+    scene: &Scene,
+    shader: &dyn shaders_stdlib::DynShader,
+    size: u32,
+    [u0, u1]: [f64; 2],
+    v: f64,
+) -> (Vec<(f64, f64)>, Vec<SectionCell>, Vec<SectionCell>) {
+    let du = 1.0 / size as f32;
+    let cells = |rate: u32| -> Vec<SectionCell> {
+        let m = size * rate;
+        let (k0, k1) = ((u0 * m as f64).floor() as u32, (u1 * m as f64).ceil() as u32);
+        (k0..k1)
+            .map(|k| {
+                let u = [k as f64 / m as f64, (k + 1) as f64 / m as f64];
+                let uu = Affine::from_range(u[0], u[1]);
+                let vv = Affine::from_range(v, v);
+                let r = scene.shade_dyn(shader, &uu, &vv, du, du);
+                SectionCell {
+                    u,
+                    bounds: r.ci.b.bounds(),
+                }
+            })
+            .collect()
+    };
+    let n = 8 * size as usize;
+    let curve = (0..=n)
+        .map(|k| {
+            let u = u0 + (u1 - u0) * k as f64 / n as f64;
+            (u, scene.shade_dyn::<f64>(shader, &u, &v, du, du).ci.b)
+        })
+        .collect();
+    (curve, cells(1), cells(2))
+}
+
+/// Draws figure 5: the true curve (black) inside the enclosures at 1x rate (orange)
+/// and 2x rate (blue), `u` across, the blue channel up. Enclosures beyond the
+/// plotted range are clipped at its edges.
+pub fn section_canvas(
+    curve: &[(f64, f64)],
+    one: &[SectionCell],
+    two: &[SectionCell],
+    [u0, u1]: [f64; 2],
+    v: f64,
+) -> Canvas {
+    let (w, h) = (1024i64, 560i64);
+    let (left, right, top, bottom) = (64i64, 16i64, 48i64, 40i64);
+    let (pw, ph) = (w - left - right, h - top - bottom);
+    let (cmin, cmax) = curve
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let span = (cmax - cmin).max(1e-3);
+    let (ylo, yhi) = (cmin - 0.6 * span, cmax + 0.6 * span);
+    let x_of = |u: f64| left as f64 + (u - u0) / (u1 - u0) * pw as f64;
+    let y_of = |y: f64| top as f64 + (yhi - y.clamp(ylo, yhi)) / (yhi - ylo) * ph as f64;
+    let mut c = Canvas::new(w as u32, h as u32, [255; 3]);
+    let boxes = |cells: &[SectionCell], col: [u8; 3], c: &mut Canvas| {
+        for s in cells {
+            let (xa, xb) = (x_of(s.u[0].max(u0)), x_of(s.u[1].min(u1)));
+            let (ya, yb) = (y_of(s.bounds.hi()), y_of(s.bounds.lo()));
+            c.fill(
+                xa.round() as i64,
+                ya.round() as i64,
+                ((xb - xa).round() as i64).max(1),
+                ((yb - ya).round() as i64).max(1),
+                col,
+            );
+        }
+    };
+    boxes(one, [250, 200, 150], &mut c);
+    boxes(two, [140, 180, 240], &mut c);
+    for p in curve.windows(2) {
+        c.line(x_of(p[0].0), y_of(p[0].1), x_of(p[1].0), y_of(p[1].1), [0; 3]);
+    }
+    // Axes, ticks and labels.
+    let ink = [0u8; 3];
+    c.line(left as f64, (top + ph) as f64, (left + pw) as f64, (top + ph) as f64, ink);
+    c.line(left as f64, top as f64, left as f64, (top + ph) as f64, ink);
+    for k in 0..=5 {
+        let u = u0 + (u1 - u0) * k as f64 / 5.0;
+        let x = x_of(u);
+        c.line(x, (top + ph) as f64, x, (top + ph + 5) as f64, ink);
+        c.text(x as i64 - 16, top + ph + 10, &format!("{u:.3}"), 1, ink);
+    }
+    for k in 0..=4 {
+        let y = ylo + (yhi - ylo) * k as f64 / 4.0;
+        let py = y_of(y);
+        c.line((left - 5) as f64, py, left as f64, py, ink);
+        c.text(2, py as i64 - 4, &format!("{y:.3}"), 1, ink);
+    }
+    c.text(
+        left,
+        8,
+        &format!("figure 5: blue marble Ci.b along u at v = {v}: true curve (black),"),
+        1,
+        ink,
+    );
+    c.fill(left, 24, 16, 8, [250, 200, 150]);
+    c.text(left + 20, 24, "affine enclosures at 1x rate", 1, ink);
+    c.fill(left + 300, 24, 16, 8, [140, 180, 240]);
+    c.text(left + 320, 24, "at 2x rate", 1, ink);
+    c.text(left + pw / 2 - 8, h - 14, "u", 1, ink);
+    c
+}
+
+/// Figure 5 into `out`: `bluemarble_section.png` and `bluemarble_section.csv`
+/// (every enclosure and the sampled curve). Returns the files and the mean
+/// enclosure widths at 1x and 2x.
+pub fn section_plot(
+    scene: &Scene,
+    size: u32,
+    out: &Path,
+) -> std::io::Result<(Vec<PathBuf>, f64, f64)> {
+    let entry = find("bluemarble")
+        .ok_or_else(|| std::io::Error::other("the registry has no shader 'bluemarble'"))?;
+    let shader = (entry.make)();
+    let (range, v) = ([0.0, 0.25], 0.3);
+    let (curve, one, two) = section(scene, shader.as_ref(), size, range, v);
+    let png = section_canvas(&curve, &one, &two, range, v).png()?;
+    let mut csv = String::from("kind,u0,u1,lo,hi\n");
+    for (kind, cells) in [("1x", &one), ("2x", &two)] {
+        for s in cells.iter() {
+            csv += &format!("{kind},{},{},{},{}\n", s.u[0], s.u[1], s.bounds.lo(), s.bounds.hi());
+        }
+    }
+    for (u, y) in &curve {
+        csv += &format!("curve,{u},{u},{y},{y}\n");
+    }
+    std::fs::create_dir_all(out)?;
+    let files = vec![
+        write_atomic(&out.join("bluemarble_section.png"), &png)?,
+        write_atomic(&out.join("bluemarble_section.csv"), csv.as_bytes())?,
+    ];
+    let mean = |c: &[SectionCell]| c.iter().map(|s| s.bounds.width()).sum::<f64>() / c.len() as f64;
+    Ok((files, mean(&one), mean(&two)))
+}
+
+/// The stats table of the figures beside the paper's numbers.
+pub fn table(rows: &[(Figure, Bake, Option<Bake>)]) -> String {
+    let mut s = String::new();
+    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | sound | s/texel (us) | hier. evaluations (saved) |\n";
+    s += "|---|---|---|---|---|---|---|---|---|\n";
+    for (fig, flat, hier) in rows {
+        let st = &flat.stats;
+        let sound = st.sound.map_or("-".to_string(), |x| format!("{:.4}", x));
+        let h = hier.as_ref().map_or("-".to_string(), |h| {
+            let saved = h.stats.evaluations_saved as f64 / h.stats.flat_evaluations as f64;
+            format!(
+                "{} of {} ({:.1} %)",
+                h.stats.evaluations,
+                h.stats.flat_evaluations,
+                100.0 * saved
+            )
+        });
+        s += &format!(
+            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {} | {:.1} | {} |\n",
+            fig.number,
+            fig.remark,
+            100.0 * st.within_5,
+            100.0 * st.within_1,
+            100.0 * fig.paper.0,
+            100.0 * fig.paper.1,
+            sound,
+            st.micros_per_cell,
+            h
+        );
+    }
+    s
+}

@@ -1,0 +1,118 @@
+//! The files a bake writes, each whole or not at all.
+//!
+//! [`write_all`] writes `SHADER.png` (the texture), `SHADER_error.png` (the error
+//! plot with its legend), `SHADER_sphere.png` (the texture on the figures' sphere),
+//! `SHADER_bounds.exr` (the bounds) and `SHADER_stats.json` (the statistics). Every
+//! file is first written under a temporary name in the same folder and renamed
+//! once all of them are written, so a failure leaves no partial file behind.
+
+mod exr;
+mod images;
+mod raster;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+pub use self::exr::{bounds_exr, f32_down, f32_up};
+pub use images::{error_bin, error_plot, row_of, sphere_render, texture, ERROR_BINS};
+pub use raster::{to_u8, Canvas};
+
+use crate::{Bake, Scene};
+
+/// Files written together: each goes to a temporary name first, and [`Staged::commit`]
+/// renames them all. Dropping an uncommitted `Staged` removes its temporaries.
+#[derive(Debug, Default)]
+pub struct Staged {
+    files: Vec<(PathBuf, PathBuf)>,
+}
+
+impl Staged {
+    /// Nothing staged yet.
+    pub fn new() -> Staged {
+        Staged::default()
+    }
+
+    /// Writes `bytes` to a temporary file beside `path`, to be renamed to `path`.
+    pub fn add(&mut self, path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+        let mut f = std::fs::File::create(&tmp)?;
+        self.files.push((tmp.clone(), path.to_path_buf()));
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        Ok(())
+    }
+
+    /// Renames every staged file to its final name; returns the final names.
+    pub fn commit(mut self) -> std::io::Result<Vec<PathBuf>> {
+        let files = std::mem::take(&mut self.files);
+        let mut done = Vec::new();
+        for (k, (tmp, path)) in files.iter().enumerate() {
+            if let Err(e) = std::fs::rename(tmp, path) {
+                for (t, _) in &files[k..] {
+                    let _ = std::fs::remove_file(t);
+                }
+                return Err(e);
+            }
+            done.push(path.clone());
+        }
+        Ok(done)
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        for (tmp, _) in &self.files {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
+/// Writes one file whole or not at all (temporary name, then rename).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
+    let mut s = Staged::new();
+    s.add(path, bytes)?;
+    Ok(s.commit()?.remove(0))
+}
+
+/// The side of the sphere render for a texture of `n` texels: `n` within `[128, 1024]`.
+pub fn render_size(n: u32) -> u32 {
+    n.clamp(128, 1024)
+}
+
+/// Writes the five files of a bake into `dir` (created if missing), named after
+/// the shader; returns their paths.
+pub fn write_all(scene: &Scene, bake: &Bake, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    write_named(scene, bake, dir, &bake.stats.shader)
+}
+
+/// [`write_all`] with the files named `NAME.png`, `NAME_error.png`, ... .
+pub fn write_named(
+    scene: &Scene,
+    bake: &Bake,
+    dir: &Path,
+    name: &str,
+) -> std::io::Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir)?;
+    let json = serde_json::to_string_pretty(&bake.stats).map_err(std::io::Error::other)? + "\n";
+    let mut s = Staged::new();
+    s.add(&dir.join(format!("{name}.png")), &texture(bake).png()?)?;
+    s.add(&dir.join(format!("{name}_error.png")), &error_plot(bake).png()?)?;
+    let render = sphere_render(scene, bake, render_size(bake.size()));
+    s.add(&dir.join(format!("{name}_sphere.png")), &render.png()?)?;
+    s.add(&dir.join(format!("{name}_bounds.exr")), &bounds_exr(bake)?)?;
+    s.add(&dir.join(format!("{name}_stats.json")), json.as_bytes())?;
+    s.commit()
+}
+
+/// Whether files can be created in `dir` (creating it if missing): tries a
+/// temporary file and removes it. The error says why not.
+pub fn check_writable(dir: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let probe = dir.join(format!(".affine-shaders-probe.{}", std::process::id()));
+    std::fs::File::create(&probe)?;
+    std::fs::remove_file(&probe)
+}

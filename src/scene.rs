@@ -1,0 +1,217 @@
+//! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
+
+use affine_core::{affine::Affine, Color, Deriv, Grad, Interval};
+use shaders_stdlib::{
+    shade, DerivKind, DynShader, Globals, Lights, Needs, Real, ShadeInput, Shaded, Shader, Surface,
+};
+
+use crate::surface::{SceneSurface, Sphere};
+
+/// What a shader is shaded on: a surface (with its eye and colour) and the lights.
+///
+/// [`Scene::default`] is the figures' scene (SHADERS.md, "The figures' scene"):
+/// - the unit [`Sphere`] at the origin with `s = u` around the `y` axis (`u = 1/2`
+///   faces the eye) and `t = v` from the south pole (`t = 0`) to the north pole;
+/// - the eye at [`Sphere::FIGURE_EYE`] `(0, 1, 3.873)`, 4 units from the centre on the
+///   `+z` side, a little above the equator;
+/// - [`Lights::default`]: an ambient light of intensity 0.2 and a white distant light
+///   of intensity 1 travelling along `(1, -1, -1)` (from the upper left front);
+/// - the point step `du = dv = 1/512` (one texel of the figures' 512 x 512 textures),
+///   used by [`Scene::shade_point`].
+///
+/// The whole sphere is shaded, also the half turned away from the eye: there
+/// `faceforward` flips the normal, and the error plots show that line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// The surface.
+    pub surface: SceneSurface,
+    /// The lights.
+    pub lights: Lights,
+    /// The parameter step `du = dv` a point sample uses (derivatives, `area`).
+    pub step: f32,
+}
+
+impl Default for Scene {
+    fn default() -> Scene {
+        Scene {
+            surface: SceneSurface::Sphere(Sphere::default()),
+            lights: Lights::default(),
+            step: 1.0 / 512.0,
+        }
+    }
+}
+
+/// Number types a region of the parameter square can be given in: [`Interval`]
+/// (the range itself) and [`Affine`] (`mid + rad*e` with a fresh symbol `e`).
+pub trait Region: Real {
+    /// The parameter range `[lo, hi]` as a value of this type (`lo <= hi`, finite).
+    fn over(lo: f64, hi: f64) -> Self;
+}
+
+impl Region for Interval {
+    fn over(lo: f64, hi: f64) -> Interval {
+        Interval::new(lo, hi)
+    }
+}
+
+impl Region for Affine {
+    fn over(lo: f64, hi: f64) -> Affine {
+        Affine::from_range(lo, hi)
+    }
+}
+
+/// The number types a type-erased shader ([`DynShader`]) runs on: `f32`, `f64`,
+/// [`Interval`] and [`Affine`].
+pub trait DynEval: Real {
+    /// Runs `shader` on `input` in this number type.
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Self>) -> Shaded<Self>;
+}
+
+impl DynEval for f32 {
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f32>) -> Shaded<f32> {
+        shader.shade_f32(input)
+    }
+}
+
+impl DynEval for f64 {
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f64>) -> Shaded<f64> {
+        shader.shade_f64(input)
+    }
+}
+
+impl DynEval for Interval {
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Interval>) -> Shaded<Interval> {
+        shader.shade_interval(input)
+    }
+}
+
+impl DynEval for Affine {
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Affine>) -> Shaded<Affine> {
+        shader.shade_affine(input)
+    }
+}
+
+/// `L` and `Cl` from the first non-ambient light (what the runtime's `shade` does).
+fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
+    if let Some(l) = lights.first_direct() {
+        if let Some(d) = l.direction_from(&g.p) {
+            g.l = d;
+        }
+        g.cl = Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b));
+    }
+    g
+}
+
+/// The input of a shader with needs `needs` on `surface` at `(u, v)`: the globals it
+/// reads and, when it takes derivatives, their copies as divided-difference triples
+/// (`u = (u, u + du, u)`, `v = (v, v, v + dv)`) or with partials. The same as the
+/// runtime's [`shade`] builds, with the needs known only at run time.
+pub fn shade_input<'a, S: Real, Su: Surface + ?Sized>(
+    surface: &Su,
+    u: &S,
+    v: &S,
+    du: f32,
+    dv: f32,
+    needs: Needs,
+    lights: &'a Lights,
+) -> ShadeInput<'a, S> {
+    let globals = with_lights(surface.globals(u, v, du, dv, needs.read), lights);
+    let mut input = ShadeInput::new(globals, lights).with_spaces(surface.spaces());
+    if !needs.deriv.is_empty() {
+        match needs.kind {
+            DerivKind::Deriv => {
+                let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
+                let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
+                let g = surface.globals(&ud, &vd, du, dv, needs.deriv);
+                input.deriv = Some(with_lights(g, lights));
+            }
+            DerivKind::Grad => {
+                let ug = Grad::variable_u(u.clone());
+                let vg = Grad::variable_v(v.clone());
+                let g = surface.globals(&ug, &vg, du, dv, needs.deriv);
+                input.grad = Some(with_lights(g, lights));
+            }
+        }
+    }
+    input
+}
+
+/// `du` for a region `[lo, hi]`: its size, or the point step when it is a point.
+fn step_of(lo: f32, hi: f32, step: f32) -> f32 {
+    let d = hi - lo;
+    if d > 0.0 {
+        d
+    } else {
+        step
+    }
+}
+
+impl Scene {
+    /// The figures' scene (the same as [`Scene::default`]).
+    pub fn figures() -> Scene {
+        Scene::default()
+    }
+
+    /// The scene's eye position.
+    pub fn eye(&self) -> [f32; 3] {
+        self.surface.eye()
+    }
+
+    /// A point sample of `shader` at texture coordinates `(s, t)`, in `f32`, with
+    /// the point step `du = dv = self.step`.
+    ///
+    /// ```
+    /// use affine_shaders::prelude::*;
+    /// shader! { /// Red.
+    ///     pub surface red() { Ci = color(1.0, 0.0, 0.0); } }
+    /// let p: Shaded<f32> = Scene::default().shade_point(&Red::default(), 0.3, 0.6);
+    /// assert_eq!(p.ci.r, 1.0);
+    /// ```
+    pub fn shade_point<Sh: Shader + ?Sized>(&self, shader: &Sh, s: f32, t: f32) -> Shaded<f32> {
+        shade(shader, &self.surface, s, t, self.step, self.step, &self.lights)
+    }
+
+    /// `shader` over the texture region `[s0, s1] x [t0, t1]`: the inputs are
+    /// `u = u0 + du*e1`, `v = v0 + dv*e2` with fresh symbols (for [`Affine`]) or the
+    /// ranges themselves (for [`Interval`]), and the derivative steps are the
+    /// region's size `du = s1 - s0`, `dv = t1 - t0` (the point step where a side is
+    /// empty). Every value of the shader at a point of the region (with those
+    /// steps) lies inside the result's bounds.
+    ///
+    /// ```
+    /// use affine_shaders::prelude::*;
+    /// shader! { /// Stripes.
+    ///     pub surface stripes() { if s < 0.5 { Ci = color(1.0, 0.0, 0.0); } else { Ci = Cs; } } }
+    /// let a: Shaded<Affine> = Scene::default().shade_region(&Stripes::default(), [0.3, 0.31], [0.6, 0.61]);
+    /// let [r, g, _] = a.ci.bounds();
+    /// assert!(r.contains(1.0) && g.contains(0.0) && g.width() == 0.0);
+    /// ```
+    ///
+    /// # Panics
+    /// If a range is reversed or not finite.
+    pub fn shade_region<S: Region, Sh: Shader + ?Sized>(
+        &self,
+        shader: &Sh,
+        [s0, s1]: [f32; 2],
+        [t0, t1]: [f32; 2],
+    ) -> Shaded<S> {
+        let (du, dv) = (step_of(s0, s1, self.step), step_of(t0, t1, self.step));
+        let u = S::over(s0 as f64, s1 as f64);
+        let v = S::over(t0 as f64, t1 as f64);
+        shade(shader, &self.surface, u, v, du, dv, &self.lights)
+    }
+
+    /// A type-erased shader at parameters `(u, v)` (points or ranges) with steps
+    /// `du`, `dv`: what the bake runs.
+    pub fn shade_dyn<S: DynEval>(
+        &self,
+        shader: &dyn DynShader,
+        u: &S,
+        v: &S,
+        du: f32,
+        dv: f32,
+    ) -> Shaded<S> {
+        let input = shade_input(&self.surface, u, v, du, dv, shader.needs(), &self.lights);
+        S::run(shader, &input)
+    }
+}
