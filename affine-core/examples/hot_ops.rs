@@ -33,7 +33,9 @@ fn affine_pair(n: usize) -> (Affine, Affine) {
 fn form(c: f64, syms: &[Symbol]) -> Affine {
     let x = Affine::from_terms(
         c,
-        syms.iter().enumerate().map(|(k, &s)| (s, 0.3 / (k + 1) as f64)),
+        syms.iter()
+            .enumerate()
+            .map(|(k, &s)| (s, 0.3 / (k + 1) as f64)),
     );
     assert_eq!(x.len(), syms.len());
     x
@@ -97,7 +99,10 @@ const OPS: &[&str] = &[
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let op = args.get(1).map(String::as_str).unwrap_or("list");
-    let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1_000_000);
+    let n: u64 = args
+        .get(2)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1_000_000);
     let ia = Interval::new(0.55, 0.65);
     let ib = Interval::new(0.35, 0.45);
     let neg = Interval::new(-0.45, -0.35);
@@ -127,9 +132,9 @@ fn main() {
             let f7 = form(0.6, &syms[..7]);
             let g7 = form(0.4, &syms[2..9]);
             let f15 = form(0.6, &syms[..15]);
-                        let d8a = form(0.6, &syms[..8]);
+            let d8a = form(0.6, &syms[..8]);
             let d8b = form(0.4, &syms[8..]);
-                        match op {
+            match op {
                 "aff_add1" => run_aff(n, &f1, &g1, |a, b| a + b),
                 "aff_add3" => run_aff(n, &f3, &g3, |a, b| a + b),
                 "aff_add7" => run_aff(n, &f7, &g7, |a, b| a + b),

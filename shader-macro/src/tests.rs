@@ -297,7 +297,7 @@ fn spline_transform_and_noise_lower_to_the_runtime() {
     });
     println!("{b}");
     assert!(
-        has(&b, "__input.spaces.transform::<S>(rt::Space::Shader"),
+        has(&b, "__input.spaces.transform::<S>(rt::Space::ShaderSpace"),
         "{b}"
     );
     assert!(

@@ -101,7 +101,7 @@ fn transforms_are_exact_linear_maps_and_identity_where_spaces_coincide() {
         [1.0, 2.0, 0.0, -1.0],
         [0.0, 0.125, 3.0, 0.5],
     ];
-    let sp = Spaces::IDENTITY.with(Space::Shader, m).look_at(
+    let sp = Spaces::IDENTITY.with(Space::ShaderSpace, m).look_at(
         [0.0, 1.0, 4.0],
         [0.0, 0.0, 0.0],
         [0.0, 1.0, 0.0],
@@ -138,9 +138,9 @@ fn transforms_are_exact_linear_maps_and_identity_where_spaces_coincide() {
         type F = fn(&Spaces, &Vec3<f64>) -> Vec3<f64>;
         let cases: [(F, Vec3<Interval>, Vec3<Affine>); 5] = [
             (
-                |s, p| s.transform(Space::Shader, p),
-                sp.transform(Space::Shader, &pi),
-                sp.transform(Space::Shader, &pa),
+                |s, p| s.transform(Space::ShaderSpace, p),
+                sp.transform(Space::ShaderSpace, &pi),
+                sp.transform(Space::ShaderSpace, &pa),
             ),
             (
                 |s, p| s.transform(Space::Camera, p),
@@ -148,19 +148,19 @@ fn transforms_are_exact_linear_maps_and_identity_where_spaces_coincide() {
                 sp.transform(Space::Camera, &pa),
             ),
             (
-                |s, p| s.transform2(Space::Shader, Space::Camera, p),
-                sp.transform2(Space::Shader, Space::Camera, &pi),
-                sp.transform2(Space::Shader, Space::Camera, &pa),
+                |s, p| s.transform2(Space::ShaderSpace, Space::Camera, p),
+                sp.transform2(Space::ShaderSpace, Space::Camera, &pi),
+                sp.transform2(Space::ShaderSpace, Space::Camera, &pa),
             ),
             (
-                |s, p| s.vtransform(Space::Shader, p),
-                sp.vtransform(Space::Shader, &pi),
-                sp.vtransform(Space::Shader, &pa),
+                |s, p| s.vtransform(Space::ShaderSpace, p),
+                sp.vtransform(Space::ShaderSpace, &pi),
+                sp.vtransform(Space::ShaderSpace, &pa),
             ),
             (
-                |s, p| s.ntransform(Space::Shader, p),
-                sp.ntransform(Space::Shader, &pi),
-                sp.ntransform(Space::Shader, &pa),
+                |s, p| s.ntransform(Space::ShaderSpace, p),
+                sp.ntransform(Space::ShaderSpace, &pi),
+                sp.ntransform(Space::ShaderSpace, &pa),
             ),
         ];
         for (f, ri, ra) in cases {
@@ -311,4 +311,36 @@ fn noise_names_lower_to_the_noise_module() {
         let vn = f32::vnoise3(&p);
         assert_eq!((got.oi.r, got.oi.g, got.oi.b), (vn.x, vn.y, vn.z));
     }
+}
+
+#[test]
+fn grad_carriers_noise_gradient_is_exact_to_first_order_and_unknown_beyond() {
+    use shaders_stdlib::noise::{Lattice, NoiseGradient};
+    use shaders_stdlib::{Grad, Real};
+    // p(u, v) = (u, 2v, u + v) at (0.3, 0.2).
+    let (u, v) = (0.3f64, 0.2f64);
+    let p = [
+        Grad::new(u, 1.0, 0.0),
+        Grad::new(2.0 * v, 0.0, 2.0),
+        Grad::new(u + v, 1.0, 1.0),
+    ];
+    let (val, g) = <Grad<f64> as NoiseGradient>::snoise_grad_on(&p, &Lattice::PLAIN);
+    let (want, wg) = f64::snoise_grad_on(&[u, 2.0 * v, u + v], &Lattice::PLAIN);
+    assert_eq!(val.f, want);
+    assert!((val.du - (wg[0] + wg[2])).abs() < 1e-12);
+    assert!((val.dv - (2.0 * wg[1] + wg[2])).abs() < 1e-12);
+    for k in 0..3 {
+        assert_eq!(g[k].f, wg[k]);
+        assert!(
+            g[k].du.is_nan() && g[k].dv.is_nan(),
+            "second derivatives are not carried"
+        );
+    }
+    // Finite differences agree with the chain rule.
+    let h = 1e-6;
+    let n = |u: f64, v: f64| f64::snoise3(&Vec3::new(u, 2.0 * v, u + v));
+    assert!(((n(u + h, v) - n(u - h, v)) / (2.0 * h) - val.du).abs() < 1e-5);
+    // On ranges the uncarried parts are entire, never a finite guess.
+    assert!(Interval::unknown().width().is_infinite());
+    assert!(<Affine as Real>::unknown().bounds().width().is_infinite());
 }

@@ -227,3 +227,50 @@ fn names_and_knot_counts() {
     assert!(Basis::Hermite.valid_knots(6) && !Basis::Hermite.valid_knots(5));
     assert_eq!(Basis::CatmullRom.segments(13), 10);
 }
+
+#[test]
+fn derivative_carriers_evaluate_each_sample_in_its_own_segment() {
+    use shaders_stdlib::{Deriv, Grad};
+    let k = [0.0f64, 1.0, -1.0, 2.0, 0.5, 3.0, -2.0];
+    let kd: Vec<Deriv<f64>> = k.iter().map(|&x| Deriv::constant(x)).collect();
+    // The three evaluations fall in three different segments (nseg = 4).
+    let (a, b, c) = (0.1, 0.45, 0.9);
+    let d = spline(Basis::CatmullRom, &Deriv::new(a, b, c), &kd);
+    assert_eq!(d.f, spline(Basis::CatmullRom, &a, &k));
+    assert_eq!(d.fu, spline(Basis::CatmullRom, &b, &k));
+    assert_eq!(d.fv, spline(Basis::CatmullRom, &c, &k));
+    // Over ranges: each component encloses its own samples.
+    let ki: Vec<Deriv<Interval>> = k
+        .iter()
+        .map(|&x| Deriv::constant(Interval::point(x)))
+        .collect();
+    let r = spline(
+        Basis::CatmullRom,
+        &Deriv::new(
+            Interval::new(0.1, 0.12),
+            Interval::new(0.45, 0.5),
+            Interval::new(0.7, 0.9),
+        ),
+        &ki,
+    );
+    for j in 0..=50 {
+        let f = j as f64 / 50.0;
+        assert!(r
+            .f
+            .contains(reference(Basis::CatmullRom, 0.1 + 0.02 * f, &k)));
+        assert!(r
+            .fu
+            .contains(reference(Basis::CatmullRom, 0.45 + 0.05 * f, &k)));
+        assert!(r
+            .fv
+            .contains(reference(Basis::CatmullRom, 0.7 + 0.2 * f, &k)));
+    }
+    // Grad: the derivative of the segment polynomial (chain rule through Horner).
+    let kg: Vec<Grad<f64>> = k.iter().map(|&x| Grad::constant(x)).collect();
+    let g = spline(Basis::CatmullRom, &Grad::new(0.3, 1.0, 0.0), &kg);
+    let h = 1e-6;
+    let fd = (reference(Basis::CatmullRom, 0.3 + h, &k)
+        - reference(Basis::CatmullRom, 0.3 - h, &k))
+        / (2.0 * h);
+    assert!((g.du - fd).abs() < 1e-5, "{} vs {fd}", g.du);
+}

@@ -305,7 +305,10 @@ fn mul_impl<const BETTER: bool>(x: &Affine, y: &Affine) -> Affine {
             let uv = mul_up(u, v);
             let (p_lo, n_lo) = if BETTER {
                 let k = shared.get();
-                (sum_lower_bound(p_rn.get(), k), sum_lower_bound(n_rn.get(), k))
+                (
+                    sum_lower_bound(p_rn.get(), k),
+                    sum_lower_bound(n_rn.get(), k),
+                )
             } else {
                 (0.0, 0.0)
             };
@@ -544,6 +547,10 @@ mod tests {
         let y = Affine::from_range(3.0, 5.0);
         assert_eq!(add(&x, &y).len(), 2);
         assert_eq!(scale(&x, 2.0).len(), 1);
+        // A zero centre scaled by a power of two is an exact zero, no symbol.
+        let z = Affine::from_range(-1.0, 1.0);
+        assert_eq!(scale(&z, 0.5).len(), 1);
+        assert_eq!(scale(&z, -4.0).len(), 1);
         assert_eq!(scale(&x, -0.25).len(), 1);
         assert_eq!(shift(&x, 0.5).len(), 1);
         assert_eq!(neg(&x).len(), 1);

@@ -397,7 +397,7 @@ fn radius_sum(r0: f64, rest: &[terms::Term]) -> f64 {
         s = s2;
         e += err.abs();
     }
-    if !(s < f64::INFINITY) {
+    if s == f64::INFINITY {
         f64::INFINITY
     } else if e == 0.0 {
         s

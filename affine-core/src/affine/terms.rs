@@ -110,7 +110,11 @@ impl ErrAcc {
     #[inline]
     pub(crate) fn bound(&mut self, b: f64) {
         // The first bound is taken as is (0 + b is exact).
-        self.hi = if self.hi == 0.0 { b } else { add_hi(self.hi, b) };
+        self.hi = if self.hi == 0.0 {
+            b
+        } else {
+            add_hi(self.hi, b)
+        };
     }
 
     /// The accumulated bound (0 when nothing was added).
@@ -142,7 +146,9 @@ pub(crate) fn is_pow2(c: f64) -> bool {
 #[inline(always)]
 pub(crate) fn scale_pow2(c: f64, x: f64, acc: &mut ErrAcc) -> f64 {
     let p = c * x;
-    if !(p.abs() >= f64::MIN_POSITIVE && p.abs() < f64::INFINITY) {
+    // `x = 0` gives an exact 0 (no underflow floor: scaling a zero-centred
+    // form by 0.5 must not make a fresh symbol).
+    if !(p.abs() >= f64::MIN_POSITIVE && p.abs() < f64::INFINITY) && x != 0.0 {
         acc.rounded(p);
     }
     p
@@ -250,29 +256,50 @@ fn insert_sorted<A: Array<Item = Term>>(terms: &mut SmallVec<A>, s: Symbol, c: f
 /// Removes all but the `keep` largest terms (by magnitude, ties broken by
 /// position) and returns an upper bound on the sum of the removed magnitudes.
 /// The kept terms stay sorted. No allocation for up to 33 terms.
+///
+/// The threshold is found by a selection on the bit patterns of the
+/// magnitudes (for non-negative floats the integer order is the float
+/// order, so each comparison is one integer compare), and the removed
+/// magnitudes are summed in round-to-nearest with their TwoSum errors
+/// collected and added once at the end (as in `Affine::radius`), instead of
+/// one directed rounding per removed term.
 pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usize) -> f64 {
     let m = terms.len();
     if m <= keep {
         return 0.0;
     }
     let k = m - keep; // how many to remove: the k smallest
-    let mut mags: SmallVec<[f64; 2 * INLINE + 1]> = terms.iter().map(|t| t.1.abs()).collect();
-    let (_, &mut t, _) = mags.select_nth_unstable_by(k - 1, f64::total_cmp);
-    let less = terms.iter().filter(|x| x.1.abs() < t).count();
+    let mut mags: SmallVec<[u64; 2 * INLINE + 1]> =
+        terms.iter().map(|t| t.1.abs().to_bits()).collect();
+    let (_, &mut t, _) = mags.select_nth_unstable(k - 1);
+    let less = mags.iter().filter(|&&b| b < t).count();
     let mut ties = k - less; // how many of the magnitude-t terms go
-    let mut removed = 0.0;
-    terms.retain(|x| {
-        let a = x.1.abs();
-        let go = a < t || (a == t && ties > 0);
-        if a == t && go {
-            ties -= 1;
-        }
+    let (mut sum, mut err) = (0.0f64, 0.0f64);
+    let mut w = 0;
+    let v = terms.as_mut_slice();
+    for r in 0..m {
+        let (s, c) = v[r];
+        let b = c.abs().to_bits();
+        let go = b < t || (b == t && ties > 0);
         if go {
-            removed = add_hi(removed, a);
+            ties -= usize::from(b == t);
+            let (s2, e) = super::eft::two_sum(sum, c.abs());
+            sum = s2;
+            err += e.abs();
+        } else {
+            v[w] = (s, c);
+            w += 1;
         }
-        !go
-    });
-    removed
+    }
+    terms.truncate(w);
+    // The exact removed sum is sum + (signed errors), at most sum + up(err (1 +
+    // 2^-20)) with err summed in round-to-nearest (see ErrAcc). Finite terms
+    // cannot overflow the sum past what `add_hi` turns into +inf.
+    if err == 0.0 {
+        sum
+    } else {
+        add_hi(sum, up(err * SUM_SLACK))
+    }
 }
 
 /// Completes a form built in place: appends `err*e_new` with the cap
@@ -292,27 +319,27 @@ pub(crate) fn finish_in_place(out: &mut Affine, err: f64) {
 
 /// Assembles a form from the wide scratch buffer (long merges): the cap is
 /// enforced there, then the terms move into inline storage.
-pub(crate) fn finish_wide(x0: f64, terms: Wide, err: f64, dec: Decoration) -> Affine {
+pub(crate) fn finish_wide(x0: f64, mut terms: Wide, err: f64, dec: Decoration) -> Affine {
     let mut out = Affine::empty(dec);
-    finish_wide_into(&mut out, x0, terms, err);
+    finish_wide_into(&mut out, x0, &mut terms, err);
     out
 }
 
 /// [`finish_wide`] into an empty form `out` (which keeps its decoration).
-fn finish_wide_into(out: &mut Affine, x0: f64, mut terms: Wide, err: f64) {
+fn finish_wide_into(out: &mut Affine, x0: f64, terms: &mut Wide, err: f64) {
     if !(x0.is_finite() && err.is_finite()) {
         out.entire = true;
         return;
     }
-    cap_and_insert(&mut terms, err, max_terms());
+    cap_and_insert(terms, err, max_terms());
     out.x0 = x0;
-    out.terms.extend_from_slice(&terms);
+    out.terms.extend_from_slice(terms);
 }
 
 /// Appends the error term (if `err > 0`) and enforces the cap `cap >= 1`:
 /// if the result would be longer, keeps the `cap - 1` largest terms and puts
 /// the rest, with `err`, into one fresh symbol.
-#[inline]
+#[inline(always)]
 pub(crate) fn cap_and_insert<A: Array<Item = Term>>(terms: &mut SmallVec<A>, err: f64, cap: usize) {
     let extra = usize::from(err > 0.0);
     if terms.len() + extra <= cap {
@@ -396,7 +423,7 @@ fn merge_wide(
     let mut wide = Wide::new();
     merge_into(x, y, &mut wide, &mut acc, fx, fy, fxy);
     let x0 = center(&mut acc);
-    finish_wide_into(out, x0, wide, acc.total());
+    finish_wide_into(out, x0, &mut wide, acc.total());
 }
 
 /// Maps `x`'s terms and finishes the form (the one-operand [`merge_finish`]).
@@ -581,6 +608,17 @@ mod tests {
         fn sub_form(a: &Affine, b: &Affine) -> Affine {
             super::super::arith::sub(a, b)
         }
+    }
+
+    #[test]
+    fn scaling_zero_by_a_power_of_two_is_exact() {
+        let mut acc = ErrAcc::default();
+        assert_eq!(scale_pow2(0.5, 0.0, &mut acc), 0.0);
+        assert_eq!(scale_pow2(-4.0, -0.0, &mut acc), 0.0);
+        assert_eq!(acc.total(), 0.0);
+        // An underflow is still recorded.
+        assert_eq!(scale_pow2(0.5, f64::from_bits(1), &mut acc), 0.0);
+        assert!(acc.total() > 0.0);
     }
 
     #[test]

@@ -35,11 +35,7 @@ use crate::counter::{count, Op};
 /// representable results stay exact.
 #[inline]
 pub(super) fn add(x: Interval, y: Interval) -> Interval {
-    Interval::raw(
-        sum_lo(x.lo, y.lo),
-        sum_hi(x.hi, y.hi),
-        x.dec.combine(y.dec),
-    )
+    Interval::raw(sum_lo(x.lo, y.lo), sum_hi(x.hi, y.hi), x.dec.combine(y.dec))
 }
 
 /// `[a, b] - [c, d] = [a - d, b - c]` (negation is exact), exact when

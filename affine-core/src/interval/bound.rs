@@ -273,7 +273,11 @@ mod tests {
             assert_eq!(down_nz(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
             if v.is_finite() {
                 assert_eq!(up_fin(v).to_bits(), v.next_up().to_bits(), "up({v:e})");
-                assert_eq!(down_fin(v).to_bits(), v.next_down().to_bits(), "down({v:e})");
+                assert_eq!(
+                    down_fin(v).to_bits(),
+                    v.next_down().to_bits(),
+                    "down({v:e})"
+                );
             }
         }
     }
@@ -289,7 +293,10 @@ mod tests {
         // 1 + 2^-60 rounds down to 1: only the upper bound moves.
         let t = 2f64.powi(-60);
         assert_eq!((sum_lo(1.0, t), sum_hi(1.0, t)), (1.0, 1.0f64.next_up()));
-        assert_eq!((sum_lo(1.0, -t), sum_hi(1.0, -t)), (1.0f64.next_down(), 1.0));
+        assert_eq!(
+            (sum_lo(1.0, -t), sum_hi(1.0, -t)),
+            (1.0f64.next_down(), 1.0)
+        );
         // Overflow and infinite operands.
         assert_eq!(sum_lo(f64::MAX, f64::MAX), f64::MAX);
         assert_eq!(sum_hi(f64::MAX, f64::MAX), f64::INFINITY);

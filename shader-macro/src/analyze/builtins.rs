@@ -59,7 +59,7 @@ pub const SPACES: &[(&str, &str)] = &[
     ("current", "Current"),
     ("world", "World"),
     ("object", "Object"),
-    ("shader", "Shader"),
+    ("shader", "ShaderSpace"),
     ("camera", "Camera"),
 ];
 

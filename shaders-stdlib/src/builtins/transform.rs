@@ -172,8 +172,9 @@ pub enum Space {
     World,
     /// `"object"`.
     Object,
-    /// `"shader"`.
-    Shader,
+    /// `"shader"` (spelled so that the name `Shader` stays the trait's alone, which
+    /// keeps rustc's diagnostics saying `Shader`, not a full path).
+    ShaderSpace,
     /// `"camera"`.
     Camera,
 }
@@ -184,7 +185,7 @@ impl Space {
         (Space::Current, "current"),
         (Space::World, "world"),
         (Space::Object, "object"),
-        (Space::Shader, "shader"),
+        (Space::ShaderSpace, "shader"),
         (Space::Camera, "camera"),
     ];
 
@@ -219,7 +220,7 @@ impl Spaces {
         match space {
             Space::Current | Space::World => None,
             Space::Object => Some(0),
-            Space::Shader => Some(1),
+            Space::ShaderSpace => Some(1),
             Space::Camera => Some(2),
         }
     }

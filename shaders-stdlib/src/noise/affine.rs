@@ -350,7 +350,7 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
         tc[k] = local(c, c, ci[k]);
     }
     let nc = raw_in_cell::<R, D>(&lattice.cell(&ci), &tc).scale(inv);
-    let j = raw_grad_box(&bx.lo, &bx.hi, lattice);
+    let j = raw_grad_box(&bx.lo, &bx.hi, lattice, false);
     let z0 = nc.mid();
     let mut err = nc.rad();
     let mut terms: Vec<(Symbol, f64)> = Vec::new();
@@ -642,7 +642,7 @@ impl NoiseGradient for Affine {
         let v = Self::snoise_on(p, lattice);
         let bx = boxed(p);
         let inv = INV_BOUND[D - 1];
-        let j = raw_grad_box(&bx.lo, &bx.hi, lattice);
+        let j = raw_grad_box(&bx.lo, &bx.hi, lattice, true);
         let iv: [Affine; D] = core::array::from_fn(|k| from_r(j[k].scale(inv), bx.dec));
         if bx.entire {
             return (v, iv);

@@ -263,6 +263,12 @@ pub trait Num:
     fn fade(self) -> Self;
     /// `fade'(t) = 30 t^2 (1 - t)^2`.
     fn dfade(self) -> Self;
+    /// `fade''(t) = 60 t (1 - t) (1 - 2t)`.
+    #[inline(always)]
+    fn ddfade(self) -> Self {
+        let one = Self::k(1.0);
+        Self::k(60.0) * self * (one - self) * (one - self - self)
+    }
     /// `a + u (b - a)` for `u` in `[0, 1]`.
     #[inline(always)]
     fn lerp(u: Self, a: Self, b: Self) -> Self {
@@ -395,6 +401,68 @@ pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D])
     (v[0], gr[0])
 }
 
+/// The raw noise, its gradient and its Hessian with respect to `t`.
+///
+/// Differentiating `r = a + u (b - a)` (`u = fade(t_k)`) twice:
+/// `d2r/dt_j dt_l = lerp(u, Ha_jl, Hb_jl) + [j = k] u' (db/dt_l - da/dt_l)
+/// + [l = k] u' (db/dt_j - da/dt_j) + [j = l = k] u'' (b - a)`; the corner
+/// terms are linear (zero Hessian).
+#[inline(always)]
+pub fn raw_hess_in_cell<T: Num, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[T; D],
+) -> (T, [T; D], [[T; D]; D]) {
+    let one = T::k(1.0);
+    let zero = T::k(0.0);
+    let mut v = [zero; 16];
+    let mut gr = [[zero; D]; 16];
+    let mut hs = [[[zero; D]; D]; 16];
+    let n = 1usize << D;
+    let hashes = Lattice::<D>::corner_hashes(w);
+    for b in 0..n {
+        let g = gradient::<D>(hashes[b]);
+        let mut d = *t;
+        for k in 0..D {
+            if (b >> k) & 1 == 1 {
+                d[k] = t[k] - one;
+            }
+            gr[b][k] = T::k(g[k]);
+        }
+        v[b] = T::dot::<D>(&g, &d);
+    }
+    let mut m = n;
+    for k in 0..D {
+        let u = t[k].fade();
+        let du = t[k].dfade();
+        let ddu = t[k].ddfade();
+        m /= 2;
+        for j in 0..m {
+            let (a, bb) = (v[2 * j], v[2 * j + 1]);
+            let (ga, gb) = (gr[2 * j], gr[2 * j + 1]);
+            let (ha, hb) = (hs[2 * j], hs[2 * j + 1]);
+            let mut gj = [zero; D];
+            let mut hj = [[zero; D]; D];
+            for l in 0..D {
+                gj[l] = T::lerp(u, ga[l], gb[l]);
+                for q in 0..D {
+                    hj[l][q] = T::lerp(u, ha[l][q], hb[l][q]);
+                }
+            }
+            gj[k] = gj[k] + du * (bb - a);
+            for l in 0..D {
+                let dl = du * (gb[l] - ga[l]);
+                hj[k][l] = hj[k][l] + dl;
+                hj[l][k] = hj[l][k] + dl;
+            }
+            hj[k][k] = hj[k][k] + ddu * (bb - a);
+            v[j] = T::lerp(u, a, bb);
+            gr[j] = gj;
+            hs[j] = hj;
+        }
+    }
+    (v[0], gr[0], hs[0])
+}
+
 /// A point type the fast path runs on (`f32` or `f64`).
 pub trait PointFloat: Num + PartialOrd {
     /// Widen to f64.
@@ -485,6 +553,44 @@ mod tests {
         let hs = Lattice::<4>::corner_hashes(&w);
         for b in 0..16 {
             assert_eq!(hs[b], Lattice::<4>::corner_hash(&w, b));
+        }
+    }
+
+    #[test]
+    fn hessian_matches_finite_differences_of_the_gradient() {
+        let mut s = 0.77f64;
+        for _ in 0..500 {
+            s = (s * 3.9 * (1.0 - s)).clamp(0.01, 0.99);
+            let p = [
+                s * 20.0 - 7.0,
+                (s * 13.1).fract() * 9.0,
+                (s * 7.7).fract() * 5.0 - 2.0,
+                s * 3.0,
+            ];
+            let i: [i64; 4] = core::array::from_fn(|k| p[k].floor() as i64);
+            let t: [f64; 4] = core::array::from_fn(|k| p[k] - p[k].floor());
+            let w = Lattice::<4>::PLAIN.cell(&i);
+            let (v, g, h) = raw_hess_in_cell::<f64, 4>(&w, &t);
+            let (v2, g2) = raw_grad_in_cell::<f64, 4>(&w, &t);
+            assert!((v - v2).abs() < 1e-14);
+            let e = 1e-6;
+            for l in 0..4 {
+                assert!((g[l] - g2[l]).abs() < 1e-13);
+                let mut a = t;
+                let mut b = t;
+                a[l] -= e;
+                b[l] += e;
+                let (_, ga) = raw_grad_in_cell::<f64, 4>(&w, &a);
+                let (_, gb) = raw_grad_in_cell::<f64, 4>(&w, &b);
+                for j in 0..4 {
+                    let fd = (gb[j] - ga[j]) / (2.0 * e);
+                    assert!(
+                        (fd - h[j][l]).abs() < 1e-5,
+                        "H[{j}][{l}] = {} vs {fd}",
+                        h[j][l]
+                    );
+                }
+            }
         }
     }
 

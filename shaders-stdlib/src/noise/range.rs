@@ -29,7 +29,7 @@ use affine_core::{Decoration, Interval};
 use super::bound::{INV_BOUND, RAW_GRAD_BOUND};
 use super::cell::{box_cells, for_each_cell, local};
 use super::cellnoise::{cell_value, CELL_MAX};
-use super::perlin::{raw_grad_in_cell, raw_in_cell, Lattice};
+use super::perlin::{raw_grad_in_cell, raw_hess_in_cell, raw_in_cell, Lattice};
 use super::rig::R;
 use super::{Noise, NoiseGradient};
 
@@ -58,6 +58,8 @@ pub(crate) fn enclose_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> R
         c[k] = R::point(t[k].mid());
     }
     let nc = raw_in_cell::<R, D>(w, &c);
+    // The natural gradient: its Hessian-based tightening (`enclose_grad_cell`)
+    // narrows this value enclosure by only ~2 % at ten times the cost.
     let (_, j) = raw_grad_in_cell::<R, D>(w, t);
     let mut mv = nc;
     for k in 0..D {
@@ -67,6 +69,34 @@ pub(crate) fn enclose_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> R
         return mv;
     }
     raw_in_cell::<R, D>(w, t).meet(mv)
+}
+
+/// The raw-noise gradient enclosure of one cell part: the natural extension
+/// of the analytic gradient, intersected (for parts narrower than a quarter
+/// cell) with its mean-value form `grad n(c) + H (t - c)`, `H` the natural
+/// extension of the Hessian ([`raw_hess_in_cell`]) over the part.
+#[inline]
+pub fn enclose_grad_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> [R; D] {
+    let wmax = t.iter().map(|x| x.hi - x.lo).fold(0.0, f64::max);
+    let (_, natural) = raw_grad_in_cell::<R, D>(w, t);
+    if wmax == 0.0 || wmax > 0.25 {
+        return natural;
+    }
+    let mut c = [R::point(0.0); D];
+    for k in 0..D {
+        c[k] = R::point(t[k].mid());
+    }
+    let (_, gc) = raw_grad_in_cell::<R, D>(w, &c);
+    let (_, _, h) = raw_hess_in_cell::<R, D>(w, t);
+    let mut out = natural;
+    for j in 0..D {
+        let mut mv = gc[j];
+        for l in 0..D {
+            mv = mv + h[j][l] * (t[l] - c[l]);
+        }
+        out[j] = natural[j].meet(mv);
+    }
+    out
 }
 
 /// Rigorous enclosures of the raw noise over the box `[lo, hi]` (per axis):
@@ -87,8 +117,17 @@ pub fn raw_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D
 }
 
 /// Rigorous enclosures of the raw-noise gradient over the box, hulled over the
-/// touched cells; the proved global bound past `MAX_CELLS` cells.
-pub fn raw_grad_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> [R; D] {
+/// touched cells; the proved global bound past `MAX_CELLS` cells. `tight`
+/// intersects each cell's natural extension with its Hessian mean-value form
+/// ([`enclose_grad_cell`]; about 2x narrower on texel-sized boxes, several
+/// times the cost); the affine mean-value noise, whose use is near cell
+/// borders where the Hessian is small, takes the natural one.
+pub fn raw_grad_box<const D: usize>(
+    lo: &[f64; D],
+    hi: &[f64; D],
+    lattice: &Lattice<D>,
+    tight: bool,
+) -> [R; D] {
     let g = RAW_GRAD_BOUND[D - 1];
     let Some(cells) = box_cells(lo, hi) else {
         return [R::new(-g, g); D];
@@ -100,7 +139,11 @@ pub fn raw_grad_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Latt
         for k in 0..D {
             t[k] = local(lo[k], hi[k], i[k]);
         }
-        let (_, j) = raw_grad_in_cell::<R, D>(&w, &t);
+        let j = if tight {
+            enclose_grad_cell(&w, &t)
+        } else {
+            raw_grad_in_cell::<R, D>(&w, &t).1
+        };
         acc = Some(match acc {
             None => j,
             Some(mut a) => {
@@ -177,7 +220,7 @@ impl NoiseGradient for Interval {
     fn snoise_grad_on<const D: usize>(p: &[Self; D], lattice: &Lattice<D>) -> (Self, [Self; D]) {
         let (lo, hi, dec) = split(p);
         let v = to_interval(snoise_box(&lo, &hi, lattice), dec);
-        let g = raw_grad_box(&lo, &hi, lattice);
+        let g = raw_grad_box(&lo, &hi, lattice, true);
         let mut out = [Interval::point(0.0); D];
         for k in 0..D {
             out[k] = to_interval(g[k].scale(INV_BOUND[D - 1]), dec);

@@ -38,7 +38,7 @@ use crate::noise::{Lattice, Noise, NoiseGradient};
 #[diagnostic::on_unimplemented(
     message = "`{Self}` is not a number type shaders run on",
     label = "shaders run on `f32`, `f64`, `Interval`, `Affine`, `Deriv<S>` and `Grad<S>`",
-    note = "implement `shaders_stdlib::Real` (and `affine_core::Scalar`) for a new number type"
+    note = "implement `shaders_stdlib::Real` (with `affine_core::Scalar`, `noise::Noise` and `noise::NoiseGradient`) for a new number type"
 )]
 pub trait Real: Scalar + Noise + NoiseGradient {
     /// An enclosure of every value this stands for: [`Scalar::bounds`] for plain
