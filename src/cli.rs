@@ -39,22 +39,22 @@ enum Command {
         /// The shader's name (see `list`).
         shader: String,
         /// Texels per side.
-        #[arg(long, default_value = "512")]
+        #[arg(long, default_value = "512", allow_negative_numbers = true)]
         size: String,
         /// point, mc:K (K random samples), interval or affine.
         #[arg(long, default_value = "affine")]
         method: String,
         /// Hierarchical mode: subdivide cells whose error is not below E.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         threshold: Option<String>,
         /// Sample cells per texel side (2 = twice the rate).
-        #[arg(long, default_value = "1")]
+        #[arg(long, default_value = "1", allow_negative_numbers = true)]
         rate: String,
         /// Random f64 point samples per sample cell for the soundness check.
-        #[arg(long, default_value = "4")]
+        #[arg(long, default_value = "4", allow_negative_numbers = true)]
         check: String,
         /// Worker threads (default: one per core).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         threads: Option<String>,
         /// The output folder.
         #[arg(long, default_value = "out")]
@@ -65,7 +65,7 @@ enum Command {
         /// The shader's name (see `list`).
         shader: String,
         /// Texels per side.
-        #[arg(long, default_value = "64")]
+        #[arg(long, default_value = "64", allow_negative_numbers = true)]
         size: String,
     },
     /// The shaders this build knows.
@@ -73,7 +73,7 @@ enum Command {
     /// Every paper figure and the stats table (what running without arguments does).
     Figures {
         /// Texels per side.
-        #[arg(long, default_value = "512")]
+        #[arg(long, default_value = "512", allow_negative_numbers = true)]
         size: String,
         /// The output folder.
         #[arg(long, default_value = "out")]
@@ -95,11 +95,20 @@ fn bad(message: String) -> Failure {
 }
 
 fn names() -> String {
-    registry().iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
+    registry()
+        .iter()
+        .map(|e| e.name)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn shader_entry(name: &str) -> Result<&'static Entry, Failure> {
-    find(name).ok_or_else(|| bad(format!("unknown shader '{name}': valid shaders are {}", names())))
+    find(name).ok_or_else(|| {
+        bad(format!(
+            "unknown shader '{name}': valid shaders are {}",
+            names()
+        ))
+    })
 }
 
 fn parse_size(s: &str) -> Result<u32, Failure> {
@@ -133,8 +142,12 @@ fn parse_threshold(s: &str) -> Result<f64, Failure> {
 }
 
 fn writable(dir: &Path) -> Result<(), Failure> {
-    check_writable(dir)
-        .map_err(|e| bad(format!("cannot write to output folder '{}': {e}", dir.display())))
+    check_writable(dir).map_err(|e| {
+        bad(format!(
+            "cannot write to output folder '{}': {e}",
+            dir.display()
+        ))
+    })
 }
 
 fn io_failure(e: std::io::Error) -> Failure {
@@ -307,7 +320,10 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
     let start = Instant::now();
     let mut rows = Vec::new();
     for fig in FIGURES {
-        eprintln!("figure {}: {} at {size}x{size}, rate {}", fig.number, fig.stem, fig.rate);
+        eprintln!(
+            "figure {}: {} at {size}x{size}, rate {}",
+            fig.number, fig.stem, fig.rate
+        );
         let (flat, hier, files) =
             bake_figure(&scene, &fig, size, out, Some(0.01), true).map_err(io_failure)?;
         for f in files {

@@ -147,7 +147,10 @@ pub fn section(
     let du = 1.0 / size as f32;
     let cells = |rate: u32| -> Vec<SectionCell> {
         let m = size * rate;
-        let (k0, k1) = ((u0 * m as f64).floor() as u32, (u1 * m as f64).ceil() as u32);
+        let (k0, k1) = (
+            (u0 * m as f64).floor() as u32,
+            (u1 * m as f64).ceil() as u32,
+        );
         (k0..k1)
             .map(|k| {
                 let u = [k as f64 / m as f64, (k + 1) as f64 / m as f64];
@@ -186,7 +189,9 @@ pub fn section_canvas(
     let (pw, ph) = (w - left - right, h - top - bottom);
     let (cmin, cmax) = curve
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
     let span = (cmax - cmin).max(1e-3);
     let (ylo, yhi) = (cmin - 0.6 * span, cmax + 0.6 * span);
     let x_of = |u: f64| left as f64 + (u - u0) / (u1 - u0) * pw as f64;
@@ -208,11 +213,23 @@ pub fn section_canvas(
     boxes(one, [250, 200, 150], &mut c);
     boxes(two, [140, 180, 240], &mut c);
     for p in curve.windows(2) {
-        c.line(x_of(p[0].0), y_of(p[0].1), x_of(p[1].0), y_of(p[1].1), [0; 3]);
+        c.line(
+            x_of(p[0].0),
+            y_of(p[0].1),
+            x_of(p[1].0),
+            y_of(p[1].1),
+            [0; 3],
+        );
     }
     // Axes, ticks and labels.
     let ink = [0u8; 3];
-    c.line(left as f64, (top + ph) as f64, (left + pw) as f64, (top + ph) as f64, ink);
+    c.line(
+        left as f64,
+        (top + ph) as f64,
+        (left + pw) as f64,
+        (top + ph) as f64,
+        ink,
+    );
     c.line(left as f64, top as f64, left as f64, (top + ph) as f64, ink);
     for k in 0..=5 {
         let u = u0 + (u1 - u0) * k as f64 / 5.0;
@@ -258,7 +275,13 @@ pub fn section_plot(
     let mut csv = String::from("kind,u0,u1,lo,hi\n");
     for (kind, cells) in [("1x", &one), ("2x", &two)] {
         for s in cells.iter() {
-            csv += &format!("{kind},{},{},{},{}\n", s.u[0], s.u[1], s.bounds.lo(), s.bounds.hi());
+            csv += &format!(
+                "{kind},{},{},{},{}\n",
+                s.u[0],
+                s.u[1],
+                s.bounds.lo(),
+                s.bounds.hi()
+            );
         }
     }
     for (u, y) in &curve {

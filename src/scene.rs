@@ -43,7 +43,7 @@ impl Default for Scene {
 
 /// Number types a region of the parameter square can be given in: [`Interval`]
 /// (the range itself) and [`Affine`] (`mid + rad*e` with a fresh symbol `e`).
-pub trait Region: Real {
+pub trait Region: DynEval {
     /// The parameter range `[lo, hi]` as a value of this type (`lo <= hi`, finite).
     fn over(lo: f64, hi: f64) -> Self;
 }
@@ -63,32 +63,62 @@ impl Region for Affine {
 /// The number types a type-erased shader ([`DynShader`]) runs on: `f32`, `f64`,
 /// [`Interval`] and [`Affine`].
 pub trait DynEval: Real {
+    /// Whether values of this type are ranges (interval, affine) rather than points.
+    const RANGE: bool;
     /// Runs `shader` on `input` in this number type.
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Self>) -> Shaded<Self>;
+    /// A value enclosing the real constant known to lie in `[lo, hi]` (points take
+    /// the midpoint).
+    fn enclose(lo: f64, hi: f64) -> Self;
 }
 
 impl DynEval for f32 {
+    const RANGE: bool = false;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f32>) -> Shaded<f32> {
         shader.shade_f32(input)
+    }
+    fn enclose(lo: f64, hi: f64) -> f32 {
+        (0.5 * (lo + hi)) as f32
     }
 }
 
 impl DynEval for f64 {
+    const RANGE: bool = false;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f64>) -> Shaded<f64> {
         shader.shade_f64(input)
+    }
+    fn enclose(lo: f64, hi: f64) -> f64 {
+        0.5 * (lo + hi)
     }
 }
 
 impl DynEval for Interval {
+    const RANGE: bool = true;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Interval>) -> Shaded<Interval> {
         shader.shade_interval(input)
+    }
+    fn enclose(lo: f64, hi: f64) -> Interval {
+        Interval::new(lo, hi)
     }
 }
 
 impl DynEval for Affine {
+    const RANGE: bool = true;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Affine>) -> Shaded<Affine> {
         shader.shade_affine(input)
     }
+    fn enclose(lo: f64, hi: f64) -> Affine {
+        Affine::from_range(lo, hi)
+    }
+}
+
+/// `(cos x, sin x)` as enclosures: libm's values widened by `4 eps |y|` plus the
+/// smallest normal (libm's cos and sin are within 1 ulp), clipped to `[-1, 1]`.
+fn cos_sin<S: DynEval>(x: f64) -> [S; 2] {
+    [x.cos(), x.sin()].map(|y| {
+        let e = 4.0 * f64::EPSILON * y.abs() + f64::MIN_POSITIVE;
+        S::enclose((y - e).max(-1.0), (y + e).min(1.0))
+    })
 }
 
 /// `L` and `Cl` from the first non-ambient light (what the runtime's `shade` does).
@@ -168,7 +198,15 @@ impl Scene {
     /// assert_eq!(p.ci.r, 1.0);
     /// ```
     pub fn shade_point<Sh: Shader + ?Sized>(&self, shader: &Sh, s: f32, t: f32) -> Shaded<f32> {
-        shade(shader, &self.surface, s, t, self.step, self.step, &self.lights)
+        shade(
+            shader,
+            &self.surface,
+            s,
+            t,
+            self.step,
+            self.step,
+            &self.lights,
+        )
     }
 
     /// `shader` over the texture region `[s0, s1] x [t0, t1]`: the inputs are
@@ -198,7 +236,7 @@ impl Scene {
         let (du, dv) = (step_of(s0, s1, self.step), step_of(t0, t1, self.step));
         let u = S::over(s0 as f64, s1 as f64);
         let v = S::over(t0 as f64, t1 as f64);
-        shade(shader, &self.surface, u, v, du, dv, &self.lights)
+        shader.shade(&self.input(&u, &v, du, dv, Sh::NEEDS))
     }
 
     /// A type-erased shader at parameters `(u, v)` (points or ranges) with steps
@@ -211,7 +249,39 @@ impl Scene {
         du: f32,
         dv: f32,
     ) -> Shaded<S> {
-        let input = shade_input(&self.surface, u, v, du, dv, shader.needs(), &self.lights);
-        S::run(shader, &input)
+        S::run(shader, &self.input(u, v, du, dv, shader.needs()))
+    }
+
+    /// The input of a shader with needs `needs` at `(u, v)` with steps `du`, `dv`.
+    ///
+    /// On the sphere, over ranges, the divided-difference copies come from
+    /// [`Sphere::with_derivs`] (the shifted points by rotation, sharing the noise
+    /// symbols of the point itself); otherwise from [`shade_input`], as the
+    /// runtime's `shade` does.
+    pub fn input<S: DynEval>(
+        &self,
+        u: &S,
+        v: &S,
+        du: f32,
+        dv: f32,
+        needs: Needs,
+    ) -> ShadeInput<'_, S> {
+        use std::f32::consts::PI;
+        if let SceneSurface::Sphere(sphere) = &self.surface {
+            if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
+                // The angle steps exactly as the surface computes them: du * f32(2 PI)
+                // and dv * f32(PI), products of two f32s, exact in f64.
+                let rot = [
+                    cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
+                    cos_sin::<S>(dv as f64 * PI as f64),
+                ];
+                let (plain, d) = sphere.with_derivs(u, v, du, dv, needs.read, needs.deriv, &rot);
+                let mut input = ShadeInput::new(with_lights(plain, &self.lights), &self.lights)
+                    .with_spaces(sphere.spaces());
+                input.deriv = Some(with_lights(d, &self.lights));
+                return input;
+            }
+        }
+        shade_input(&self.surface, u, v, du, dv, needs, &self.lights)
     }
 }

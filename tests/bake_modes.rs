@@ -31,13 +31,23 @@ fn interval_and_affine_bakes_are_sound_for_every_shader() {
     for e in registry() {
         for method in [Method::Interval, Method::Affine] {
             let b = run(e.name, &opts(16, method));
-            assert_eq!(b.stats.sound, Some(1.0), "{} {method}: {:?}", e.name, b.stats);
+            assert_eq!(
+                b.stats.sound,
+                Some(1.0),
+                "{} {method}: {:?}",
+                e.name,
+                b.stats
+            );
             assert_eq!(b.stats.checked, 16 * 16 * 4 * 3);
             assert!((0.0..=1.0).contains(&b.stats.within_5));
             assert!(b.stats.within_1 <= b.stats.within_5);
             for t in &b.cells {
                 for c in 0..3 {
-                    assert!(t.lo[c] <= t.mean[c] && t.mean[c] <= t.hi[c], "{}: {t:?}", e.name);
+                    assert!(
+                        t.lo[c] <= t.mean[c] && t.mean[c] <= t.hi[c],
+                        "{}: {t:?}",
+                        e.name
+                    );
                     assert!(t.mean_lo[c] <= t.mean_hi[c], "{}: {t:?}", e.name);
                     // The mean bound is never looser than the range by more than rounding.
                     assert!(t.mean_lo[c] >= t.lo[c] - 1e-12 && t.mean_hi[c] <= t.hi[c] + 1e-12);
@@ -86,7 +96,13 @@ fn the_mean_bound_holds_the_monte_carlo_mean() {
                 for _ in 0..k {
                     let u = (i as f64 + rng.unit()) / n as f64;
                     let v = (j as f64 + rng.unit()) / n as f64;
-                    let x = scene.shade_dyn::<f64>(shader.as_ref(), &u, &v, 1.0 / n as f32, 1.0 / n as f32);
+                    let x = scene.shade_dyn::<f64>(
+                        shader.as_ref(),
+                        &u,
+                        &v,
+                        1.0 / n as f32,
+                        1.0 / n as f32,
+                    );
                     for (c, y) in [x.ci.r, x.ci.g, x.ci.b].into_iter().enumerate() {
                         sum[c] += y;
                         sq[c] += y * y;
@@ -109,7 +125,10 @@ fn the_mean_bound_holds_the_monte_carlo_mean() {
                 }
             }
         }
-        assert!(tighter > 0, "{name}: the mean bound is never tighter than the range");
+        assert!(
+            tighter > 0,
+            "{name}: the mean bound is never tighter than the range"
+        );
     }
 }
 
@@ -133,7 +152,10 @@ fn hierarchical_agrees_with_flat_where_flat_is_within_the_threshold() {
                 for c in 0..3 {
                     // Both enclose the same values: they intersect, and the means differ
                     // by at most the two widths.
-                    assert!(h.lo[c] <= f.hi[c] && f.lo[c] <= h.hi[c], "{name}: {f:?} {h:?}");
+                    assert!(
+                        h.lo[c] <= f.hi[c] && f.lo[c] <= h.hi[c],
+                        "{name}: {f:?} {h:?}"
+                    );
                     assert!((h.mean[c] - f.mean[c]).abs() <= 2.0 * e);
                     assert!(h.mean_lo[c] <= f.mean_hi[c] && f.mean_lo[c] <= h.mean_hi[c]);
                 }
@@ -145,14 +167,20 @@ fn hierarchical_agrees_with_flat_where_flat_is_within_the_threshold() {
         );
     }
     // A shader that is constant over large areas saves evaluations.
-    let hier = run(
-        "matte",
-        &BakeOptions {
-            threshold: Some(e),
-            ..opts(64, Method::Affine)
-        },
-    );
+    let o = BakeOptions {
+        threshold: Some(e),
+        ..opts(64, Method::Affine)
+    };
+    let hier = bake(&Scene::default(), &HalfFlat, &o);
     assert!(hier.stats.evaluations_saved > 0, "{:?}", hier.stats);
+    assert_eq!(hier.stats.sound, Some(1.0));
+}
+
+affine_shaders::shader! {
+    /// Constant red for s < 0.5, a gradient in t beyond.
+    pub surface half_flat() {
+        if s < 0.5 { Ci = color(1.0, 0.0, 0.0); } else { Ci = Cs * t; }
+    }
 }
 
 #[test]
@@ -181,7 +209,12 @@ fn twice_the_rate_counts_sample_cells() {
     assert_eq!(two.stats.evaluations, 4 * 16 * 16);
     assert_eq!(two.stats.sound, Some(1.0));
     // Smaller cells, smaller errors.
-    assert!(two.stats.mean_error < one.stats.mean_error, "{:?} {:?}", one.stats, two.stats);
+    assert!(
+        two.stats.mean_error < one.stats.mean_error,
+        "{:?} {:?}",
+        one.stats,
+        two.stats
+    );
     // A texel is the merge of its cells: it holds each of them.
     let t = two.texel(3, 5);
     for k in 0..4 {

@@ -101,6 +101,7 @@ fn check<Su: Surface>(e: &Entry, plane: &Su, sides: Sides, regions: usize, point
         let (w, h) = (side(&mut rng), side(&mut rng));
         let (u0, v0) = (rng.range(0.0, 1.0 - w), rng.range(0.0, 1.0 - h));
         let (u1, v1) = (u0 + w, v0 + h);
+        let hits = shaders_stdlib::loop_cap_hits();
         let iv = sh.shade_interval(&shade_input(
             needs,
             plane,
@@ -119,6 +120,14 @@ fn check<Su: Surface>(e: &Entry, plane: &Su, sides: Sides, regions: usize, point
             DU,
             &lights,
         ));
+        // Past the loop cap a result may not enclose every point: it must never be hit
+        // (the counter is process-wide, so a hit in any test fails one of them).
+        assert_eq!(
+            shaders_stdlib::loop_cap_hits(),
+            hits,
+            "{}: region {k} [{u0}, {u1}] x [{v0}, {v1}] hit the loop cap",
+            e.name
+        );
         let iv = six(&iv).map(|x| x.bounds());
         let af = six(&af).map(|x| x.bounds());
         for c in 0..6 {

@@ -25,9 +25,9 @@ pub(crate) fn check(ctx: &Ctx<'_>, cells: &[Texel], k: u32) -> (u64, u64) {
                         let u = a0 + (a1 - a0) * rng.unit();
                         let v = b0 + (b1 - b0) * rng.unit();
                         let x = ctx.point_f64(u, v);
-                        for c in 0..3 {
+                        for (c, xc) in x.into_iter().enumerate() {
                             checked += 1;
-                            ok += inside(x[c], t.lo[c], t.hi[c]) as u64;
+                            ok += inside(xc, t.lo[c], t.hi[c]) as u64;
                         }
                     }
                 }

@@ -92,7 +92,12 @@ impl FromStr for Method {
     /// `point`, `mc:K` (`1 <= K <= 65536`), `interval`, `affine`; the error names
     /// the valid choices.
     fn from_str(s: &str) -> Result<Method, String> {
-        let bad = || format!("invalid method '{s}': valid methods are {}", Method::CHOICES);
+        let bad = || {
+            format!(
+                "invalid method '{s}': valid methods are {}",
+                Method::CHOICES
+            )
+        };
         match s {
             "point" => Ok(Method::Point),
             "interval" => Ok(Method::Interval),
@@ -307,9 +312,9 @@ impl Ctx<'_> {
 
     /// The colour of a point sample in `f32`.
     fn point(&self, u: f64, v: f64) -> [f64; 3] {
-        let r = self
-            .scene
-            .shade_dyn::<f32>(self.shader, &(u as f32), &(v as f32), self.du, self.du);
+        let r =
+            self.scene
+                .shade_dyn::<f32>(self.shader, &(u as f32), &(v as f32), self.du, self.du);
         [r.ci.r as f64, r.ci.g as f64, r.ci.b as f64]
     }
 
@@ -362,10 +367,10 @@ impl Ctx<'_> {
                     let u = a[0] + (a[1] - a[0]) * rng.unit();
                     let v = b[0] + (b[1] - b[0]) * rng.unit();
                     let x = self.point(u, v);
-                    for c in 0..3 {
-                        t.mean[c] += x[c] / k as f64;
-                        t.lo[c] = t.lo[c].min(x[c]);
-                        t.hi[c] = t.hi[c].max(x[c]);
+                    for (c, xc) in x.into_iter().enumerate() {
+                        t.mean[c] += xc / k as f64;
+                        t.lo[c] = t.lo[c].min(xc);
+                        t.hi[c] = t.hi[c].max(xc);
                     }
                 }
                 t.mean_lo = t.lo;
@@ -532,7 +537,12 @@ fn stats_of(
     Stats {
         shader: name.to_string(),
         method: o.method.to_string(),
-        mode: if o.threshold.is_some() { "hierarchical" } else { "flat" }.to_string(),
+        mode: if o.threshold.is_some() {
+            "hierarchical"
+        } else {
+            "flat"
+        }
+        .to_string(),
         size: o.size,
         rate: o.rate,
         threshold: o.threshold,

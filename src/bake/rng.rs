@@ -38,8 +38,14 @@ mod tests {
     fn streams_are_reproducible_and_distinct() {
         let a: Vec<u64> = (0..4).map(|_| SplitMix::new(1, 7, 0).next_u64()).collect();
         assert!(a.windows(2).all(|w| w[0] == w[1]));
-        assert_ne!(SplitMix::new(1, 7, 0).next_u64(), SplitMix::new(1, 8, 0).next_u64());
-        assert_ne!(SplitMix::new(1, 7, 0).next_u64(), SplitMix::new(1, 7, 1).next_u64());
+        assert_ne!(
+            SplitMix::new(1, 7, 0).next_u64(),
+            SplitMix::new(1, 8, 0).next_u64()
+        );
+        assert_ne!(
+            SplitMix::new(1, 7, 0).next_u64(),
+            SplitMix::new(1, 7, 1).next_u64()
+        );
         let mut r = SplitMix::new(3, 3, 3);
         let mean = (0..10_000).map(|_| r.unit()).sum::<f64>() / 10_000.0;
         assert!((mean - 0.5).abs() < 0.02, "{mean}");

@@ -69,7 +69,7 @@ impl Texel {
                 lo = lo.min(p.lo[c]);
                 hi = hi.max(p.hi[c]);
                 mean += p.mean[c];
-                mb = mb + interval_of(p.mean_lo[c], p.mean_hi[c]);
+                mb += interval_of(p.mean_lo[c], p.mean_hi[c]);
             }
             let mb = mb / k;
             t.lo[c] = lo;
@@ -168,21 +168,23 @@ pub fn restrict(
     for &(s, c) in x.terms() {
         let k = Interval::point(c);
         if Some(s) == su.symbol {
-            range = range + k * eu;
-            mean = mean + k * mu;
+            range += k * eu;
+            mean += k * mu;
             est += c * mu.mid();
         } else if Some(s) == sv.symbol {
-            range = range + k * ev;
-            mean = mean + k * mv;
+            range += k * ev;
+            mean += k * mv;
             est += c * mv.mid();
         } else {
-            rest = rest + Interval::new(-c.abs(), c.abs());
+            rest += Interval::new(-c.abs(), c.abs());
         }
     }
     let range = range + rest;
     let mean = mean + rest;
     // The form's own bounds also hold on every sub-rectangle: keep the tighter.
     let range = range.intersect(x.bounds()).unwrap_or(range);
+    // A mean of values in `range` lies in `range` too.
+    let mean = mean.intersect(range).unwrap_or(range);
     let est = est.clamp(range.lo(), range.hi());
     (est, range, mean)
 }
@@ -196,8 +198,8 @@ pub fn affine_texel(
     b: [f64; 2],
 ) -> Texel {
     let mut t = Texel::exact([0.0; 3]);
-    for c in 0..3 {
-        let (est, range, mean) = restrict(ci[c], su, sv, a, b);
+    for (c, x) in ci.into_iter().enumerate() {
+        let (est, range, mean) = restrict(x, su, sv, a, b);
         t.mean[c] = est;
         t.lo[c] = range.lo();
         t.hi[c] = range.hi();
@@ -211,8 +213,7 @@ pub fn affine_texel(
 /// and the enclosure as the mean bound (an interval keeps no correlation to use).
 pub fn interval_texel(ci: [Interval; 3]) -> Texel {
     let mut t = Texel::exact([0.0; 3]);
-    for c in 0..3 {
-        let b = ci[c];
+    for (c, b) in ci.into_iter().enumerate() {
         let mid = if b.is_bounded() {
             b.mid()
         } else {

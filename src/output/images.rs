@@ -76,7 +76,13 @@ pub fn error_plot(bake: &Bake) -> Canvas {
         c.fill(2, y, 8 * scale, 8 * scale, *colour);
         c.line(2.0, y as f64, (1 + 8 * scale) as f64, y as f64, [128; 3]);
         let share = 100.0 * counts[k] as f64 / total;
-        c.text(2 + 12 * scale, y, &format!("{label:<10}{share:6.2} %"), scale, ink);
+        c.text(
+            2 + 12 * scale,
+            y,
+            &format!("{label:<10}{share:6.2} %"),
+            scale,
+            ink,
+        );
     }
     c
 }
@@ -129,8 +135,7 @@ pub fn sphere_render(scene: &Scene, bake: &Bake, size: u32) -> Canvas {
             for sub in 0..4 {
                 let sx = (px as f64 + 0.25 + 0.5 * (sub % 2) as f64) / size as f64 * 2.0 - 1.0;
                 let sy = 1.0 - (py as f64 + 0.25 + 0.5 * (sub / 2) as f64) / size as f64 * 2.0;
-                let d: [f64; 3] =
-                    [0, 1, 2].map(|k| fwd[k] + (sx * right[k] + sy * up[k]) * half);
+                let d: [f64; 3] = [0, 1, 2].map(|k| fwd[k] + (sx * right[k] + sy * up[k]) * half);
                 let dl = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
                 let d = d.map(|x| x / dl);
                 // |e + s d|^2 = 1: s^2 + 2 (e.d) s + |e|^2 - 1 = 0.

@@ -100,7 +100,10 @@ pub fn write_named(
     let json = serde_json::to_string_pretty(&bake.stats).map_err(std::io::Error::other)? + "\n";
     let mut s = Staged::new();
     s.add(&dir.join(format!("{name}.png")), &texture(bake).png()?)?;
-    s.add(&dir.join(format!("{name}_error.png")), &error_plot(bake).png()?)?;
+    s.add(
+        &dir.join(format!("{name}_error.png")),
+        &error_plot(bake).png()?,
+    )?;
     let render = sphere_render(scene, bake, render_size(bake.size()));
     s.add(&dir.join(format!("{name}_sphere.png")), &render.png()?)?;
     s.add(&dir.join(format!("{name}_bounds.exr")), &bounds_exr(bake)?)?;

@@ -54,7 +54,11 @@ impl Canvas {
     /// `scale`, in colour `c`. Characters outside ASCII print as `?`.
     pub fn text(&mut self, x: i64, y: i64, text: &str, scale: i64, c: [u8; 3]) {
         for (k, ch) in text.chars().enumerate() {
-            let code = if ch.is_ascii() { ch as usize } else { b'?' as usize };
+            let code = if ch.is_ascii() {
+                ch as usize
+            } else {
+                b'?' as usize
+            };
             let glyph = font8x8::legacy::BASIC_LEGACY[code];
             let gx = x + k as i64 * 8 * scale;
             for (row, bits) in glyph.iter().enumerate() {
@@ -105,7 +109,7 @@ mod tests {
     fn text_sets_pixels_and_png_encodes() {
         let mut c = Canvas::new(40, 10, [0; 3]);
         c.text(0, 0, "Hi", 1, [255; 3]);
-        assert!(c.pixels.iter().any(|p| *p == [255; 3]));
+        assert!(c.pixels.contains(&[255; 3]));
         let png = c.png().unwrap();
         assert_eq!(&png[1..4], b"PNG");
         let back = image::load_from_memory(&png).unwrap().to_rgb8();
@@ -114,6 +118,9 @@ mod tests {
 
     #[test]
     fn channels_clamp() {
-        assert_eq!((to_u8(-1.0), to_u8(2.0), to_u8(f64::NAN), to_u8(0.5)), (0, 255, 0, 128));
+        assert_eq!(
+            (to_u8(-1.0), to_u8(2.0), to_u8(f64::NAN), to_u8(0.5)),
+            (0, 255, 0, 128)
+        );
     }
 }

@@ -1,6 +1,6 @@
 //! The unit sphere of the paper's figures.
 
-use affine_core::{Color, Vec3};
+use affine_core::{Color, Deriv, Vec3};
 use shaders_stdlib::{GlobalSet, Globals, Real, Spaces, Surface};
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
@@ -62,9 +62,71 @@ impl Sphere {
     }
 }
 
-impl Surface for Sphere {
-    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
+/// The trigonometry of one shading point or region, computed once: `st, ct` =
+/// `sin, cos(theta)`, `sp, cp` = `sin, cos(phi)`, and the products `a = cp*st`,
+/// `b = cp*ct`, `c = sp*st`, `d = sp*ct` every global is a linear combination of.
+struct Trig<T> {
+    sp: T,
+    cp: T,
+    a: T,
+    b: T,
+    c: T,
+    d: T,
+}
+
+impl<T: Real> Trig<T> {
+    fn new(u: &T, v: &T) -> Trig<T> {
         use std::f32::consts::PI;
+        // theta = 2 PI (u - 1/2), phi = PI (v - 1/2): affine in the inputs, exact up to
+        // the rounding of the constants, which every number type accounts for itself.
+        let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
+        let phi = v.sub_f32(0.5).mul_f32(PI);
+        let (st, ct) = (theta.sin(), theta.cos());
+        let (sp, cp) = (phi.sin(), phi.cos());
+        Trig {
+            a: cp.clone() * st.clone(),
+            b: cp.clone() * ct.clone(),
+            c: sp.clone() * st,
+            d: sp.clone() * ct,
+            sp,
+            cp,
+        }
+    }
+}
+
+/// The geometry at one point from `(a, b, c, d, sp, cp)`: `(N, dPdu, dPdv)`.
+fn frame<T: Real>(r: f32, a: &T, b: &T, c: &T, d: &T, sp: &T, cp: &T) -> [Vec3<T>; 3] {
+    use std::f32::consts::PI;
+    let n = Vec3::new(a.clone(), sp.clone(), b.clone());
+    let dpdu = Vec3::new(
+        b.mul_f32(2.0 * PI * r),
+        T::cst(0.0),
+        a.mul_f32(-2.0 * PI * r),
+    );
+    let dpdv = Vec3::new(c.mul_f32(-PI * r), cp.mul_f32(PI * r), d.mul_f32(-PI * r));
+    [n, dpdu, dpdv]
+}
+
+impl Sphere {
+    /// Fills the geometric globals of `needs` from the normal and tangents.
+    fn fill<T: Real>(&self, g: &mut Globals<T>, [n, dpdu, dpdv]: [Vec3<T>; 3], needs: GlobalSet) {
+        let p = if self.radius == 1.0 {
+            n.clone()
+        } else {
+            n.mul_f32(self.radius)
+        };
+        if needs.contains(GlobalSet::I) {
+            g.i = p.clone() - g.e.clone();
+        }
+        g.p = p;
+        g.ng = n.clone();
+        g.n = n;
+        g.dpdu = dpdu;
+        g.dpdv = dpdv;
+    }
+
+    /// The globals that do not depend on the geometry.
+    fn base<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32) -> Globals<T> {
         let mut g = Globals::zero();
         g.s = u.clone();
         g.t = v.clone();
@@ -74,46 +136,95 @@ impl Surface for Sphere {
         g.dv = T::cst(dv);
         g.cs = Color::cst(self.color[0], self.color[1], self.color[2]);
         g.os = Color::cst(self.opacity[0], self.opacity[1], self.opacity[2]);
-        let e = Vec3::cst(self.eye[0], self.eye[1], self.eye[2]);
-        g.e = e.clone();
+        g.e = Vec3::cst(self.eye[0], self.eye[1], self.eye[2]);
+        g
+    }
+
+    /// The plain globals and their divided-difference copies at once, with the
+    /// shifted points computed by rotation instead of by new trigonometry.
+    ///
+    /// `theta(u + du) = theta + du_angle` with `du_angle = du * f32(2 PI)`, and
+    /// `phi(v + dv) = phi + dv_angle`, `dv_angle = dv * f32(PI)`, so by the angle sums
+    /// `sin(theta + x) = st cos x + ct sin x`, `cos(theta + x) = ct cos x - st sin x`
+    /// (and the same for `phi`) every global at the shifted points is a linear
+    /// combination of the products `a, b, c, d` at `(u, v)` with the uniform
+    /// coefficients `rot = [[cos du_angle, sin du_angle], [cos dv_angle, sin dv_angle]]`
+    /// (given as enclosures by the caller). On affine forms the three corners of the
+    /// triple then share their noise symbols, and `Du(P) = (P(u + du) - P(u))/du`
+    /// keeps its correlation instead of dividing two independent errors by `du`.
+    pub fn with_derivs<T: Real>(
+        &self,
+        u: &T,
+        v: &T,
+        du: f32,
+        dv: f32,
+        read: GlobalSet,
+        deriv: GlobalSet,
+        rot: &[[T; 2]; 2],
+    ) -> (Globals<T>, Globals<Deriv<T>>) {
+        let k = Trig::new(u, v);
+        let (cu, su) = (&rot[0][0], &rot[0][1]);
+        let (cv, sv) = (&rot[1][0], &rot[1][1]);
+        let r = self.radius;
+        let mut plain = self.base(u, v, du, dv);
+        let here = frame(r, &k.a, &k.b, &k.c, &k.d, &k.sp, &k.cp);
+        self.fill(&mut plain, here.clone(), read);
+        // Rotation about the axis by du_angle: (a, b) and (c, d) turn, sp and cp stay.
+        let au = k.a.clone() * cu.clone() + k.b.clone() * su.clone();
+        let bu = k.b.clone() * cu.clone() - k.a.clone() * su.clone();
+        let cu_ = k.c.clone() * cu.clone() + k.d.clone() * su.clone();
+        let du_ = k.d.clone() * cu.clone() - k.c.clone() * su.clone();
+        let at_u = frame(r, &au, &bu, &cu_, &du_, &k.sp, &k.cp);
+        // Latitude shift by dv_angle: cp' = cp cv - sp sv, sp' = sp cv + cp sv, so
+        // a' = a cv - c sv, b' = b cv - d sv, c' = c cv + a sv, d' = d cv + b sv.
+        let av = k.a.clone() * cv.clone() - k.c.clone() * sv.clone();
+        let bv = k.b.clone() * cv.clone() - k.d.clone() * sv.clone();
+        let cv_ = k.c.clone() * cv.clone() + k.a.clone() * sv.clone();
+        let dv_ = k.d.clone() * cv.clone() + k.b.clone() * sv.clone();
+        let spv = k.sp.clone() * cv.clone() + k.cp.clone() * sv.clone();
+        let cpv = k.cp.clone() * cv.clone() - k.sp.clone() * sv.clone();
+        let at_v = frame(r, &av, &bv, &cv_, &dv_, &spv, &cpv);
+        let tri = |x: &Vec3<T>, y: &Vec3<T>, z: &Vec3<T>| {
+            Vec3::new(
+                Deriv::new(x.x.clone(), y.x.clone(), z.x.clone()),
+                Deriv::new(x.y.clone(), y.y.clone(), z.y.clone()),
+                Deriv::new(x.z.clone(), y.z.clone(), z.z.clone()),
+            )
+        };
+        let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
+        let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
+        let mut g: Globals<Deriv<T>> = self.base(&ud, &vd, du, dv);
+        let [n0, u0, v0] = here;
+        let [n1, u1, v1] = at_u;
+        let [n2, u2, v2] = at_v;
+        self.fill(
+            &mut g,
+            [tri(&n0, &n1, &n2), tri(&u0, &u1, &u2), tri(&v0, &v1, &v2)],
+            deriv,
+        );
+        (plain, g)
+    }
+}
+
+impl Surface for Sphere {
+    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
+        let mut g = self.base(u, v, du, dv);
         // P is needed for P itself, for I = P - E, for the normals (N = P / radius),
         // and by the lighting built-ins (which the macro's needs count as reading P).
-        let geometry = [GlobalSet::P, GlobalSet::N, GlobalSet::NG, GlobalSet::I]
-            .iter()
-            .any(|&x| needs.contains(x));
-        let tangents = needs.contains(GlobalSet::DPDU) || needs.contains(GlobalSet::DPDV);
-        if !(geometry || tangents) {
-            return g;
-        }
-        // theta = 2 PI (u - 1/2), phi = PI (v - 1/2): affine in the inputs, exact up to
-        // the rounding of the constants, which every number type accounts for itself.
-        let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
-        let phi = v.sub_f32(0.5).mul_f32(PI);
-        let (st, ct) = (theta.sin(), theta.cos());
-        let (sp, cp) = (phi.sin(), phi.cos());
-        let r = self.radius;
+        let geometry = [
+            GlobalSet::P,
+            GlobalSet::N,
+            GlobalSet::NG,
+            GlobalSet::I,
+            GlobalSet::DPDU,
+            GlobalSet::DPDV,
+        ]
+        .iter()
+        .any(|&x| needs.contains(x));
         if geometry {
-            // The unit normal first; P = radius * N shares its noise symbols.
-            let n = Vec3::new(cp.clone() * st.clone(), sp.clone(), cp.clone() * ct.clone());
-            let p = if r == 1.0 { n.clone() } else { n.mul_f32(r) };
-            if needs.contains(GlobalSet::I) {
-                g.i = p.clone() - e;
-            }
-            g.ng = n.clone();
-            g.n = n;
-            g.p = p;
-        }
-        if tangents {
-            g.dpdu = Vec3::new(
-                (cp.clone() * ct.clone()).mul_f32(2.0 * PI * r),
-                T::cst(0.0),
-                -(cp.clone() * st.clone()).mul_f32(2.0 * PI * r),
-            );
-            g.dpdv = Vec3::new(
-                -(sp.clone() * st).mul_f32(PI * r),
-                cp.mul_f32(PI * r),
-                -(sp * ct).mul_f32(PI * r),
-            );
+            let k = Trig::new(u, v);
+            let f = frame(self.radius, &k.a, &k.b, &k.c, &k.d, &k.sp, &k.cp);
+            self.fill(&mut g, f, needs);
         }
         g
     }

@@ -28,10 +28,10 @@
 use core::cell::Cell;
 
 use super::eft::{down, mul_down, mul_up, sub_hi, two_sum, up};
-use super::terms::{is_pow2, map_finish, merge_finish, scale_pow2, ErrAcc};
+use super::terms::{is_pow2, map_finish, merge_finish, scale_pow2, underflow_floor, ErrAcc};
 use super::Affine;
 use crate::interval::Decoration;
-use crate::round::{MIN_SUBNORMAL, UNIT_ROUNDOFF};
+use crate::round::UNIT_ROUNDOFF;
 
 /// `-x`: exact.
 pub(crate) fn neg(x: &Affine) -> Affine {
@@ -240,7 +240,7 @@ fn sum_lower_bound(p: f64, n: usize) -> f64 {
     }
     let k = (2 * n + 2) as f64;
     let f = 1.0 - k * UNIT_ROUNDOFF;
-    down(mul_down(p, f) - n as f64 * MIN_SUBNORMAL).max(0.0)
+    down(mul_down(p, f) - underflow_floor(n as u64)).max(0.0)
 }
 
 fn mul_impl<const BETTER: bool>(x: &Affine, y: &Affine) -> Affine {

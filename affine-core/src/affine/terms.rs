@@ -123,7 +123,7 @@ impl ErrAcc {
         // `abs * u` is exact unless it underflows (covered by the spare half
         // eta per result); `n * eta` is exact for n < 2^53 (no
         // process makes 2^53 coefficients in one operation).
-        let rn = self.rn + (self.abs * UNIT_ROUNDOFF + self.n as f64 * MIN_SUBNORMAL);
+        let rn = self.rn + (self.abs * UNIT_ROUNDOFF + underflow_floor(self.n));
         if rn == 0.0 {
             self.hi
         } else if self.hi == 0.0 {
@@ -131,6 +131,20 @@ impl ErrAcc {
         } else {
             add_hi(up(rn * SUM_SLACK), self.hi)
         }
+    }
+}
+
+/// `n * eta` (`eta` the smallest subnormal) without a floating-point
+/// multiply: below `2^52` the subnormal with bit pattern `n` is exactly
+/// `n * eta`. A multiply with a subnormal result costs a microcode assist
+/// (a hundred cycles or more on x86) on every operation; adding the
+/// subnormal to a normal number does not.
+#[inline(always)]
+pub(crate) fn underflow_floor(n: u64) -> f64 {
+    if n < 1 << 52 {
+        f64::from_bits(n)
+    } else {
+        n as f64 * MIN_SUBNORMAL
     }
 }
 
@@ -619,6 +633,13 @@ mod tests {
         // An underflow is still recorded.
         assert_eq!(scale_pow2(0.5, f64::from_bits(1), &mut acc), 0.0);
         assert!(acc.total() > 0.0);
+    }
+
+    #[test]
+    fn underflow_floor_is_n_subnormals() {
+        for n in [0u64, 1, 2, 3, 17, 1 << 40, (1 << 52) - 1, 1 << 52, 1 << 60] {
+            assert_eq!(underflow_floor(n), n as f64 * MIN_SUBNORMAL, "{n}");
+        }
     }
 
     #[test]

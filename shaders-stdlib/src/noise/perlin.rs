@@ -404,9 +404,13 @@ pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D])
 /// The raw noise, its gradient and its Hessian with respect to `t`.
 ///
 /// Differentiating `r = a + u (b - a)` (`u = fade(t_k)`) twice:
-/// `d2r/dt_j dt_l = lerp(u, Ha_jl, Hb_jl) + [j = k] u' (db/dt_l - da/dt_l)
-/// + [l = k] u' (db/dt_j - da/dt_j) + [j = l = k] u'' (b - a)`; the corner
-/// terms are linear (zero Hessian).
+///
+/// ```text
+/// d2r/dt_j dt_l = lerp(u, Ha_jl, Hb_jl) + [j = k] u' (db/dt_l - da/dt_l)
+///               + [l = k] u' (db/dt_j - da/dt_j) + [j = l = k] u'' (b - a)
+/// ```
+///
+/// The corner terms are linear (zero Hessian).
 #[inline(always)]
 pub fn raw_hess_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],

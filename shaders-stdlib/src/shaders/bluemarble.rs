@@ -21,7 +21,10 @@ shader! {
     /// (a sphere's poles) the Companion's loop would run until `scale` underflows on
     /// points, and over a range that touches the pole it could never end (its
     /// condition stays uncertain). With the floor at `1e-5` it runs at most 17
-    /// octaves; footprints of a 512 x 512 bake (about `2e-3`) are far above it.
+    /// octaves; footprints of a 512 x 512 bake (about `2e-3`) are far above it. The
+    /// loop also tests `scale > minpixel`, which changes no point's result (there
+    /// `twice >= 2 minpixel`) but ends it over ranges whose enclosure of `twice`
+    /// reaches below the floor (an affine `max` is an approximation whose bounds can).
     #[derivatives(grad)]
     pub surface bluemarble(Ks: f32 = 0.4, Kd: f32 = 0.6, Ka: f32 = 0.1, roughness: f32 = 0.1,
                            txtscale: f32 = 1.0, specularcolor: Color = color(1.0, 1.0, 1.0),
@@ -33,7 +36,7 @@ shader! {
         let twice = 2.0 * pixelsize;
         let mut turb = 0.0;
         let mut scale = 1.0;
-        while scale > twice {
+        while scale > twice && scale > minpixel {
             turb = turb + scale * noise(PP / scale);
             scale = scale / 2.0;
         }

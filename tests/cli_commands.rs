@@ -1,0 +1,144 @@
+//! The commands at small sizes: bake writes its five files, list and compare print.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn scratch(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("affine-shaders-cmd-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(dir: &Path, args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_affine-shaders"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bake_writes_five_whole_files() {
+    let dir = scratch("bake");
+    let (code, stdout, stderr) = run(&dir, &["bake", "screen", "--size", "16", "--out", "o"]);
+    assert_eq!(code, 0, "{stdout} {stderr}");
+    let mut names: Vec<String> = std::fs::read_dir(dir.join("o"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "screen.png",
+            "screen_bounds.exr",
+            "screen_error.png",
+            "screen_sphere.png",
+            "screen_stats.json"
+        ]
+    );
+    for png in ["screen.png", "screen_error.png", "screen_sphere.png"] {
+        let img = image::open(dir.join("o").join(png)).expect(png).to_rgb8();
+        assert!(img.width() >= 16 && img.height() >= 16);
+    }
+    let tex = image::open(dir.join("o/screen.png")).unwrap();
+    assert_eq!((tex.width(), tex.height()), (16, 16));
+    let exr = std::fs::read(dir.join("o/screen_bounds.exr")).unwrap();
+    assert_eq!(&exr[..4], &[0x76, 0x2f, 0x31, 0x01], "OpenEXR magic");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("o/screen_stats.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["shader"], "screen");
+    assert_eq!(json["method"], "affine");
+    assert_eq!(json["size"], 16);
+    assert_eq!(json["sound"], 1.0);
+    for k in ["within_5", "within_1"] {
+        let x = json[k].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&x), "{k} {x}");
+    }
+    assert_eq!(json["evaluations"], 256);
+    assert!(json["seconds"].as_f64().unwrap() >= 0.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bake_hierarchical_reports_evaluations() {
+    let dir = scratch("hier");
+    let args = [
+        "bake",
+        "matte",
+        "--size",
+        "32",
+        "--method",
+        "interval",
+        "--threshold",
+        "0.5",
+        "--out",
+        ".",
+    ];
+    let (code, stdout, stderr) = run(&dir, &args);
+    assert_eq!(code, 0, "{stdout} {stderr}");
+    assert!(stdout.contains("(hierarchical)"), "{stdout}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("matte_stats.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["mode"], "hierarchical");
+    assert_eq!(json["flat_evaluations"], 1024);
+    assert_eq!(
+        json["evaluations_saved"].as_i64().unwrap(),
+        1024 - json["evaluations"].as_i64().unwrap()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn list_names_every_figure_shader() {
+    let dir = scratch("list");
+    let (code, stdout, _) = run(&dir, &["list"]);
+    assert_eq!(code, 0);
+    for s in [
+        "screen",
+        "wood",
+        "bluemarble",
+        "bump",
+        "eroded",
+        "matte",
+        "metal",
+        "plastic",
+    ] {
+        assert!(
+            stdout.lines().any(|l| l.starts_with(s)),
+            "{s} missing from {stdout}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn compare_prints_every_method() {
+    let dir = scratch("compare");
+    let (code, stdout, stderr) = run(&dir, &["compare", "screen", "--size", "8"]);
+    assert_eq!(code, 0, "{stderr}");
+    for m in [
+        "| point |",
+        "| mc:4 |",
+        "| mc:1024 |",
+        "| interval |",
+        "| affine |",
+        "hier.",
+    ] {
+        assert!(stdout.contains(m), "{m} missing from {stdout}");
+    }
+    assert!(
+        std::fs::read_dir(&dir).unwrap().next().is_none(),
+        "compare writes nothing"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
