@@ -340,8 +340,9 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
     let note = format!(
         "Affine, flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
          Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).\n\
-         Figure 5 (out/bluemarble_section.png): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
+         Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
          Total {:.1} s.\n",
+        out.join("bluemarble_section.png").display(),
         start.elapsed().as_secs_f64()
     );
     println!("\n{t}\n{note}");

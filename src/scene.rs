@@ -275,7 +275,7 @@ impl Scene {
                     cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
                     cos_sin::<S>(dv as f64 * PI as f64),
                 ];
-                let (plain, d) = sphere.with_derivs(u, v, du, dv, needs.read, needs.deriv, &rot);
+                let (plain, d) = sphere.with_derivs(u, v, du, dv, needs, &rot);
                 let mut input = ShadeInput::new(with_lights(plain, &self.lights), &self.lights)
                     .with_spaces(sphere.spaces());
                 input.deriv = Some(with_lights(d, &self.lights));

@@ -166,10 +166,15 @@ fn rotated_derivative_copies_hold_the_shifted_points() {
         rot_of(du as f64 * (2.0 * std::f32::consts::PI) as f64),
         rot_of(dv as f64 * std::f32::consts::PI as f64),
     ];
+    let needs = affine_shaders::Needs {
+        read: all,
+        deriv: all,
+        kind: affine_shaders::shaders_stdlib::DerivKind::Deriv,
+    };
     for (u0, v0) in [(0.1, 0.2), (0.5, 0.5), (0.9, 0.97)] {
         let u = Affine::from_range(u0, u0 + 1.0 / 64.0);
         let v = Affine::from_range(v0, v0 + 1.0 / 64.0);
-        let (plain, d) = sphere.with_derivs(&u, &v, du, dv, all, all, &rot);
+        let (plain, d) = sphere.with_derivs(&u, &v, du, dv, needs, &rot);
         let corners = |x: &Deriv<Affine>| [x.f.bounds(), x.fu.bounds(), x.fv.bounds()];
         for k in 0..=4 {
             for l in 0..=4 {

@@ -52,6 +52,40 @@ fn bake_writes_five_whole_files() {
     assert_eq!((tex.width(), tex.height()), (16, 16));
     let exr = std::fs::read(dir.join("o/screen_bounds.exr")).unwrap();
     assert_eq!(&exr[..4], &[0x76, 0x2f, 0x31, 0x01], "OpenEXR magic");
+    let img =
+        exr::prelude::read_all_flat_layers_from_file(dir.join("o/screen_bounds.exr")).unwrap();
+    let layer = &img.layer_data[0];
+    assert_eq!((layer.size.0, layer.size.1), (16, 16));
+    let channel = |name: &str| -> Vec<f32> {
+        let c = layer
+            .channel_data
+            .list
+            .iter()
+            .find(|c| c.name.to_string() == name)
+            .unwrap_or_else(|| panic!("channel {name}"));
+        (0..256)
+            .map(|k| c.sample_data.value_by_flat_index(k).to_f32())
+            .collect()
+    };
+    assert_eq!(layer.channel_data.list.len(), 15);
+    for ch in ["R", "G", "B"] {
+        let (lo, hi, mean) = (
+            channel(&format!("lo.{ch}")),
+            channel(&format!("hi.{ch}")),
+            channel(&format!("mean.{ch}")),
+        );
+        let (mlo, mhi) = (
+            channel(&format!("mean_lo.{ch}")),
+            channel(&format!("mean_hi.{ch}")),
+        );
+        for k in 0..256 {
+            assert!(lo[k] <= mean[k] && mean[k] <= hi[k], "{ch} {k}");
+            assert!(
+                lo[k] <= mlo[k] && mlo[k] <= mhi[k] && mhi[k] <= hi[k],
+                "{ch} {k}"
+            );
+        }
+    }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("o/screen_stats.json")).unwrap())
             .unwrap();

@@ -46,7 +46,11 @@ fn cell(
                     for ii in i[0]..i[1] {
                         let a = [edge(ii, ctx.m), edge(ii + 1, ctx.m)];
                         let b = [edge(jj, ctx.m), edge(jj + 1, ctx.m)];
-                        put(ii, jj, affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b));
+                        put(
+                            ii,
+                            jj,
+                            affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b),
+                        );
                     }
                 }
             }

@@ -1,7 +1,7 @@
 //! The unit sphere of the paper's figures.
 
 use affine_core::{Color, Deriv, Vec3};
-use shaders_stdlib::{GlobalSet, Globals, Real, Spaces, Surface};
+use shaders_stdlib::{GlobalSet, Globals, Needs, Real, Spaces, Surface};
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
 ///
@@ -158,8 +158,7 @@ impl Sphere {
         v: &T,
         du: f32,
         dv: f32,
-        read: GlobalSet,
-        deriv: GlobalSet,
+        needs: Needs,
         rot: &[[T; 2]; 2],
     ) -> (Globals<T>, Globals<Deriv<T>>) {
         let k = Trig::new(u, v);
@@ -168,7 +167,7 @@ impl Sphere {
         let r = self.radius;
         let mut plain = self.base(u, v, du, dv);
         let here = frame(r, &k.a, &k.b, &k.c, &k.d, &k.sp, &k.cp);
-        self.fill(&mut plain, here.clone(), read);
+        self.fill(&mut plain, here.clone(), needs.read);
         // Rotation about the axis by du_angle: (a, b) and (c, d) turn, sp and cp stay.
         let au = k.a.clone() * cu.clone() + k.b.clone() * su.clone();
         let bu = k.b.clone() * cu.clone() - k.a.clone() * su.clone();
@@ -200,7 +199,7 @@ impl Sphere {
         self.fill(
             &mut g,
             [tri(&n0, &n1, &n2), tri(&u0, &u1, &u2), tri(&v0, &v1, &v2)],
-            deriv,
+            needs.deriv,
         );
         (plain, g)
     }
