@@ -125,6 +125,41 @@ pub fn bake_figure(
     Ok((flat, hier, files))
 }
 
+/// The main of the per-figure examples (`examples/fig*.rs`): bakes `FIGURES[index]`
+/// at the size given as the first command-line argument (default 512) into `out/`,
+/// prints the files, its within_5 / within_1 beside the paper's, and the
+/// evaluations hierarchical mode (threshold 0.01) would need. Exits 1 on an I/O error.
+pub fn run_example(index: usize) {
+    let size = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(512);
+    let fig = FIGURES[index];
+    let out = Path::new("out");
+    let (flat, hier, files) =
+        match bake_figure(&Scene::default(), &fig, size, out, Some(0.01), true) {
+            Ok(r) => r,
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(1);
+            }
+        };
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    let s = &flat.stats;
+    println!(
+        "figure {} ({}) at {size}x{size}: within_5 {:.3} (paper {:.2}), within_1 {:.3} (paper {:.2}), sound {:?}",
+        fig.number, fig.remark, s.within_5, fig.paper.0, s.within_1, fig.paper.1, s.sound
+    );
+    if let Some(h) = hier {
+        println!(
+            "hierarchical (threshold 0.01): {} evaluations instead of {}",
+            h.stats.evaluations, h.stats.flat_evaluations
+        );
+    }
+}
+
 /// One enclosure of the cross-section: `u` range and the channel's bounds.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectionCell {
