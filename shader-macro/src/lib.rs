@@ -5,6 +5,7 @@
 //! lower -> expand) works on `proc_macro2` and is unit-tested without the compiler.
 //! The language is described in `DESIGN.md` section 4 and the pipeline in
 //! `ARCHITECTURE.md` at the repository root.
+#![deny(missing_docs)]
 
 mod analyze;
 mod ast;
