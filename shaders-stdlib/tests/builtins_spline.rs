@@ -2,6 +2,8 @@
 //! intervals and affine forms against dense f64 sampling: inside one segment,
 //! across knots, over the whole range, for floats and colours.
 
+mod common;
+use common::Rng;
 use shaders_stdlib::builtins::spline::{spline, spline_color, Basis};
 use shaders_stdlib::{Affine, Color, Interval, Scalar};
 
@@ -44,16 +46,6 @@ fn reference(basis: Basis, x: f64, k: &[f64]) -> f64 {
 }
 
 /// Deterministic pseudo-random numbers.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 fn knots(rng: &mut Rng, n: usize) -> Vec<f32> {
     (0..n).map(|_| (rng.next() * 4.0 - 2.0) as f32).collect()
 }
@@ -71,7 +63,7 @@ fn bases_and_counts() -> Vec<(Basis, usize)> {
 
 #[test]
 fn points_follow_the_renderman_definition() {
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     for (basis, n) in bases_and_counts() {
         let k32 = knots(&mut rng, n);
         let k: Vec<f64> = k32.iter().map(|&x| x as f64).collect();
@@ -125,7 +117,7 @@ fn check_range(basis: Basis, k32: &[f32], lo: f64, hi: f64) {
 
 #[test]
 fn ranges_inside_a_segment_across_knots_and_everywhere_are_enclosed() {
-    let mut rng = Rng(17);
+    let mut rng = Rng::new(17);
     for (basis, n) in bases_and_counts() {
         let k = knots(&mut rng, n);
         let nseg = basis.segments(n) as f64;
@@ -174,7 +166,7 @@ fn affine_splines_stay_correlated_with_their_input_inside_a_segment() {
 
 #[test]
 fn colour_splines_match_per_channel_splines_and_are_enclosed() {
-    let mut rng = Rng(29);
+    let mut rng = Rng::new(29);
     let n = 13;
     let kc: Vec<Color<f32>> = (0..n)
         .map(|_| Color::new(rng.next() as f32, rng.next() as f32, rng.next() as f32))

@@ -5,6 +5,8 @@
 //! the affine enclosures of `Ci` and `Oi`; no NaN bounds, no panics. Prints the
 //! median affine / interval width ratio per shader.
 
+mod common;
+use common::Rng;
 use shaders_stdlib::shaders::{registry, Entry};
 use shaders_stdlib::{
     shade_input, Affine, Color, GlobalSet, Globals, Interval, Lights, Plane, Real, Scalar, Shaded,
@@ -52,19 +54,6 @@ impl Surface for Sphere {
 }
 
 /// xorshift64*: deterministic, so failures reproduce.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
 const DU: f32 = 1.0 / 512.0;
 
 fn six<S: Clone>(s: &Shaded<S>) -> [S; 6] {
@@ -91,7 +80,7 @@ fn check<Su: Surface>(e: &Entry, plane: &Su, sides: Sides, regions: usize, point
     let sh = (e.make)();
     let needs = sh.needs();
     let lights = Lights::default();
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ e.name.len() as u64);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15 ^ e.name.len() as u64);
     let mut ratios = Vec::new();
     for k in 0..regions {
         let side = |rng: &mut Rng| match sides {
