@@ -4,7 +4,7 @@
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
 //! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine]
 //!                            [--threshold E] [--rate R] [--check K] [--threads T] [--out DIR]
-//! affine-shaders compare SHADER [--size N]
+//! affine-shaders compare SHADER|all [--size N] [--report FILE]
 //! affine-shaders list
 //! affine-shaders figures [--size N] [--out DIR]
 //! ```
@@ -20,7 +20,9 @@ use clap::{error::ErrorKind, Parser, Subcommand};
 use shaders_stdlib::shaders::{find, registry, Entry};
 
 use crate::bake::{bake, BakeOptions, Method, MAX_SIZE};
-use crate::figures::{bake_figure, section_plot, table, FIGURES};
+use crate::figures::{
+    bake_figure, figure_floor, section_plot, table, Row, FIGURES, FLOOR_CELLS, FLOOR_GRID,
+};
 use crate::output::{check_writable, write_all};
 use crate::Scene;
 
@@ -62,11 +64,15 @@ enum Command {
     },
     /// Point, Monte Carlo, interval and affine side by side: time, error, soundness.
     Compare {
-        /// The shader's name (see `list`).
+        /// The shader's name (see `list`), or `all` for every classic shader.
         shader: String,
         /// Texels per side.
         #[arg(long, default_value = "64", allow_negative_numbers = true)]
         size: String,
+        /// Also write the tables into FILE (between its compare markers) and the
+        /// plots into bench-plots/ beside it.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// The shaders this build knows.
     List,
@@ -158,6 +164,15 @@ fn io_failure(e: std::io::Error) -> Failure {
 }
 
 /// Runs the command line on `args` (without the program name); prints to stdout.
+///
+/// ```
+/// use affine_shaders::cli::run;
+///
+/// assert!(run(["list".to_string()]).is_ok()); // prints the shaders
+/// let bad = run(["bake".to_string(), "nosuch".to_string()]).unwrap_err();
+/// assert_eq!(bad.code, 2); // bad input, nothing written
+/// assert!(bad.message.starts_with("unknown shader 'nosuch'"));
+/// ```
 pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
     let argv = std::iter::once("affine-shaders".to_string()).chain(args);
     let cli = match Cli::try_parse_from(argv) {
@@ -236,11 +251,31 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             }
             Ok(())
         }
-        Some(Command::Compare { shader, size }) => {
-            let entry = shader_entry(&shader)?;
+        Some(Command::Compare {
+            shader,
+            size,
+            report,
+        }) => {
+            let entries: Vec<&Entry> = if shader == "all" {
+                registry().iter().collect()
+            } else {
+                vec![shader_entry(&shader)?]
+            };
             let size = parse_size(&size)?;
-            compare(entry, size);
-            Ok(())
+            if let Some(file) = &report {
+                let dir = file.parent().filter(|d| !d.as_os_str().is_empty());
+                writable(dir.unwrap_or(Path::new(".")))?;
+            }
+            let to = report
+                .as_ref()
+                .map(|f| format!(" --report {}", f.display()));
+            let command = format!(
+                "affine-shaders compare {shader} --size {size}{}",
+                to.unwrap_or_default()
+            );
+            crate::compare::run(&entries, size, report.as_deref(), &command)
+                .map(|_| ())
+                .map_err(io_failure)
         }
     }
 }
@@ -264,51 +299,6 @@ fn clap_line(rendered: &str, kind: ErrorKind) -> String {
     line
 }
 
-/// `compare`: one bake per method, printed as a table.
-fn compare(entry: &Entry, size: u32) {
-    let scene = Scene::default();
-    let shader = (entry.make)();
-    let methods: Vec<(String, Method, Option<f64>)> = vec![
-        ("point".into(), Method::Point, None),
-        ("mc:4".into(), Method::MonteCarlo(4), None),
-        ("mc:16".into(), Method::MonteCarlo(16), None),
-        ("mc:64".into(), Method::MonteCarlo(64), None),
-        ("mc:256".into(), Method::MonteCarlo(256), None),
-        ("mc:1024".into(), Method::MonteCarlo(1024), None),
-        ("interval".into(), Method::Interval, None),
-        ("affine".into(), Method::Affine, None),
-        ("affine, hier. 0.01".into(), Method::Affine, Some(0.01)),
-    ];
-    println!(
-        "{} at {size}x{size}: time per texel, error stats, and the fraction of f64 point samples inside each texel's range",
-        entry.name
-    );
-    println!(
-        "| method | us/texel | within_5 | within_1 | sound | evaluations |\n|---|---|---|---|---|---|"
-    );
-    for (label, method, threshold) in methods {
-        let o = BakeOptions {
-            size,
-            method,
-            threshold,
-            check_samples: 16,
-            progress: true,
-            ..BakeOptions::default()
-        };
-        let b = bake(&scene, shader.as_ref(), &o);
-        let s = &b.stats;
-        println!(
-            "| {label} | {:.2} | {:.4} | {:.4} | {} | {} |",
-            s.micros_per_cell,
-            s.within_5,
-            s.within_1,
-            s.sound.map_or("-".to_string(), |x| format!("{x:.4}")),
-            s.evaluations
-        );
-    }
-    println!("point and mc:K give estimates, not bounds: their 'sound' is how often the estimated range holds the samples.");
-}
-
 /// No arguments / `figures`: every figure into `out`, then the table.
 fn figures(size: &str, out: &Path) -> Result<(), Failure> {
     let size = parse_size(size)?;
@@ -329,7 +319,13 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
         for f in files {
             println!("wrote {}", f.display());
         }
-        rows.push((fig, flat, hier));
+        let floor = figure_floor(&scene, &fig, &flat).map_err(io_failure)?;
+        rows.push(Row {
+            fig,
+            flat,
+            hier,
+            floor,
+        });
     }
     eprintln!("figure 5: the blue-marble cross-section");
     let (files, w1, w2) = section_plot(&scene, size, out).map_err(io_failure)?;
@@ -339,15 +335,39 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
     let t = table(&rows);
     let note = format!(
         "Affine, flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
+         Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
+         no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
          Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).\n\
          Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
          Total {:.1} s.\n",
         out.join("bluemarble_section.png").display(),
-        start.elapsed().as_secs_f64()
+        start.elapsed().as_secs_f64(),
+        g = FLOOR_GRID,
+        c = FLOOR_CELLS,
     );
     println!("\n{t}\n{note}");
     crate::output::write_atomic(&out.join("table.md"), format!("{t}\n{note}").as_bytes())
         .map_err(io_failure)?;
+    // The gallery page: the same table, every figure's images side by side, and the
+    // error-against-time plots of `bench-plots/` (in the current folder, else in the
+    // source tree this binary was built from).
+    let figs: Vec<_> = rows.iter().map(|r| r.fig).collect();
+    let local = PathBuf::from("bench-plots");
+    let bench = if local.is_dir() {
+        local
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("bench-plots")
+    };
+    let page = crate::gallery::write_gallery(&crate::gallery::Gallery {
+        out,
+        size,
+        figures: &figs,
+        table: &t,
+        note: &note,
+        bench: Some(&bench),
+    })
+    .map_err(io_failure)?;
+    println!("wrote {}", page.display());
     Ok(())
 }
 

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use affine_core::{affine::Affine, Interval};
 use shaders_stdlib::shaders::find;
 
+use crate::bake::floor::{sampled_floor, Floor};
 use crate::bake::{bake, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
 use crate::Scene;
@@ -331,12 +332,54 @@ pub fn section_plot(
     Ok((files, mean(&one), mean(&two)))
 }
 
-/// The stats table of the figures beside the paper's numbers.
-pub fn table(rows: &[(Figure, Bake, Option<Bake>)]) -> String {
+/// Cells sampled for a figure's [`Floor`], and the grid side per cell.
+pub const FLOOR_CELLS: u32 = 1024;
+/// Points per side of each floor cell's sampling grid.
+pub const FLOOR_GRID: u32 = 9;
+
+/// The sampled floor of a figure's flat bake ([`sampled_floor`] on
+/// [`FLOOR_CELLS`] cells, a [`FLOOR_GRID`]-point grid per side).
+pub fn figure_floor(scene: &Scene, fig: &Figure, flat: &Bake) -> std::io::Result<Floor> {
+    let entry = find(fig.shader).ok_or_else(|| {
+        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
+    })?;
+    let shader = (entry.make)();
+    Ok(sampled_floor(
+        scene,
+        shader.as_ref(),
+        flat,
+        FLOOR_CELLS,
+        FLOOR_GRID,
+    ))
+}
+
+/// One row of the figures table: the figure, its flat bake, its hierarchical bake
+/// (for the evaluations saved) and its sampled floor.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// The figure.
+    pub fig: Figure,
+    /// The flat bake (the statistics).
+    pub flat: Bake,
+    /// The hierarchical bake at the figures' threshold, if made.
+    pub hier: Option<Bake>,
+    /// The sampled floor of the flat bake.
+    pub floor: Floor,
+}
+
+/// The stats table of the figures beside the paper's numbers and the sampled
+/// floor (the best any sound method can reach, estimated on sampled cells).
+pub fn table(rows: &[Row]) -> String {
     let mut s = String::new();
-    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | sound | s/texel (us) | hier. evaluations (saved) |\n";
-    s += "|---|---|---|---|---|---|---|---|---|\n";
-    for (fig, flat, hier) in rows {
+    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | floor < 5 % | floor < 1 % | sound | s/texel (us) | hier. evaluations (saved) |\n";
+    s += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for Row {
+        fig,
+        flat,
+        hier,
+        floor,
+    } in rows
+    {
         let st = &flat.stats;
         let sound = st.sound.map_or("-".to_string(), |x| format!("{:.4}", x));
         let h = hier.as_ref().map_or("-".to_string(), |h| {
@@ -349,13 +392,15 @@ pub fn table(rows: &[(Figure, Bake, Option<Bake>)]) -> String {
             )
         });
         s += &format!(
-            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {} | {:.1} | {} |\n",
+            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {:.1} % | {:.1} % | {} | {:.1} | {} |\n",
             fig.number,
             fig.remark,
             100.0 * st.within_5,
             100.0 * st.within_1,
             100.0 * fig.paper.0,
             100.0 * fig.paper.1,
+            100.0 * floor.floor_5,
+            100.0 * floor.floor_1,
             sound,
             st.micros_per_cell,
             h

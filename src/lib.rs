@@ -32,7 +32,9 @@ pub use shaders_stdlib;
 
 pub mod bake;
 pub mod cli;
+pub mod compare;
 pub mod figures;
+pub mod gallery;
 pub mod output;
 pub mod scene;
 pub mod surface;

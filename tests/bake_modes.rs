@@ -30,7 +30,7 @@ fn bits(t: &Texel) -> Vec<u64> {
 fn interval_and_affine_bakes_are_sound_for_every_shader() {
     for e in registry() {
         for method in [Method::Interval, Method::Affine] {
-            let b = run(e.name, &opts(16, method));
+            let b = run(e.name, &opts(64, method));
             assert_eq!(
                 b.stats.sound,
                 Some(1.0),
@@ -38,7 +38,7 @@ fn interval_and_affine_bakes_are_sound_for_every_shader() {
                 e.name,
                 b.stats
             );
-            assert_eq!(b.stats.checked, 16 * 16 * 4 * 3);
+            assert_eq!(b.stats.checked, 64 * 64 * 4 * 3);
             assert!((0.0..=1.0).contains(&b.stats.within_5));
             assert!(b.stats.within_1 <= b.stats.within_5);
             for t in &b.cells {
@@ -53,6 +53,35 @@ fn interval_and_affine_bakes_are_sound_for_every_shader() {
                     assert!(t.mean_lo[c] >= t.lo[c] - 1e-12 && t.mean_hi[c] <= t.hi[c] + 1e-12);
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn no_enclosure_is_below_the_sampled_floor() {
+    // A sound enclosure is at least as wide as the sampled variation of its cell,
+    // so on the same cells our fractions can never exceed the floor's.
+    use affine_shaders::bake::floor::sampled_floor;
+    let scene = Scene::default();
+    for name in ["screen", "wood", "bump", "bluemarble"] {
+        let shader = (find(name).unwrap().make)();
+        for (method, rate) in [
+            (Method::Affine, 1),
+            (Method::Interval, 1),
+            (Method::Affine, 2),
+        ] {
+            let o = BakeOptions {
+                rate,
+                ..opts(32, method)
+            };
+            let b = bake(&scene, shader.as_ref(), &o);
+            let f = sampled_floor(&scene, shader.as_ref(), &b, 64, 5);
+            assert_eq!((f.cells, f.samples_per_cell), (64, 25));
+            assert!(
+                f.ours_5 <= f.floor_5 && f.ours_1 <= f.floor_1,
+                "{name} {method} x{rate}: {f:?}"
+            );
+            assert!(f.floor_1 <= f.floor_5 && f.floor_5 <= 1.0, "{f:?}");
         }
     }
 }
@@ -136,12 +165,12 @@ fn the_mean_bound_holds_the_monte_carlo_mean() {
 fn hierarchical_agrees_with_flat_where_flat_is_within_the_threshold() {
     let e = 0.05;
     for name in ["screen", "wood", "bump", "matte", "checker"] {
-        let flat = run(name, &opts(32, Method::Affine));
+        let flat = run(name, &opts(64, Method::Affine));
         let hier = run(
             name,
             &BakeOptions {
                 threshold: Some(e),
-                ..opts(32, Method::Affine)
+                ..opts(64, Method::Affine)
             },
         );
         assert_eq!(hier.stats.sound, Some(1.0), "{name}");

@@ -146,14 +146,47 @@ fn compare_prints_every_method() {
         "| mc:4 |",
         "| mc:1024 |",
         "| interval |",
-        "| affine |",
-        "hier.",
+        "| affine, cap 8 |",
+        "| affine, cap 16 (default) |",
+        "| affine, cap 32 |",
+        "| affine, unbounded |",
+        "| affine, hier. 0.01 |",
+        "range missed",
+        "dense reference",
     ] {
         assert!(stdout.contains(m), "{m} missing from {stdout}");
     }
     assert!(
+        !stdout.contains("| affine, Grad |"),
+        "screen takes no derivatives"
+    );
+    assert!(
         std::fs::read_dir(&dir).unwrap().next().is_none(),
         "compare writes nothing"
     );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn compare_report_replaces_its_section_and_draws_plots() {
+    let dir = scratch("compare_report");
+    std::fs::write(dir.join("B.md"), "# Bench\n\nkept\n").unwrap();
+    for _ in 0..2 {
+        let (code, stdout, stderr) = run(
+            &dir,
+            &["compare", "bump", "--size", "4", "--report", "B.md"],
+        );
+        assert_eq!(code, 0, "{stdout} {stderr}");
+        assert!(stdout.contains("| affine, Deriv |") && stdout.contains("| affine, Grad |"));
+    }
+    let md = std::fs::read_to_string(dir.join("B.md")).unwrap();
+    assert!(md.starts_with("# Bench\n\nkept\n"), "{md}");
+    assert_eq!(md.matches("<!-- compare:begin").count(), 1, "{md}");
+    assert!(md.contains("![bump error against time](bench-plots/bump.png)"));
+    assert!(md.contains("compare bump --size 4 --report B.md"));
+    let img = image::open(dir.join("bench-plots").join("bump.png"))
+        .expect("the plot")
+        .to_rgb8();
+    assert!(img.width() >= 400 && img.pixels().any(|p| p.0 != [255, 255, 255]));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -147,9 +147,13 @@ macro_rules! impl_point {
             fn atan(&self) -> Self {
                 $t::atan(*self)
             }
+            /// IEEE `atan2`, except that `-0` is the same real as `+0` (as on
+            /// the range types), so the result lies in `(-pi, pi]` as
+            /// [`Scalar::atan2`] documents: `atan2(-0, x < 0)` is `pi`, not
+            /// IEEE's `-pi`. (`y + 0.0` maps `-0` to `+0` and nothing else.)
             #[inline]
             fn atan2(&self, x: &Self) -> Self {
-                $t::atan2(*self, *x)
+                $t::atan2(*self + 0.0, *x)
             }
             #[inline]
             fn abs(&self) -> Self {

@@ -16,6 +16,7 @@ mod report;
 
 #[cfg(test)]
 mod tests;
+mod robustness_tests;
 
 /// Define surface shaders (and helper functions) in the shading language.
 ///

@@ -81,9 +81,10 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
     }
     let body_tokens;
     braced!(body_tokens in input);
-    let raw: TokenStream = body_tokens.parse()?;
+    let raw: TokenStream = body_tokens.fork().parse()?;
     if let Some((span, problem)) = unreadable(&raw) {
         errors.report(span, problem);
+        let _: TokenStream = body_tokens.parse()?;
         // Parse nothing of a body we cannot read; the stub still gets emitted.
         return Ok(Item::Surface(SurfaceDef {
             docs: docs(&attrs),
@@ -94,7 +95,9 @@ fn parse_item(input: ParseStream, errors: &mut Errors) -> syn::Result<Item> {
             deriv: DerivKind::Deriv,
         }));
     }
-    let stmts = syn::Block::parse_within.parse2(raw)?;
+    // Parsed in place, not from `raw`: an incomplete last statement is then reported
+    // at the closing brace instead of at the call site.
+    let stmts = body_tokens.call(syn::Block::parse_within)?;
     let mut deriv = DerivKind::Deriv;
     for a in &attrs {
         if a.path().is_ident("doc") {

@@ -151,17 +151,17 @@ fn affine_splines_stay_correlated_with_their_input_inside_a_segment() {
     // = 1.223 at t = 0.405: the enclosure is within 5 % of slope * width.
     let slope = 0.5 * (1.0 + 6.0 * 0.405 - 6.0 * 0.405 * 0.405);
     assert!(y.bounds().width() < 1.05 * slope * 0.01, "{:?}", y.bounds());
+    // Correlated: taking the slope times x away leaves almost nothing.
+    let rest = y.clone() - x.mul_f32(slope as f32);
+    assert!(rest.bounds().width() < 0.1 * y.bounds().width(), "{:?}", rest.bounds());
+    // Intervals over constant knots use the centered form: tight too (no
+    // correlation to keep; Horner in intervals overestimates every product).
     let i = spline(
         Basis::CatmullRom,
         &Interval::new(0.4, 0.41),
         &k.map(Interval::cst),
     );
-    assert!(
-        y.bounds().width() < i.width(),
-        "{:?} vs {:?}",
-        y.bounds(),
-        i
-    );
+    assert!(i.width() < 1.05 * slope * 0.01, "{i:?}");
 }
 
 #[test]

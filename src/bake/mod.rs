@@ -27,6 +27,7 @@
 //!   real result by about `1e-7` relative, more than a tight enclosure's width.
 
 mod check;
+pub mod floor;
 mod hier;
 pub mod rng;
 mod texel;
@@ -45,6 +46,16 @@ use crate::Scene;
 pub use texel::{affine_texel, interval_texel, restrict, InputSymbol, Texel};
 
 /// How a texel is evaluated.
+///
+/// Spelled as on the command line:
+///
+/// ```
+/// use affine_shaders::Method;
+/// assert_eq!("mc:16".parse::<Method>(), Ok(Method::MonteCarlo(16)));
+/// assert_eq!(Method::Affine.to_string(), "affine");
+/// assert!(Method::Interval.guaranteed() && !Method::Point.guaranteed());
+/// assert!("fast".parse::<Method>().unwrap_err().contains("valid methods"));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     /// One `f32` point sample at the cell centre (no bound at all).
@@ -114,6 +125,24 @@ impl FromStr for Method {
 }
 
 /// What to bake and how.
+///
+/// Hierarchical mode needs a guaranteed method; [`BakeOptions::validate`] says why
+/// options cannot be baked:
+///
+/// ```
+/// use affine_shaders::prelude::*;
+/// use affine_shaders::shaders_stdlib::shaders::find;
+///
+/// let flat = BakeOptions { size: 32, check_samples: 0, ..BakeOptions::default() };
+/// let hier = BakeOptions { threshold: Some(0.01), ..flat.clone() };
+/// assert!(hier.validate().is_ok());
+/// assert!(BakeOptions { method: Method::Point, ..hier.clone() }.validate().is_err());
+///
+/// let screen = (find("screen").unwrap().make)();
+/// let b = bake(&Scene::default(), screen.as_ref(), &hier);
+/// assert_eq!(b.stats.mode, "hierarchical");
+/// assert_eq!(b.stats.flat_evaluations, 32 * 32);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct BakeOptions {
     /// Texels per side, `N`.
@@ -421,6 +450,19 @@ fn progress_bar(show: bool, len: usize, what: &str) -> indicatif::ProgressBar {
 }
 
 /// Bakes `shader` in `scene` with `options`.
+///
+/// ```
+/// use affine_shaders::prelude::*;
+/// use affine_shaders::shaders_stdlib::shaders::find;
+///
+/// let wood = (find("wood").unwrap().make)(); // a classic shader from the registry
+/// let options = BakeOptions { size: 8, ..BakeOptions::default() }; // affine, flat mode
+/// let b = bake(&Scene::default(), wood.as_ref(), &options);
+/// assert_eq!(b.texels().len(), 64);
+/// assert_eq!(b.stats.sound, Some(1.0)); // every checked point sample inside its texel
+/// let t = b.texel(3, 4);
+/// assert!((0..3).all(|c| t.lo[c] <= t.mean[c] && t.mean[c] <= t.hi[c]));
+/// ```
 ///
 /// # Panics
 /// If the options are invalid ([`BakeOptions::validate`] says why).

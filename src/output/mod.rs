@@ -85,6 +85,23 @@ pub fn render_size(n: u32) -> u32 {
 
 /// Writes the five files of a bake into `dir` (created if missing), named after
 /// the shader; returns their paths.
+///
+/// ```
+/// use affine_shaders::output::write_all;
+/// use affine_shaders::prelude::*;
+///
+/// shader! {
+///     /// Red.
+///     pub surface red() { Ci = color(1.0, 0.0, 0.0); }
+/// }
+/// let scene = Scene::default();
+/// let b = bake(&scene, &Red::default(), &BakeOptions { size: 4, ..BakeOptions::default() });
+/// let dir = std::env::temp_dir().join(format!("write-all-doc-{}", std::process::id()));
+/// let files = write_all(&scene, &b, &dir).unwrap();
+/// let names: Vec<_> = files.iter().map(|f| f.file_name().unwrap().to_owned()).collect();
+/// assert_eq!(names, ["red.png", "red_error.png", "red_sphere.png", "red_bounds.exr", "red_stats.json"]);
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn write_all(scene: &Scene, bake: &Bake, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
     write_named(scene, bake, dir, &bake.stats.shader)
 }

@@ -314,7 +314,9 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
     if p == -0.5 {
         return inversesqrt(x);
     }
-    let integer = p.fract() == 0.0 && p.abs() < 9007199254740992.0;
+    // Every f64 of magnitude at least 2^53 is an even integer (as Interval's
+    // powi and IEEE pow treat it): `(-1)^1e30` is 1, not outside the domain.
+    let integer = p.fract() == 0.0;
     if x.entire {
         let dec = if integer && p > 0.0 {
             x.dec
@@ -390,7 +392,15 @@ pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
     let dec = x.dec.combine(e.dec);
     if !e.entire && e.terms.is_empty() {
         let r = powf(x, e.x0);
-        let d = dec.combine(r.dec);
+        // powf's integer exponents accept negative bases (the enclosure holds
+        // the IEEE value), but pow's domain is x > 0 (x = 0 with e > 0, any x
+        // with e = 0): a base reaching below 0 is decorated, as Interval::pow does.
+        let below = if e.x0 != 0.0 && x.lo_hi().0 < 0.0 {
+            Decoration::OutsideDomain
+        } else {
+            Decoration::Defined
+        };
+        let d = dec.combine(r.dec).combine(below);
         return r.with_decoration(d);
     }
     if x.entire || e.entire {

@@ -43,7 +43,15 @@ fn mix_point(p: f64, q: f64, s: f64) -> (f64, f64) {
 #[inline]
 fn point_rounding(a: Interval, b: Interval, t: Interval) -> f64 {
     let dm = up((b.hi - a.lo).abs()).max(up((a.hi - b.lo).abs()));
-    let td = up(up(t.mag() * dm) * 3.01);
+    // t = 0 exactly: the point formula gives a exactly (t D = 0), and dm may
+    // be +inf (an endpoint difference near f64::MAX steps up to inf): 0 * inf
+    // would make the bounds NaN.
+    let tm = t.mag();
+    let td = if tm == 0.0 {
+        0.0
+    } else {
+        up(up(tm * dm) * 3.01)
+    };
     up(up(td + a.mag()) * UNIT_ROUNDOFF) + 2.0 * MIN_SUBNORMAL
 }
 

@@ -54,9 +54,26 @@ pub trait Case: Scalar {
     }
     /// `Ok` when every checked component of `p` lies inside the matching enclosure.
     fn check(&self, p: &Self::Point, tol: &Tolerance) -> Result<(), String>;
+    /// The type of [`Case::exact`].
+    type Exact: Scalar;
+    /// The same point as [`Case::point`], as outward-rounded point intervals:
+    /// evaluated on it, a computation gives a rigorous enclosure of its exact
+    /// value at the point, however ill-conditioned (where the f64 oracle may
+    /// be off by far more than its last bits).
+    fn exact(lo: f64, hi: f64, t: f64) -> Self::Exact;
+    /// `Err` when some checked component of `self` is disjoint from the
+    /// matching component of a rigorous point enclosure `q` (beyond the slack
+    /// of `tol`): then no rounding of the oracle explains a failed
+    /// [`Case::check`], the enclosure has missed the exact value.
+    fn confirm(&self, q: &Self::Exact, tol: &Tolerance) -> Result<(), String>;
     /// The decoration of the main value.
     fn decoration(&self) -> Decoration {
         self.bounds().decoration()
+    }
+    /// The enclosure of every component (the value, then a derivative
+    /// carrier's other two), for checks that no bound is NaN.
+    fn all_bounds(&self) -> Vec<Interval> {
+        vec![self.bounds()]
     }
 }
 
@@ -109,6 +126,42 @@ fn check_component<S: Scalar>(r: &S, p: f64, k: usize, tol: &Tolerance) -> Resul
     encloses(r.bounds(), p, tol.strict_infinities, slack)
 }
 
+/// `Err` when the enclosure of `r` and the rigorous point enclosure `q` are
+/// disjoint by more than the slack of `tol` (see [`Case::confirm`]).
+fn confirm_component<S: Scalar, Q: Scalar>(
+    r: &S,
+    q: &Q,
+    k: usize,
+    tol: &Tolerance,
+) -> Result<(), String> {
+    if !tol.in_domain[k] {
+        return Ok(());
+    }
+    let (r, q) = (r.bounds(), q.bounds());
+    // The exact computation at this point left some operation's domain (the
+    // f64 oracle's rounding kept it inside, e.g. `(-(y + 3)) + 3` rounds a
+    // tiny negative `-y` to 0 before `pow`): not a value the enclosure owes.
+    if q.decoration() == Decoration::OutsideDomain {
+        return Ok(());
+    }
+    let slack = tol.relative * (magnitude_of(q) + tol.scale);
+    if r.hi() + slack < q.lo() || q.hi() + slack < r.lo() {
+        Err(format!(
+            "{r:?} is disjoint from the exact point enclosure {q:?}"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// The largest finite endpoint magnitude of `q` (0 if none is finite).
+fn magnitude_of(q: Interval) -> f64 {
+    [q.lo(), q.hi()]
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold(0.0, |m, v| m.max(v.abs()))
+}
+
 /// A shift between the three points of a divided-difference triple.
 fn shift(lo: f64, hi: f64) -> f64 {
     1e-3 * (1.0 + lo.abs().max(hi.abs()).min(1e6))
@@ -127,6 +180,13 @@ fn shifted(lo: f64, hi: f64, k: f64) -> (f64, f64) {
 impl Case for Interval {
     type Point = f64;
     const NAME: &'static str = "Interval";
+    type Exact = Interval;
+    fn exact(lo: f64, hi: f64, t: f64) -> Interval {
+        Interval::point(at(lo, hi, t))
+    }
+    fn confirm(&self, q: &Interval, tol: &Tolerance) -> Result<(), String> {
+        confirm_component(self, q, 0, tol)
+    }
     fn input(lo: f64, hi: f64) -> Self {
         Interval::new(lo, hi)
     }
@@ -141,6 +201,13 @@ impl Case for Interval {
 impl Case for Affine {
     type Point = f64;
     const NAME: &'static str = "Affine";
+    type Exact = Interval;
+    fn exact(lo: f64, hi: f64, t: f64) -> Interval {
+        Interval::point(at(lo, hi, t))
+    }
+    fn confirm(&self, q: &Interval, tol: &Tolerance) -> Result<(), String> {
+        confirm_component(self, q, 0, tol)
+    }
     fn input(lo: f64, hi: f64) -> Self {
         Affine::from_range(lo, hi)
     }
@@ -158,6 +225,19 @@ impl Case for Affine {
 impl<S: Case<Point = f64>> Case for Deriv<S> {
     type Point = Deriv<f64>;
     const NAME: &'static str = "Deriv";
+    type Exact = Deriv<Interval>;
+    fn exact(lo: f64, hi: f64, t: f64) -> Deriv<Interval> {
+        let [f, fu, fv] = Self::component_inputs(lo, hi, t);
+        Deriv::new(Interval::point(f), Interval::point(fu), Interval::point(fv))
+    }
+    fn all_bounds(&self) -> Vec<Interval> {
+        vec![self.f.bounds(), self.fu.bounds(), self.fv.bounds()]
+    }
+    fn confirm(&self, q: &Deriv<Interval>, tol: &Tolerance) -> Result<(), String> {
+        confirm_component(&self.f, &q.f, 0, tol).map_err(|e| format!("f: {e}"))?;
+        confirm_component(&self.fu, &q.fu, 1, tol).map_err(|e| format!("fu: {e}"))?;
+        confirm_component(&self.fv, &q.fv, 2, tol).map_err(|e| format!("fv: {e}"))
+    }
     fn input(lo: f64, hi: f64) -> Self {
         let (ulo, uhi) = shifted(lo, hi, 1.0);
         let (vlo, vhi) = shifted(lo, hi, -1.0);
@@ -186,6 +266,23 @@ impl<S: Case<Point = f64>> Case for Deriv<S> {
 impl<S: Case<Point = f64>> Case for Grad<S> {
     type Point = Grad<f64>;
     const NAME: &'static str = "Grad";
+    type Exact = Grad<Interval>;
+    fn exact(lo: f64, hi: f64, t: f64) -> Grad<Interval> {
+        Grad::variable_u(Interval::point(at(lo, hi, t)))
+    }
+    fn all_bounds(&self) -> Vec<Interval> {
+        vec![self.f.bounds(), self.du.bounds(), self.dv.bounds()]
+    }
+    fn confirm(&self, q: &Grad<Interval>, tol: &Tolerance) -> Result<(), String> {
+        let partial = Tolerance {
+            relative: tol.relative.max(64.0 * f64::EPSILON),
+            in_domain: [tol.in_domain[0]; 3],
+            ..*tol
+        };
+        confirm_component(&self.f, &q.f, 0, tol).map_err(|e| format!("value: {e}"))?;
+        confirm_component(&self.du, &q.du, 1, &partial).map_err(|e| format!("d/du: {e}"))?;
+        confirm_component(&self.dv, &q.dv, 2, &partial).map_err(|e| format!("d/dv: {e}"))
+    }
     fn input(lo: f64, hi: f64) -> Self {
         Grad::variable_u(S::input(lo, hi))
     }

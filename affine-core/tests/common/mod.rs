@@ -2,6 +2,7 @@
 #![allow(dead_code)] // each test binary uses its own part of the shared machinery
 
 pub mod cases;
+pub mod expr;
 pub mod ops;
 pub mod ranges;
 

@@ -8,55 +8,95 @@ use affine_core::Scalar;
 /// A one-argument operation (uniform parameters included).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Un {
+    /// `-x`.
     Neg,
+    /// `x + c`.
     AddF(f32),
+    /// `x - c`.
     SubF(f32),
+    /// `c - x`.
     RsubF(f32),
+    /// `x * c`.
     MulF(f32),
+    /// `x / c`.
     DivF(f32),
+    /// `c / x`.
     RdivF(f32),
+    /// `x^2`.
     Sqr,
+    /// `1 / x`.
     Recip,
+    /// `sqrt(x)`.
     Sqrt,
+    /// `1 / sqrt(x)`.
     InverseSqrt,
+    /// `exp(x)`.
     Exp,
+    /// `ln(x)`.
     Ln,
+    /// `log(x, base)`.
     Log(f32),
+    /// `x^e` for a uniform exponent.
     Powf(f32),
+    /// `sin(x)`.
     Sin,
+    /// `cos(x)`.
     Cos,
+    /// `tan(x)`.
     Tan,
+    /// `asin(x)`.
     Asin,
+    /// `acos(x)`.
     Acos,
+    /// `atan(x)`.
     Atan,
+    /// `|x|`.
     Abs,
+    /// `sign(x)`.
     Sign,
+    /// `floor(x)`.
     Floor,
+    /// `ceil(x)`.
     Ceil,
+    /// `round(x)`.
     Round,
+    /// `fract(x)`.
     Fract,
+    /// `modulo(x, m)`.
     Modulo(f32),
+    /// `clamp(x, lo, hi)`.
     Clamp(f32, f32),
 }
 
 /// A two-argument operation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Bin {
+    /// `x + y`.
     Add,
+    /// `x - y`.
     Sub,
+    /// `x * y`.
     Mul,
+    /// `x / y`.
     Div,
+    /// `pow(x, y)`.
     Pow,
+    /// `atan2(x, y)`.
     Atan2,
+    /// `min(x, y)`.
     Min,
+    /// `max(x, y)`.
     Max,
+    /// `step(x, y)`: edge `x`.
     Step,
 }
 
 /// A three-argument operation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Tern {
+    /// `smoothstep(a, b, c)`.
     Smoothstep,
+    /// `mix(a, b, c)`.
     Mix,
     /// `select(step(a, 0.5), b, c)`: a conditional on a mask derived from the first argument.
     SelectOnStep,
@@ -189,11 +229,10 @@ impl Un {
         match self {
             Un::Sin | Un::Cos | Un::Tan => {
                 let (a, b) = ((lo / FRAC_PI_2).floor(), (hi / FRAC_PI_2).ceil());
+                // counted steps: `k += 1.0` would stall where 1 is below an ulp of k
                 if (b - a).abs() < 64.0 {
-                    let mut k = a;
-                    while k <= b {
-                        pts.push(k * FRAC_PI_2);
-                        k += 1.0;
+                    for i in 0..=(b - a) as usize {
+                        pts.push((a + i as f64) * FRAC_PI_2);
                     }
                 }
                 pts.push(PI);
@@ -201,10 +240,9 @@ impl Un {
             Un::Floor | Un::Ceil | Un::Round | Un::Fract | Un::Modulo(_) => {
                 let (a, b) = (lo.floor(), hi.ceil());
                 if (b - a).abs() < 64.0 {
-                    let mut k = a;
-                    while k <= b {
+                    for i in 0..=4 * (b - a) as usize {
+                        let k = a + i as f64 * 0.25;
                         pts.extend([k, k - 0.5, k + 0.5, k.next_down(), k.next_up()]);
-                        k += 0.25;
                     }
                 }
             }

@@ -358,6 +358,8 @@ impl Checker<'_> {
                 "a macro call",
                 "shader bodies are plain expressions and statements; call a built-in instead",
             ),
+            // An empty statement (`;;`, which syn gives as an empty `Verbatim`) does nothing.
+            syn::Stmt::Expr(syn::Expr::Verbatim(t), Some(_)) if t.is_empty() => {}
             syn::Stmt::Expr(e, semi) => self.expr_stmt(e, semi.is_some(), out),
         }
     }

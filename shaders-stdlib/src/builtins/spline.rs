@@ -23,7 +23,7 @@
 //! [`Real::extent`](crate::Real::extent), so a `Deriv` carrier's three
 //! evaluations are each in a covered segment.
 
-use affine_core::Color;
+use affine_core::{Color, Interval, Scalar};
 
 use crate::Real;
 
@@ -174,6 +174,45 @@ fn segment<T: Real>(basis: Basis, t: &T, k: &[T]) -> T {
     }
 }
 
+/// The coefficients `[c3, c2, c1, c0]` of segment `[t^3 t^2 t 1] M k / divisor`
+/// for constant knots `k`, in intervals (rigorous however the products round).
+fn constant_coefficients(basis: Basis, k: &[f64]) -> [Interval; 4] {
+    let d = basis.divisor();
+    basis.matrix().map(|row| {
+        let mut acc = Interval::point(0.0);
+        for (m, kj) in row.iter().zip(k) {
+            acc += Interval::point(*kj).mul_f32(*m);
+        }
+        acc.div_f32(d)
+    })
+}
+
+/// The knots' values when they are all constants and `x` is a true range (on
+/// points Horner is exact enough and keeps the f32 semantics bit for bit).
+fn constant_knots<T: Real>(x: &T, knots: impl Iterator<Item = Interval>) -> Option<Vec<f64>> {
+    if x.bounds().width() == 0.0 {
+        return None;
+    }
+    knots.map(|b| b.is_point().then(|| b.lo())).collect()
+}
+
+/// Segment `i`'s piece at `u` from its four knots `k` (and their values
+/// `constant`, when constant) at `t = clamp(u - i, 0, 1)`: for the points of `u`
+/// inside segment `i` (the only ones the merge takes this piece for) the clamp is
+/// the identity, so the piece encloses them, and the clamp keeps the piece's own
+/// range inside the segment's values where `u` reaches beyond it. On constant
+/// knots over a range the cubic is [`Real::cubic_on`] (tighter than Horner);
+/// otherwise Horner in `T`'s arithmetic.
+fn piece<T: Real>(basis: Basis, u: &T, i: usize, k: &[T], constant: Option<&[f64]>) -> T {
+    let t = u.sub_f32(i as f32).clamp(0.0, 1.0);
+    if let Some(c) = constant {
+        if let Some(v) = t.cubic_on(&constant_coefficients(basis, c), 0.0, 1.0) {
+            return v;
+        }
+    }
+    segment(basis, &t, k)
+}
+
 /// The segment parameter `u = clamp(x, 0, 1) * nseg` and the covered segments.
 fn locate<T: Real>(x: &T, nseg: usize) -> (T, usize, usize) {
     let u = x.clamp(0.0, 1.0).mul_f32(nseg as f32);
@@ -215,10 +254,11 @@ pub fn spline<T: Real>(basis: Basis, x: &T, knots: &[T]) -> T {
     );
     let nseg = basis.segments(knots.len());
     let (u, i0, i1) = locate(x, nseg);
+    let constant = constant_knots(x, knots.iter().map(|k| k.bounds()));
     let piece = |i: usize| {
-        let t = u.sub_f32(i as f32).clamp(0.0, 1.0);
         let s = i * basis.step();
-        segment(basis, &t, &knots[s..s + 4])
+        let c = constant.as_ref().map(|c| &c[s..s + 4]);
+        piece(basis, &u, i, &knots[s..s + 4], c)
     };
     let mut r = piece(i0);
     for i in i0 + 1..=i1 {
@@ -240,18 +280,15 @@ pub fn spline_color<T: Real>(basis: Basis, x: &T, knots: &[Color<T>]) -> Color<T
     );
     let nseg = basis.segments(knots.len());
     let (u, i0, i1) = locate(x, nseg);
+    let chan: [fn(&Color<T>) -> T; 3] = [|c| c.r.clone(), |c| c.g.clone(), |c| c.b.clone()];
+    let constant = chan.map(|f| constant_knots(x, knots.iter().map(|k| f(k).bounds())));
     let piece = |i: usize| {
-        let t = u.sub_f32(i as f32).clamp(0.0, 1.0);
         let s = i * basis.step();
-        let ch = |f: fn(&Color<T>) -> T| {
-            let k: [T; 4] = core::array::from_fn(|j| f(&knots[s + j]));
-            segment(basis, &t, &k)
-        };
-        Color::new(
-            ch(|c| c.r.clone()),
-            ch(|c| c.g.clone()),
-            ch(|c| c.b.clone()),
-        )
+        let [r, g, b] = [0, 1, 2].map(|c| {
+            let k: [T; 4] = core::array::from_fn(|j| chan[c](&knots[s + j]));
+            piece(basis, &u, i, &k, constant[c].as_ref().map(|v| &v[s..s + 4]))
+        });
+        Color::new(r, g, b)
     };
     let mut r = piece(i0);
     for i in i0 + 1..=i1 {

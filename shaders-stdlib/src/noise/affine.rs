@@ -84,6 +84,7 @@
 use affine_core::affine::{fresh_symbol, Affine, Symbol};
 use affine_core::round::{add_up, mul_up, rounding_error, sub_up};
 use affine_core::{Decoration, Interval, Scalar};
+use smallvec::SmallVec;
 
 use super::bound::INV_BOUND;
 use super::cell::{box_cells, counts, for_each_cell, local};
@@ -225,7 +226,8 @@ fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: 
     let u: [Affine; D] = core::array::from_fn(|k| fade_affine_with(&t[k], clamp));
     let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
     let n = 1usize << D;
-    let mut v: Vec<Affine> = Vec::with_capacity(n);
+    // The 2^D corner values; inline up to D = 3 (no heap allocation per texel).
+    let mut v: Cells<Affine> = SmallVec::with_capacity(n);
     for b in 0..n {
         let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
         let mut s = Affine::constant(0.0);
@@ -247,6 +249,10 @@ fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: 
     }
     v.swap_remove(0)
 }
+
+/// Per-cell or per-corner values: at most `2^D` of them, inline up to `D = 3` (the
+/// noise of points and vectors), so the affine noise makes no heap allocation.
+type Cells<T> = SmallVec<[T; 8]>;
 
 struct Boxed<const D: usize> {
     lo: [f64; D],
@@ -292,7 +298,7 @@ pub fn snoise_paper<const D: usize>(
         return full(bx.dec);
     }
     let inv = Affine::constant(INV_BOUND[D - 1]);
-    let mut forms: Vec<Affine> = Vec::with_capacity(1 << D);
+    let mut forms: Cells<Affine> = SmallVec::with_capacity(1 << D);
     let mut ok = true;
     for_each_cell(&cells, |i| {
         let mut t: [Affine; D] = core::array::from_fn(|_| Affine::constant(0.0));
@@ -353,7 +359,7 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
     let j = raw_grad_box(&bx.lo, &bx.hi, lattice, false);
     let z0 = nc.mid();
     let mut err = nc.rad();
-    let mut terms: Vec<(Symbol, f64)> = Vec::new();
+    let mut terms: SmallVec<[(Symbol, f64); 48]> = SmallVec::new();
     for k in 0..D {
         let jk = j[k].scale(inv);
         let s = jk.mid();
@@ -367,6 +373,22 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
             }
         }
     }
+    // The inputs share symbols: sum each symbol's contributions here (the
+    // rounding of every sum, at most `u |sum| + eta`, goes into `err`), so that
+    // only the union of the inputs' symbols reaches `from_terms` and stays
+    // inline. `|a + b| <= |a| + |b|`, so the radius only shrinks.
+    terms.sort_unstable_by_key(|t| t.0);
+    let mut merged: SmallVec<[(Symbol, f64); 49]> = SmallVec::new();
+    for (sym, v) in terms {
+        match merged.last_mut() {
+            Some(last) if last.0 == sym => {
+                last.1 += v;
+                err = add_up(err, rounding_error(last.1));
+            }
+            _ => merged.push((sym, v)),
+        }
+    }
+    let mut terms = merged;
     let mut radius_bound = err;
     for t in terms.iter() {
         radius_bound = add_up(radius_bound, t.1.abs());
@@ -380,9 +402,13 @@ pub fn snoise_mean_value<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) 
     Affine::from_terms(z0, terms).with_decoration(bx.dec)
 }
 
+/// The input symbols of a box, sorted and unique: at most three inputs of up to 16
+/// terms each stay inline.
+type Symbols = SmallVec<[Symbol; 48]>;
+
 /// The input symbols of a box (sorted, unique).
-fn input_symbols<const D: usize>(p: &[Affine; D]) -> Vec<Symbol> {
-    let mut v: Vec<Symbol> = p
+fn input_symbols<const D: usize>(p: &[Affine; D]) -> Symbols {
+    let mut v: Symbols = p
         .iter()
         .flat_map(|x| x.terms().iter().map(|t| t.0))
         .collect();
@@ -418,7 +444,7 @@ pub fn join(forms: &[Affine], inputs: &[Symbol], dec: Decoration) -> Affine {
         0.5 * lo + 0.5 * hi
     };
     let l0 = mid(&mut forms.iter().map(|f| f.center()));
-    let ls: Vec<f64> = inputs
+    let ls: SmallVec<[f64; 48]> = inputs
         .iter()
         .map(|&s| mid(&mut forms.iter().map(|f| coef(f, s))))
         .collect();
@@ -435,7 +461,7 @@ pub fn join(forms: &[Affine], inputs: &[Symbol], dec: Decoration) -> Affine {
         }
         dev = dev.max(d);
     }
-    let mut terms: Vec<(Symbol, f64)> = inputs
+    let mut terms: SmallVec<[(Symbol, f64); 49]> = inputs
         .iter()
         .copied()
         .zip(ls)
@@ -465,7 +491,7 @@ pub fn snoise_cell_join<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -
         return snoise_mean_value(p, lattice);
     }
     let inv = Affine::constant(INV_BOUND[D - 1]);
-    let mut forms: Vec<Affine> = Vec::with_capacity(1 << D);
+    let mut forms: Cells<Affine> = SmallVec::with_capacity(1 << D);
     for_each_cell(&cells, |i| {
         let t: [Affine; D] = core::array::from_fn(|k| p[k].clone() - Affine::constant(i[k] as f64));
         let w = lattice.cell(i);
@@ -598,8 +624,8 @@ fn formula_grad_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D]) ->
         core::array::from_fn(|k| (t[k].clone() * t[k].rsub_f32(1.0)).sqr().mul_f32(30.0));
     let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
     let n = 1usize << D;
-    let mut v: Vec<Affine> = Vec::with_capacity(n);
-    let mut gr: Vec<[Affine; D]> = Vec::with_capacity(n);
+    let mut v: Cells<Affine> = SmallVec::with_capacity(n);
+    let mut gr: Cells<[Affine; D]> = SmallVec::with_capacity(n);
     let hs = Lattice::<D>::corner_hashes(w);
     for &h in hs.iter().take(n) {
         let g = gradient::<D>(h);
@@ -654,7 +680,7 @@ impl NoiseGradient for Affine {
             return (v, iv);
         }
         let invf = Affine::constant(inv);
-        let mut per_cell: Vec<[Affine; D]> = Vec::with_capacity(1 << D);
+        let mut per_cell: Cells<[Affine; D]> = SmallVec::with_capacity(1 << D);
         for_each_cell(&cells, |i| {
             let t: [Affine; D] =
                 core::array::from_fn(|k| p[k].clone() - Affine::constant(i[k] as f64));
@@ -663,7 +689,7 @@ impl NoiseGradient for Affine {
         });
         let syms = input_symbols(p);
         let grads: [Affine; D] = core::array::from_fn(|k| {
-            let forms: Vec<Affine> = per_cell.iter().map(|g| g[k].clone()).collect();
+            let forms: Cells<Affine> = per_cell.iter().map(|g| g[k].clone()).collect();
             let a = if forms.len() == 1 {
                 forms[0].clone().with_decoration(bx.dec)
             } else {

@@ -15,6 +15,22 @@ static HITS: AtomicU64 = AtomicU64::new(0);
 static WARNED: AtomicBool = AtomicBool::new(false);
 
 /// How many evaluations stopped a varying loop at [`LOOP_CAP`] since the last reset.
+///
+/// ```
+/// use shaders_stdlib::{loop_cap_hits, reset_loop_cap_hits, shade, shader, Lights, Plane, Shaded};
+///
+/// shader! {
+///     /// A loop that never ends on its own.
+///     pub surface forever() {
+///         let mut x = s;
+///         while x < 2.0 { x = x * 1.0; }
+///         Ci = color(x, x, x);
+///     }
+/// }
+/// reset_loop_cap_hits();
+/// let _: Shaded<f32> = shade(&Forever::default(), &Plane::default(), 0.5f32, 0.5f32, 0.01, 0.01, &Lights::default());
+/// assert_eq!(loop_cap_hits(), 1);
+/// ```
 pub fn loop_cap_hits() -> u64 {
     HITS.load(Ordering::Relaxed)
 }

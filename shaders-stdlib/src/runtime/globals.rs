@@ -74,6 +74,20 @@ pub enum DerivKind {
 }
 
 /// What a shader reads: a constant the surface consults to compute only those globals.
+///
+/// ```
+/// use shaders_stdlib::{shader, DerivKind, GlobalSet, Shader};
+///
+/// shader! {
+///     /// A bump of `s` by its derivative.
+///     pub surface slope() { Ci = color(Du(s * s), 0.0, 0.0); }
+/// }
+/// let needs = Slope::NEEDS;
+/// assert!(needs.read.contains(GlobalSet::S) && needs.read.contains(GlobalSet::DU));
+/// assert_eq!(needs.deriv, GlobalSet::S); // only `s` comes as a divided-difference triple
+/// assert_eq!(needs.kind, DerivKind::Deriv);
+/// assert_eq!(needs.read.names(), ["s", "du"]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub struct Needs {
     /// Every global the shader reads (through helpers and built-ins too).

@@ -80,6 +80,15 @@ impl Light {
 }
 
 /// The lights of a scene.
+///
+/// ```
+/// use shaders_stdlib::{Light, Lights};
+///
+/// // What `Lights::default()` holds: ambient 0.2 and a white distant light from the upper left front.
+/// let lights = Lights::new(vec![Light::ambient(0.2), Light::distant([1.0, -1.0, -1.0], 1.0)]);
+/// assert_eq!(lights, Lights::default());
+/// assert!(Lights::none().lights.is_empty());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lights {
     /// Every light.
@@ -140,6 +149,20 @@ pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
 }
 
 /// `diffuse(N)`: `sum Cl * max(0, N . normalize(L))` over the non-ambient lights.
+///
+/// On a range the result encloses every point's:
+///
+/// ```
+/// use shaders_stdlib::{Interval, Vec3};
+/// use shaders_stdlib::{diffuse, Light, Lights};
+///
+/// let lights = Lights::new(vec![Light::distant([0.0, 0.0, -1.0], 1.0)]); // straight down -z
+/// let p = Vec3::new(Interval::point(0.0), Interval::point(0.0), Interval::point(0.0));
+/// let n = |z: f64| Vec3::new(Interval::new(-0.1, 0.1), Interval::point(0.0), Interval::point(z));
+/// let c = diffuse(&lights, &p, &n(1.0)); // N within about 6 degrees of the light
+/// assert!(c.r.contains(1.0) && c.r.lo() > 0.98);
+/// assert_eq!(diffuse(&lights, &p, &n(-1.0)).r.hi(), 0.0); // facing away: black
+/// ```
 pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {

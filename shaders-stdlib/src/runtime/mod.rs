@@ -54,6 +54,18 @@ pub trait Real: Scalar + Noise + NoiseGradient {
     /// types (`bounds()` of it is entire). Used where a quantity is not carried
     /// (the second derivatives of noise on `Grad<Grad<S>>`).
     fn unknown() -> Self;
+
+    /// `p(self)` for the cubic `p(t) = c[0] t^3 + c[1] t^2 + c[2] t + c[3]` with
+    /// constant coefficients, enclosing `p(t)` only for the values `t` of `self`
+    /// that lie in `[lo, hi]` (the part of a spline segment a piece is merged
+    /// for), where this type evaluates a cubic tighter than Horner in its own
+    /// arithmetic: intervals by the centered form, affine forms by a linearization
+    /// ([`crate::builtins::cubic`]). `None` (the default, and for points and the
+    /// derivative carriers) means: use Horner.
+    fn cubic_on(&self, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Self> {
+        let _ = (c, lo, hi);
+        None
+    }
 }
 
 impl Real for f32 {
@@ -70,10 +82,20 @@ impl Real for Interval {
     fn unknown() -> Self {
         Interval::entire()
     }
+    fn cubic_on(&self, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Self> {
+        let part = self.intersect(Interval::new(lo, hi))?;
+        Some(
+            crate::builtins::cubic::cubic_range(c, part.lo(), part.hi())
+                .with_decoration(self.decoration()),
+        )
+    }
 }
 impl Real for Affine {
     fn unknown() -> Self {
         Affine::entire()
+    }
+    fn cubic_on(&self, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Self> {
+        crate::builtins::cubic::cubic_affine(self, c, lo, hi)
     }
 }
 impl<S: Real> Real for Deriv<S> {

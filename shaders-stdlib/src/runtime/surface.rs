@@ -31,6 +31,21 @@ pub trait Surface {
 /// `dPdv = (0, 1, 0)`, `I = P - E`, `Cs`/`Os` from the fields. Object and shader
 /// space are world space; camera space looks from the eye at the square's centre
 /// with `+y` up.
+///
+/// ```
+/// use shaders_stdlib::{Affine, Scalar};
+/// use shaders_stdlib::{shade, shader, Lights, Plane, Shaded};
+///
+/// shader! {
+///     /// The texture coordinates as a colour.
+///     pub surface st() { Ci = color(s, t, 0.0); }
+/// }
+/// let plane = Plane::default(); // s = u, t = v on the unit square
+/// let r: Shaded<Affine> = shade(&St::default(), &plane, Affine::from_range(0.25, 0.5),
+///                               Affine::from_range(0.5, 0.75), 0.25, 0.25, &Lights::default());
+/// assert!(r.ci.r.bounds().contains(0.25) && r.ci.r.bounds().contains(0.5));
+/// assert!(r.ci.g.bounds().lo() >= 0.5 - 1e-12);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plane {
     /// The eye position `E`.

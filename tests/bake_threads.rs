@@ -1,0 +1,92 @@
+//! Determinism across thread counts: bakes of every classic shader with 1, 2 and 8
+//! worker threads (rayon pools built by `BakeOptions::threads`) give the same cells
+//! bit for bit, the same evaluation counts and the same soundness check, in
+//! interval and affine, flat and hierarchical.
+//!
+//! The size is 33 texels at rate 1: 9 tiles (16 x 16, the unit of parallel work, and
+//! the slivers of the last row and column; in hierarchical mode each tile is a root
+//! cell), so 8 threads really run tiles concurrently and finish them out of order.
+//! `tests/bake_modes.rs` checks 1 against 2 threads on a few shaders; this covers the
+//! whole registry and 8 threads. Ignored in unoptimized builds (minutes there):
+//! `cargo test --release --test bake_threads`.
+
+use affine_shaders::bake::{bake, Bake, BakeOptions, Method, Texel};
+use affine_shaders::shaders_stdlib::shaders::registry;
+use affine_shaders::Scene;
+
+/// Every float of a cell, as bits (so `-0.0 != 0.0` and NaN payloads count).
+fn bits(t: &Texel) -> Vec<u64> {
+    [t.mean, t.lo, t.hi, t.mean_lo, t.mean_hi]
+        .iter()
+        .flat_map(|a| a.map(f64::to_bits))
+        .collect()
+}
+
+/// Asserts that `a` and `b` are the same bake (cells, counts, check).
+fn same(a: &Bake, b: &Bake, what: &str) {
+    assert_eq!(a.cells.len(), b.cells.len(), "{what}");
+    let m = a.cells_per_side();
+    for (k, (x, y)) in a.cells.iter().zip(&b.cells).enumerate() {
+        assert_eq!(
+            bits(x),
+            bits(y),
+            "{what}: cell ({}, {}) differs:\n{x:?}\n{y:?}",
+            k as u32 % m,
+            k as u32 / m
+        );
+    }
+    let (s, t) = (&a.stats, &b.stats);
+    assert_eq!(s.evaluations, t.evaluations, "{what}");
+    assert_eq!(s.checked, t.checked, "{what}");
+    assert_eq!(
+        s.sound.map(f64::to_bits),
+        t.sound.map(f64::to_bits),
+        "{what}"
+    );
+    assert_eq!(s.unbounded, t.unbounded, "{what}");
+    assert_eq!(s.within_5.to_bits(), t.within_5.to_bits(), "{what}");
+    assert_eq!(s.within_1.to_bits(), t.within_1.to_bits(), "{what}");
+    assert_eq!(s.mean_error.to_bits(), t.mean_error.to_bits(), "{what}");
+}
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "about 150 bakes: minutes without optimizations; run with --release"
+)]
+fn one_two_and_eight_threads_bake_every_shader_bit_for_bit() {
+    let scene = Scene::default();
+    let mut bakes = 0;
+    for e in registry() {
+        let shader = (e.make)();
+        for method in [Method::Interval, Method::Affine] {
+            for threshold in [None, Some(0.05)] {
+                let run = |threads: usize| {
+                    let o = BakeOptions {
+                        size: 33,
+                        method,
+                        threshold,
+                        check_samples: 1,
+                        threads: Some(threads),
+                        ..BakeOptions::default()
+                    };
+                    bake(&scene, shader.as_ref(), &o)
+                };
+                let one = run(1);
+                assert_eq!(one.stats.threads, 1);
+                assert_eq!(one.stats.sound, Some(1.0), "{} {method}", e.name);
+                for n in [2, 8] {
+                    let other = run(n);
+                    assert_eq!(other.stats.threads, n);
+                    same(
+                        &one,
+                        &other,
+                        &format!("{} {method} {threshold:?}: 1 vs {n} threads", e.name),
+                    );
+                }
+                bakes += 3;
+            }
+        }
+    }
+    assert_eq!(bakes, registry().len() * 12);
+}
