@@ -1,8 +1,9 @@
 //! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
 
-use affine_core::{affine::Affine, Color, Deriv, Grad, Interval};
+use affine_core::{affine::Affine, Interval};
 use shaders_stdlib::{
-    shade, DerivKind, DynShader, Globals, Lights, Needs, Real, ShadeInput, Shaded, Shader, Surface,
+    add_lights, shade, DerivKind, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader,
+    Surface,
 };
 
 use crate::surface::{SceneSurface, Sphere};
@@ -121,21 +122,10 @@ fn cos_sin<S: DynEval>(x: f64) -> [S; 2] {
     })
 }
 
-/// `L` and `Cl` from the first non-ambient light (what the runtime's `shade` does).
-fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
-    if let Some(l) = lights.first_direct() {
-        if let Some(d) = l.direction_from(&g.p) {
-            g.l = d;
-        }
-        g.cl = Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b));
-    }
-    g
-}
-
 /// The input of a shader with needs `needs` on `surface` at `(u, v)`: the globals it
 /// reads and, when it takes derivatives, their copies as divided-difference triples
-/// (`u = (u, u + du, u)`, `v = (v, v, v + dv)`) or with partials. The same as the
-/// runtime's [`shade`] builds, with the needs known only at run time.
+/// (`u = (u, u + du, u)`, `v = (v, v, v + dv)`) or with partials: the runtime's
+/// [`shaders_stdlib::shade_input`], with the needs known only at run time.
 pub fn shade_input<'a, S: Real, Su: Surface + ?Sized>(
     surface: &Su,
     u: &S,
@@ -145,25 +135,7 @@ pub fn shade_input<'a, S: Real, Su: Surface + ?Sized>(
     needs: Needs,
     lights: &'a Lights,
 ) -> ShadeInput<'a, S> {
-    let globals = with_lights(surface.globals(u, v, du, dv, needs.read), lights);
-    let mut input = ShadeInput::new(globals, lights).with_spaces(surface.spaces());
-    if !needs.deriv.is_empty() {
-        match needs.kind {
-            DerivKind::Deriv => {
-                let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
-                let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-                let g = surface.globals(&ud, &vd, du, dv, needs.deriv);
-                input.deriv = Some(with_lights(g, lights));
-            }
-            DerivKind::Grad => {
-                let ug = Grad::variable_u(u.clone());
-                let vg = Grad::variable_v(v.clone());
-                let g = surface.globals(&ug, &vg, du, dv, needs.deriv);
-                input.grad = Some(with_lights(g, lights));
-            }
-        }
-    }
-    input
+    shaders_stdlib::shade_input(needs, surface, u.clone(), v.clone(), du, dv, lights)
 }
 
 /// `du` for a region `[lo, hi]`: its size, or the point step when it is a point.
@@ -275,10 +247,18 @@ impl Scene {
                     cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
                     cos_sin::<S>(dv as f64 * PI as f64),
                 ];
-                let (plain, d) = sphere.with_derivs(u, v, du, dv, needs, &rot);
-                let mut input = ShadeInput::new(with_lights(plain, &self.lights), &self.lights)
-                    .with_spaces(sphere.spaces());
-                input.deriv = Some(with_lights(d, &self.lights));
+                let (globals, deriv) = sphere.with_derivs(u, v, du, dv, needs, &rot);
+                let mut input = ShadeInput {
+                    globals,
+                    deriv: Some(deriv),
+                    grad: None,
+                    lights: &self.lights,
+                    spaces: sphere.spaces(),
+                };
+                add_lights(&mut input.globals, &self.lights);
+                if let Some(d) = input.deriv.as_mut() {
+                    add_lights(d, &self.lights);
+                }
                 return input;
             }
         }

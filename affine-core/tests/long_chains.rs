@@ -7,7 +7,7 @@
 //! chain started from nine points of the input box (no NaN bound either).
 //! Printed (run with `--nocapture`): the width at each length, the growth
 //! against the f64 spread of the nine point chains, the time per 1e4
-//! operations, and the ratio of the cost per operation at 1e5 against 1e4
+//! operations (best of three passes), and the ratio of the cost per operation at 1e5 against 1e4
 //! (about 1 when the cost is linear; printed, not asserted, since timings on
 //! a shared machine are noisy).
 
@@ -158,11 +158,20 @@ fn run<S: Case + TermCount>(chain: Chain, ops: usize) -> Run {
     let tol = chain.tolerance(steps);
     let cap = max_terms();
     let mut most_terms = 0;
-    let mut seconds = 0.0;
-    for k in 0..steps {
+    // The cost: the best of three untimed-check passes over the whole chain
+    // (one timer per pass, so a preempted pass does not count).
+    let mut seconds = f64::INFINITY;
+    for _ in 0..3 {
         let t0 = Instant::now();
+        let mut r = chain.start(&x);
+        for k in 0..steps {
+            r = chain.step(k, &r, &x);
+        }
+        std::hint::black_box(&r);
+        seconds = seconds.min(t0.elapsed().as_secs_f64());
+    }
+    for k in 0..steps {
         s = chain.step(k, &s, &x);
-        seconds += t0.elapsed().as_secs_f64();
         let n = s.max_len();
         most_terms = most_terms.max(n);
         assert!(

@@ -14,9 +14,9 @@ mod lower;
 mod parse;
 mod report;
 
+mod robustness_tests;
 #[cfg(test)]
 mod tests;
-mod robustness_tests;
 
 /// Define surface shaders (and helper functions) in the shading language.
 ///

@@ -1109,8 +1109,11 @@ impl Typed<'_> {
             },
             5 | 6 if depth > 0 => {
                 let c = self.cond(e);
-                // No derivatives under a condition that takes one: the checker
-                // rejects some of those (see `a_derivative_under_a_derivative_condition`).
+                // No derivatives under a condition that takes one: an outer variable
+                // assigned there and then differentiated is a true nested derivative,
+                // which a well-typed generator must not make. (The accepted cases,
+                // values declared inside the branch, are
+                // `a_derivative_under_a_derivative_condition`.)
                 let saved = self.in_deriv;
                 self.in_deriv |= takes_derivative(&c);
                 let n = self.rng.below(3);
@@ -1210,14 +1213,13 @@ fn robustness_an_empty_statement_is_accepted() {
     assert!(errs.is_empty(), "{errs:?}");
 }
 
-/// A known false rejection, found by the well-typed shaders: under a varying
-/// condition that takes a derivative, `Du` of a variable declared inside the branch
-/// (or of an `if` expression, or a helper call, which become such variables) is
-/// reported as a nested derivative. `analyze/derivatives.rs` gives every definition
-/// of a variable all the conditions around it, also those outside its declaration,
-/// which do not affect its value. Ignored until that is fixed; run with `--ignored`.
+/// A false rejection the well-typed shaders found (regression test): under a
+/// varying condition that takes a derivative, `Du` of a variable declared inside
+/// the branch (or of an `if` expression, or a helper call, which become such
+/// variables) was reported as a nested derivative, because every definition of a
+/// variable got all the conditions around it, also those outside its declaration.
+/// `analyze/derivatives.rs` now keeps only the conditions opened since the `let`.
 #[test]
-#[ignore = "known false rejection in analyze/derivatives.rs"]
 fn a_derivative_under_a_derivative_condition() {
     for src in [
         "surface a() { if Dv(s * t) < 0.5 { let y = s * t; Ci = color(Du(y)); } }",

@@ -153,7 +153,11 @@ fn affine_splines_stay_correlated_with_their_input_inside_a_segment() {
     assert!(y.bounds().width() < 1.05 * slope * 0.01, "{:?}", y.bounds());
     // Correlated: taking the slope times x away leaves almost nothing.
     let rest = y.clone() - x.mul_f32(slope as f32);
-    assert!(rest.bounds().width() < 0.1 * y.bounds().width(), "{:?}", rest.bounds());
+    assert!(
+        rest.bounds().width() < 0.1 * y.bounds().width(),
+        "{:?}",
+        rest.bounds()
+    );
     // Intervals over constant knots use the centered form: tight too (no
     // correlation to keep; Horner in intervals overestimates every product).
     let i = spline(

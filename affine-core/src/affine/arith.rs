@@ -144,11 +144,13 @@ pub(crate) fn scale(x: &Affine, c: f64) -> Affine {
     if !c.is_finite() {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
+    if c == 0.0 {
+        // Zero times any real is zero, the entire form included (as Interval's
+        // `[0, 0] * entire = [0, 0]`).
+        return Affine::constant(0.0).with_decoration(x.dec);
+    }
     if x.entire {
         return x.clone();
-    }
-    if c == 0.0 {
-        return Affine::constant(0.0).with_decoration(x.dec);
     }
     if c == 1.0 {
         return x.clone();
@@ -246,6 +248,12 @@ fn sum_lower_bound(p: f64, n: usize) -> f64 {
 fn mul_impl<const BETTER: bool>(x: &Affine, y: &Affine) -> Affine {
     let dec = x.dec.combine(y.dec);
     if x.entire || y.entire {
+        // An exact zero factor: zero times any real is zero (as Interval's
+        // `[0, 0] * entire = [0, 0]`); otherwise anything.
+        let zero = |a: &Affine| !a.entire && a.terms.is_empty() && a.x0 == 0.0;
+        if zero(x) || zero(y) {
+            return Affine::constant(0.0).with_decoration(dec);
+        }
         return Affine::entire_with(dec);
     }
     if y.terms.is_empty() {
@@ -521,6 +529,20 @@ mod tests {
     use super::super::testkit::*;
     use super::*;
     use crate::Interval;
+
+    #[test]
+    fn an_exact_zero_times_the_entire_form_is_zero_as_on_intervals() {
+        let e = Affine::entire();
+        let z = Affine::constant(0.0);
+        for p in [mul(&e, &z), mul(&z, &e), scale(&e, 0.0)] {
+            assert!(!p.entire && p.terms.is_empty() && p.x0 == 0.0, "{p:?}");
+        }
+        let iv = Interval::entire() * Interval::point(0.0);
+        assert_eq!((iv.lo(), iv.hi()), (0.0, 0.0));
+        // A factor that is merely near zero still gives the entire form.
+        assert!(mul(&e, &Affine::constant(1e-300)).entire);
+        assert!(mul(&e, &Affine::from_range(0.0, 1.0)).entire);
+    }
 
     #[test]
     fn x_minus_x_is_exactly_zero() {

@@ -283,10 +283,30 @@ pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usi
         return 0.0;
     }
     let k = m - keep; // how many to remove: the k smallest
-    let mut mags: SmallVec<[u64; 2 * INLINE + 1]> =
-        terms.iter().map(|t| t.1.abs().to_bits()).collect();
-    let (_, &mut t, _) = mags.select_nth_unstable(k - 1);
-    let less = mags.iter().filter(|&&b| b < t).count();
+    let bits = |t: &Term| t.1.abs().to_bits();
+    // `t`: the k-th smallest magnitude (with multiplicity). A merge usually
+    // goes one or two terms over the cap, and then one scan keeping the two
+    // smallest finds it; larger k take a selection.
+    let t = if k <= 2 {
+        let (mut m1, mut m2) = (u64::MAX, u64::MAX);
+        for b in terms.iter().map(bits) {
+            if b < m1 {
+                m2 = m1;
+                m1 = b;
+            } else if b < m2 {
+                m2 = b;
+            }
+        }
+        if k == 1 {
+            m1
+        } else {
+            m2
+        }
+    } else {
+        let mut mags: SmallVec<[u64; 2 * INLINE + 1]> = terms.iter().map(bits).collect();
+        *mags.select_nth_unstable(k - 1).1
+    };
+    let less = terms.iter().filter(|x| bits(x) < t).count();
     let mut ties = k - less; // how many of the magnitude-t terms go
     let (mut sum, mut err) = (0.0f64, 0.0f64);
     let mut w = 0;
@@ -506,6 +526,41 @@ mod tests {
         let removed = condense(&mut t, 3);
         assert_eq!(t.as_slice(), &[(s[1], -5.0), (s[3], 3.0), (s[5], 2.0)]);
         assert_eq!(removed, 1.75);
+    }
+
+    #[test]
+    fn condense_removes_the_k_smallest_for_every_k() {
+        // Against a sort: the kept terms are the `keep` largest magnitudes (ties
+        // go by position, first ones removed), in symbol order, and the removed
+        // bound is at least their exact sum. Small value sets make ties common.
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for round in 0..3000 {
+            let m = 2 + (next() % 32) as usize;
+            let keep = m - 1 - (round % 4).min(m - 1);
+            let s = syms(m);
+            let mut t: Terms = s
+                .iter()
+                .map(|&x| {
+                    let v = [0.25, 0.5, 1.0, 1.5, 3.0, 1e-300][(next() % 6) as usize];
+                    (x, if next() % 2 == 0 { v } else { -v })
+                })
+                .collect();
+            let mut order: Vec<usize> = (0..m).collect();
+            order.sort_by(|&a, &b| t[a].1.abs().total_cmp(&t[b].1.abs()).then(a.cmp(&b)));
+            let mut gone: Vec<usize> = order[..m - keep].to_vec();
+            gone.sort_unstable();
+            let exact: f64 = gone.iter().map(|&i| t[i].1.abs()).sum();
+            let want: Vec<Term> = (0..m).filter(|i| !gone.contains(i)).map(|i| t[i]).collect();
+            let removed = condense(&mut t, keep);
+            assert_eq!(t.as_slice(), want.as_slice(), "m {m} keep {keep}");
+            assert!(removed >= exact, "m {m} keep {keep}: {removed} < {exact}");
+        }
     }
 
     #[test]

@@ -37,7 +37,11 @@ struct Def<'a> {
 pub fn analyze(sh: &Shader, uni: &Uniformity, errors: &mut Errors) -> Cone {
     let mut defs: Vec<Vec<Def>> = (0..sh.vars.len()).map(|_| Vec::new()).collect();
     let mut seeds = Vec::new();
-    collect(&sh.body.stmts, &mut Vec::new(), uni, &mut defs, &mut seeds);
+    let mut scope = Scope {
+        conds: Vec::new(),
+        declared_at: vec![0; sh.vars.len()],
+    };
+    collect(&sh.body.stmts, &mut scope, uni, &mut defs, &mut seeds);
     let mut cone = Cone {
         node: vec![false; sh.nodes],
         var: vec![false; sh.vars.len()],
@@ -57,9 +61,18 @@ pub fn analyze(sh: &Shader, uni: &Uniformity, errors: &mut Errors) -> Cone {
     cone
 }
 
+/// The varying conditions around the statement being collected, and for every
+/// variable how many of them were already open where it was declared.
+struct Scope<'a> {
+    conds: Vec<&'a Expr>,
+    /// Per variable: `conds.len()` at its `let` (0 for the globals and outputs,
+    /// which exist before every condition).
+    declared_at: Vec<usize>,
+}
+
 fn collect<'a>(
     stmts: &'a [Stmt],
-    conds: &mut Vec<&'a Expr>,
+    scope: &mut Scope<'a>,
     uni: &Uniformity,
     defs: &mut [Vec<Def<'a>>],
     seeds: &mut Vec<(&'static str, &'a Expr)>,
@@ -68,9 +81,16 @@ fn collect<'a>(
         match s {
             Stmt::Let { var, init: value } | Stmt::Assign { var, value, .. } => {
                 find_seeds(value, seeds);
+                if matches!(s, Stmt::Let { .. }) {
+                    scope.declared_at[*var] = scope.conds.len();
+                }
+                // Only the conditions opened since the variable's declaration decide
+                // which of its assignments reached a point: a variable declared
+                // inside a branch is never merged across that branch's condition.
+                let open = scope.declared_at[*var].min(scope.conds.len());
                 defs[*var].push(Def {
                     value,
-                    conds: conds.clone(),
+                    conds: scope.conds[open..].to_vec(),
                 });
             }
             Stmt::If {
@@ -79,18 +99,18 @@ fn collect<'a>(
                 find_seeds(cond, seeds);
                 let pushed = uni.varying(cond);
                 if pushed {
-                    conds.push(cond);
+                    scope.conds.push(cond);
                 }
-                collect(&then.stmts, conds, uni, defs, seeds);
-                collect(&els.stmts, conds, uni, defs, seeds);
+                collect(&then.stmts, scope, uni, defs, seeds);
+                collect(&els.stmts, scope, uni, defs, seeds);
                 if pushed {
-                    conds.pop();
+                    scope.conds.pop();
                 }
             }
             Stmt::For { lo, hi, body, .. } => {
                 find_seeds(lo, seeds);
                 find_seeds(hi, seeds);
-                collect(&body.stmts, conds, uni, defs, seeds);
+                collect(&body.stmts, scope, uni, defs, seeds);
             }
             Stmt::While {
                 pre, cond, body, ..
@@ -98,12 +118,12 @@ fn collect<'a>(
                 find_seeds(cond, seeds);
                 let pushed = uni.varying(cond);
                 if pushed {
-                    conds.push(cond);
+                    scope.conds.push(cond);
                 }
-                collect(pre, conds, uni, defs, seeds);
-                collect(&body.stmts, conds, uni, defs, seeds);
+                collect(pre, scope, uni, defs, seeds);
+                collect(&body.stmts, scope, uni, defs, seeds);
                 if pushed {
-                    conds.pop();
+                    scope.conds.pop();
                 }
             }
         }

@@ -24,6 +24,7 @@
 //! evaluations are each in a covered segment.
 
 use affine_core::{Color, Interval, Scalar};
+use smallvec::SmallVec;
 
 use crate::Real;
 
@@ -189,7 +190,11 @@ fn constant_coefficients(basis: Basis, k: &[f64]) -> [Interval; 4] {
 
 /// The knots' values when they are all constants and `x` is a true range (on
 /// points Horner is exact enough and keeps the f32 semantics bit for bit).
-fn constant_knots<T: Real>(x: &T, knots: impl Iterator<Item = Interval>) -> Option<Vec<f64>> {
+/// Inline up to 16 knots, so a spline makes no heap allocation per texel.
+fn constant_knots<T: Real>(
+    x: &T,
+    knots: impl Iterator<Item = Interval>,
+) -> Option<SmallVec<[f64; 16]>> {
     if x.bounds().width() == 0.0 {
         return None;
     }

@@ -22,7 +22,7 @@ pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
-pub use surface::{shade, shade_input, Plane, Surface};
+pub use surface::{add_lights, shade, shade_input, Plane, Surface};
 
 use affine_core::{affine::Affine, Deriv, Grad, Interval, Scalar};
 

@@ -96,14 +96,16 @@ impl Surface for Plane {
     }
 }
 
-fn with_lights<T: Real>(mut g: Globals<T>, lights: &Lights) -> Globals<T> {
+/// Fills `L` and `Cl` of `g` from the first non-ambient light (the globals a
+/// shader reads outside `illuminance`), in place: a `Globals<Affine>` is several
+/// kilobytes, so the inputs are built where they stay rather than moved.
+pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
     if let Some(l) = lights.first_direct() {
         if let Some(d) = l.direction_from(&g.p) {
             g.l = d;
         }
         g.cl = Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b));
     }
-    g
 }
 
 /// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
@@ -144,25 +146,31 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
-    let globals = with_lights(surface.globals(&u, &v, du, dv, needs.read), lights);
-    let mut input = ShadeInput::new(globals, lights).with_spaces(surface.spaces());
+    let mut input = ShadeInput {
+        globals: surface.globals(&u, &v, du, dv, needs.read),
+        deriv: None,
+        grad: None,
+        lights,
+        spaces: surface.spaces(),
+    };
+    add_lights(&mut input.globals, lights);
     if !needs.deriv.is_empty() {
         match needs.kind {
             DerivKind::Deriv => {
                 let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
                 let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-                input.deriv = Some(with_lights(
-                    surface.globals(&ud, &vd, du, dv, needs.deriv),
-                    lights,
-                ));
+                let g = input
+                    .deriv
+                    .insert(surface.globals(&ud, &vd, du, dv, needs.deriv));
+                add_lights(g, lights);
             }
             DerivKind::Grad => {
                 let ug = Grad::variable_u(u.clone());
                 let vg = Grad::variable_v(v.clone());
-                input.grad = Some(with_lights(
-                    surface.globals(&ug, &vg, du, dv, needs.deriv),
-                    lights,
-                ));
+                let g = input
+                    .grad
+                    .insert(surface.globals(&ug, &vg, du, dv, needs.deriv));
+                add_lights(g, lights);
             }
         }
     }
