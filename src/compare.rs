@@ -22,9 +22,9 @@
 //! shader ([`plot`]) into `bench-plots/SHADER.png` beside it.
 //!
 //! The carrier of a shader is fixed when `shader!` expands it (`#[derivatives(grad)]`
-//! or the default `Deriv`), so the other carrier runs a twin: [`twins`] holds copies
-//! of `bump`, `eroded` and `bluemarble` that differ from the stdlib's only in that
-//! attribute.
+//! or the default `Deriv`), so the other carrier runs a twin: [`twins`] names the
+//! stdlib's second expansions of `bump`, `eroded` and `bluemarble`, made from the
+//! same source with only that attribute switched.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -39,91 +39,19 @@ use crate::bake::{bake, edge, BakeOptions, Method};
 use crate::output::{write_atomic, Canvas};
 use crate::Scene;
 
-/// The stdlib's derivative shaders with the other derivative carrier: the same
-/// source as `shaders_stdlib::shaders::{bump, eroded, bluemarble}`, parameters and
-/// defaults included, with only `#[derivatives(...)]` switched.
+/// The stdlib's derivative shaders with the other derivative carrier. Each is made
+/// by the same `macro_rules!` source as its registry shader (in
+/// `shaders_stdlib::shaders::{bump, eroded, bluemarble}`), parameters and defaults
+/// included, with only `#[derivatives(...)]` switched.
 pub mod twins {
-    use crate::shader;
-
-    shader! {
-        /// `bump` (figure 6) with automatic differentiation (`Grad`) instead of
-        /// divided differences.
-        #[derivatives(grad)]
-        pub surface bump_grad(amplitude: f32 = 0.02, frequency: f32 = 10.0, Ka: f32 = 1.0,
-                              Kd: f32 = 0.5, Ks: f32 = 0.5, roughness: f32 = 0.1,
-                              specularcolor: Color = color(1.0, 1.0, 1.0)) {
-            let Pd = P + amplitude * sin(2.0 * PI * frequency * s) * normalize(N);
-            let Nn = calculatenormal(Pd);
-            let Nf = faceforward(normalize(Nn), I);
-            let V = -normalize(I);
-            Oi = Os;
-            Ci = Os * (Cs * (Ka * ambient() + Kd * diffuse(Nf))
-                       + specularcolor * Ks * specular(Nf, V, roughness));
-        }
-    }
-
-    shader! {
-        /// `eroded` (figure 7) with automatic differentiation (`Grad`) instead of
-        /// divided differences.
-        #[derivatives(grad)]
-        pub surface eroded_grad(Ks: f32 = 0.4, Ka: f32 = 0.1, Km: f32 = 0.3, roughness: f32 = 0.25) {
-            let W = transform("object", P);
-            let mut size = 4.0;
-            let mut magnitude = 0.0;
-            for i in 0..6 {
-                magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
-                size = size * 2.0;
-            }
-            magnitude = magnitude * magnitude * magnitude * Km;
-            let Nn = calculatenormal(P - magnitude * normalize(N));
-            let Nf = faceforward(normalize(Nn), I);
-            let V = -normalize(I);
-            Oi = smoothstep(0.0001, 0.003, magnitude);
-            Ci = Oi * Cs * (Ka * ambient() + Ks * specular(Nf, V, roughness));
-        }
-    }
-
-    shader! {
-        /// `bluemarble` (figures 4, 5) with divided differences (`Deriv`) instead of
-        /// automatic differentiation: over ranges `area(PP)` is as wide as the range
-        /// over `du`, so the varying loop runs to its `minpixel` floor.
-        #[derivatives(deriv)]
-        pub surface bluemarble_deriv(Ks: f32 = 0.4, Kd: f32 = 0.6, Ka: f32 = 0.1, roughness: f32 = 0.1,
-                                     txtscale: f32 = 1.0, specularcolor: Color = color(1.0, 1.0, 1.0),
-                                     minpixel: f32 = 0.00001) {
-            let Nf = faceforward(normalize(N), I);
-            let V = -normalize(I);
-            let PP = transform("shader", P) * txtscale;
-            let pixelsize = max(sqrt(area(PP) * du * dv), minpixel);
-            let twice = 2.0 * pixelsize;
-            let mut turb = 0.0;
-            let mut scale = 1.0;
-            while scale > twice && scale > minpixel {
-                turb = turb + scale * noise(PP / scale);
-                scale = scale / 2.0;
-            }
-            if scale > pixelsize {
-                let weight = clamp(scale / pixelsize - 1.0, 0.0, 1.0);
-                turb = turb + weight * scale * noise(PP / scale);
-            }
-            let csp = clamp(4.0 * turb - 3.0, 0.0, 1.0);
-            Ci = spline(csp,
-                color(0.25, 0.25, 0.35), color(0.25, 0.25, 0.35), color(0.20, 0.20, 0.30),
-                color(0.20, 0.20, 0.30), color(0.20, 0.20, 0.30), color(0.25, 0.25, 0.35),
-                color(0.25, 0.25, 0.35), color(0.15, 0.15, 0.26), color(0.15, 0.15, 0.26),
-                color(0.10, 0.10, 0.20), color(0.10, 0.10, 0.20), color(0.25, 0.25, 0.35),
-                color(0.10, 0.10, 0.20));
-            Ci = Ci * (Ka * ambient() + Kd * diffuse(Nf));
-            Oi = Os;
-            Ci = Ci * Oi;
-            Ci = Ci + specularcolor * Ks * specular(Nf, V, roughness);
-        }
-    }
+    pub use shaders_stdlib::shaders::bluemarble::BluemarbleDeriv;
+    pub use shaders_stdlib::shaders::bump::BumpGrad;
+    pub use shaders_stdlib::shaders::eroded::ErodedGrad;
 }
 
 /// The derivative carriers of a stdlib shader that takes derivatives:
 /// `[("Deriv", shader), ("Grad", shader)]`, one of them the registry's own and the
-/// other its [`twins`] copy; `None` for the shaders without a twin.
+/// other its [`twins`] expansion; `None` for the shaders without a twin.
 pub fn carriers(name: &str) -> Option<[(&'static str, Box<dyn DynShader>); 2]> {
     use shaders_stdlib::shaders::{bluemarble, bump, eroded};
     let pair: [(&'static str, Box<dyn DynShader>); 2] = match name {
