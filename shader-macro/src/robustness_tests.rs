@@ -21,7 +21,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use proc_macro2::{Group, Literal, Span, TokenStream, TokenTree};
+use proc_macro2::{Delimiter, Group, Literal, Span, TokenStream, TokenTree};
 use quote::quote;
 
 /// SplitMix64: a small deterministic random source.
@@ -165,11 +165,15 @@ fn edited(
     edit_at(ts, &mut { k }, &mut f).flatten()
 }
 
-/// The `shader! { ... }` invocations of a source file, lexed.
+/// The `shader! { ... }` invocations of a source file, lexed: the top-level ones,
+/// and those a `macro_rules!` template makes (the stdlib files that expand one
+/// source once per derivative carrier: `X_surface!([head] name)` calls of a
+/// template `shader! { $($head)* pub surface $name(...) ... }`).
 fn invocations(src: &str) -> Vec<TokenStream> {
     let ts: TokenStream = src.parse().expect("the stdlib sources lex");
     let v: Vec<TokenTree> = ts.into_iter().collect();
     let mut out = Vec::new();
+    let mut template = None;
     for w in v.windows(3) {
         if let (TokenTree::Ident(i), TokenTree::Punct(p), TokenTree::Group(g)) =
             (&w[0], &w[1], &w[2])
@@ -179,7 +183,82 @@ fn invocations(src: &str) -> Vec<TokenStream> {
             }
         }
     }
+    for w in v.windows(4) {
+        if let (
+            TokenTree::Ident(m),
+            TokenTree::Punct(p),
+            TokenTree::Ident(x),
+            TokenTree::Group(g),
+        ) = (&w[0], &w[1], &w[2], &w[3])
+        {
+            if m == "macro_rules" && p.as_char() == '!' {
+                template = Some((x.to_string(), g.stream()));
+            }
+        }
+    }
+    let Some((macro_name, rules)) = template else {
+        return out;
+    };
+    // The rule's expansion: `(pattern) => { shader! { ... } };`.
+    let shader_in = |ts: TokenStream| {
+        let a: Vec<TokenTree> = ts.into_iter().collect();
+        a.windows(3).find_map(|w| match (&w[0], &w[1], &w[2]) {
+            (TokenTree::Ident(i), TokenTree::Punct(_), TokenTree::Group(g)) if i == "shader" => {
+                Some(g.stream())
+            }
+            _ => None,
+        })
+    };
+    let body = rules.into_iter().find_map(|t| match t {
+        TokenTree::Group(arm) if arm.delimiter() == Delimiter::Brace => shader_in(arm.stream()),
+        _ => None,
+    });
+    let body = body.expect("a shader! template in the macro_rules");
+    for w in v.windows(3) {
+        if let (TokenTree::Ident(i), TokenTree::Punct(p), TokenTree::Group(g)) =
+            (&w[0], &w[1], &w[2])
+        {
+            if *i == macro_name && p.as_char() == '!' && g.delimiter() == Delimiter::Parenthesis {
+                let args: Vec<TokenTree> = g.stream().into_iter().collect();
+                if let [TokenTree::Group(head), TokenTree::Ident(name)] = &args[..] {
+                    out.push(substitute(body.clone(), &head.stream(), name));
+                }
+            }
+        }
+    }
     out
+}
+
+/// A `macro_rules!` template's tokens with `$($head)*` replaced by `head` and
+/// `$name` by `name` (the only two metavariables the stdlib's templates use).
+fn substitute(ts: TokenStream, head: &TokenStream, name: &proc_macro2::Ident) -> TokenStream {
+    let v: Vec<TokenTree> = ts.into_iter().collect();
+    let mut out: Vec<TokenTree> = Vec::new();
+    let mut i = 0;
+    while i < v.len() {
+        match (&v[i], v.get(i + 1)) {
+            (TokenTree::Punct(p), Some(TokenTree::Ident(_))) if p.as_char() == '$' => {
+                out.push(TokenTree::Ident(name.clone()));
+                i += 2;
+            }
+            (TokenTree::Punct(p), Some(TokenTree::Group(_))) if p.as_char() == '$' => {
+                // `$ ( $head ) *`: the group and the repetition operator.
+                out.extend(head.clone());
+                i += 3;
+            }
+            (TokenTree::Group(g), _) => {
+                let mut ng = Group::new(g.delimiter(), substitute(g.stream(), head, name));
+                ng.set_span(g.span());
+                out.push(TokenTree::Group(ng));
+                i += 1;
+            }
+            (t, _) => {
+                out.push(t.clone());
+                i += 1;
+            }
+        }
+    }
+    out.into_iter().collect()
 }
 
 /// Every stdlib shader: `(file name, tokens)`.
