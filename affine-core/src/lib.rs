@@ -29,6 +29,7 @@ mod deriv;
 mod grad;
 pub mod interval;
 mod point;
+pub mod raa;
 mod vec3;
 
 pub use affine::Affine;
@@ -37,5 +38,6 @@ pub use deriv::{Deriv, Differential};
 pub use grad::Grad;
 pub use interval::Overlap;
 pub use interval::{Decoration, Interval, IntervalError};
+pub use raa::{Raa, Slot};
 pub use scalar::{Scalar, Truth};
 pub use vec3::Vec3;

@@ -8,7 +8,7 @@
 
 mod common;
 
-use affine_core::{Affine, Deriv, Grad, Interval};
+use affine_core::{Affine, Deriv, Grad, Interval, Raa};
 use common::cases::Case;
 use common::ops::{BINARY, TERNARY, UNARY};
 use common::ranges::{spicy, spicy_pairs};
@@ -120,4 +120,7 @@ conformance! {
     deriv_affine => Deriv<Affine>,
     grad_interval => Grad<Interval>,
     grad_affine => Grad<Affine>,
+    raa => Raa,
+    deriv_raa => Deriv<Raa>,
+    grad_raa => Grad<Raa>,
 }

@@ -10,8 +10,8 @@
 
 mod common;
 
-use affine_core::{Affine, Deriv, Grad, Interval};
-use common::expr::{affine_assignments, contains_samples, grid, Expr};
+use affine_core::{Affine, Deriv, Grad, Interval, Raa};
+use common::expr::{affine_assignments, contains_samples, grid, raa_assignments, Expr};
 use common::ops::{Bin, Tern, Un, BINARY, TERNARY, UNARY};
 use proptest::prelude::*;
 
@@ -49,6 +49,10 @@ fn all_carriers(e: &Expr, x: (f64, f64), y: (f64, f64)) -> Result<(), String> {
     affine_assignments(e, x, y, 0x5eed, 16)?;
     contains_samples::<Deriv<Affine>>(e, x, y, &ts)?;
     contains_samples::<Grad<Affine>>(e, x, y, &ts)?;
+    contains_samples::<Raa>(e, x, y, &ts)?;
+    raa_assignments(e, x, y, 0x5eed, 16)?;
+    contains_samples::<Deriv<Raa>>(e, x, y, &ts)?;
+    contains_samples::<Grad<Raa>>(e, x, y, &ts)?;
     Ok(())
 }
 
@@ -71,6 +75,22 @@ proptest! {
     #[test]
     fn deriv_affine_trees_are_sound(e in expr(), x in range(), y in range()) {
         if let Err(m) = contains_samples::<Deriv<Affine>>(&e, x, y, &grid(8)) { prop_assert!(false, "{}", m); }
+    }
+
+    #[test]
+    fn raa_trees_are_sound(e in expr(), x in range(), y in range(), seed in any::<u64>()) {
+        if let Err(m) = contains_samples::<Raa>(&e, x, y, &grid(8)) { prop_assert!(false, "{}", m); }
+        if let Err(m) = raa_assignments(&e, x, y, seed, 16) { prop_assert!(false, "{}", m); }
+    }
+
+    #[test]
+    fn deriv_raa_trees_are_sound(e in expr(), x in range(), y in range()) {
+        if let Err(m) = contains_samples::<Deriv<Raa>>(&e, x, y, &grid(8)) { prop_assert!(false, "{}", m); }
+    }
+
+    #[test]
+    fn grad_raa_trees_are_sound(e in expr(), x in range(), y in range()) {
+        if let Err(m) = contains_samples::<Grad<Raa>>(&e, x, y, &grid(8)) { prop_assert!(false, "{}", m); }
     }
 
     #[test]

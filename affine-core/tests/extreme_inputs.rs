@@ -16,7 +16,7 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Scalar};
+use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Raa, Scalar};
 use common::cases::{at, encloses, Case};
 use common::ops::{Un, BINARY, TERNARY, UNARY};
 use common::{check_binary, check_ternary, check_unary, positions, report, Failure};
@@ -599,6 +599,9 @@ extreme! {
     deriv_affine => Deriv<Affine>,
     grad_interval => Grad<Interval>,
     grad_affine => Grad<Affine>,
+    raa => Raa,
+    deriv_raa => Deriv<Raa>,
+    grad_raa => Grad<Raa>,
 }
 
 /// Affine forms cancel exactly where intervals cannot.

@@ -7,7 +7,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use affine_core::{Affine, Scalar};
+use affine_core::{Affine, Raa, Scalar};
 
 struct Counting;
 
@@ -48,8 +48,8 @@ fn form(n: usize, scale: f64) -> Affine {
     x
 }
 
-fn every_kind_of_op(x: &Affine, y: &Affine) -> f64 {
-    let p = Affine::cst(0.75);
+fn every_kind_of_op<S: Scalar>(x: &S, y: &S) -> f64 {
+    let p = S::cst(0.75);
     let ops = [
         x.clone() + y.clone(),
         x.clone() - y.clone(),
@@ -69,11 +69,11 @@ fn every_kind_of_op(x: &Affine, y: &Affine) -> f64 {
         x.min(y),
         x.max(y),
         x.clamp(0.1, 0.9),
-        Affine::step(&p, x),
-        Affine::smoothstep(&Affine::cst(0.0), &Affine::cst(1.0), x),
-        Affine::mix(x, y, &p),
+        S::step(&p, x),
+        S::smoothstep(&S::cst(0.0), &S::cst(1.0), x),
+        S::mix(x, y, &p),
         x.powf(10.0),
-        Affine::select(&Affine::step(&p, x), x, y),
+        S::select(&S::step(&p, x), x, y),
     ];
     ops.iter().map(|r| r.bounds().width()).sum()
 }
@@ -98,5 +98,20 @@ fn affine_ops_within_the_inline_capacity_do_not_allocate() {
     let before = allocations();
     let f = form(16, 1.0);
     assert!(f.len() <= 16 && f.len() >= 8, "{} terms", f.len());
+    assert_eq!(allocations() - before, 0);
+}
+
+#[test]
+fn fixed_size_forms_never_allocate() {
+    let (x, y) = (
+        Raa::from_range_u(0.1, 0.6) + Raa::from_range(0.0, 0.01),
+        Raa::from_range_v(0.2, 0.4),
+    );
+    let before = allocations();
+    let mut total = 0.0;
+    for _ in 0..100 {
+        total += every_kind_of_op(&x, &y);
+    }
+    assert!(total.is_finite());
     assert_eq!(allocations() - before, 0);
 }

@@ -45,9 +45,9 @@
 
 use smallvec::SmallVec;
 
-use super::arith::affine_approx;
 use super::eft::{add_hi, add_lo, mul_lh, sub_hi, sub_lo};
-use super::Affine;
+use super::form::affine_approx;
+use super::form::Form;
 use crate::interval::Decoration;
 use crate::round::{mul_down, mul_up};
 
@@ -336,23 +336,23 @@ pub(crate) fn min_range(curve: &impl Curve, piece: &Piece) -> Option<Approx> {
 /// Chebyshev, min-range or the range (see the module docs). `range` is a
 /// rigorous enclosure of `f` over `[a, b]` (`None`: monotone, taken from the
 /// ends). The result has decoration `dec`.
-pub(crate) fn approximate(
-    x: &Affine,
+pub(crate) fn approximate<F: Form>(
+    x: &F,
     curve: &impl Curve,
     pieces: &[Piece],
     range: Option<(f64, f64)>,
     dec: Decoration,
-) -> Affine {
+) -> F {
     let (a, b) = (pieces[0].lo, pieces[pieces.len() - 1].hi);
     let (rlo, rhi) = range.unwrap_or_else(|| {
         let (p, q) = (pieces[0].f_lo, pieces[pieces.len() - 1].f_hi);
         (p.0.min(q.0), p.1.max(q.1))
     });
     if !(rlo.is_finite() && rhi.is_finite()) {
-        return Affine::entire_with(dec);
+        return F::entire_with(dec);
     }
-    if x.terms.is_empty() || a == b {
-        return Affine::from_bounds(rlo, rhi, dec);
+    if x.is_point() || a == b {
+        return F::from_bounds(rlo, rhi, dec);
     }
     let range_w = sub_hi(rhi, rlo);
     let fits = |ap: &Approx| ap.width(a, b) <= WIDTH_SLACK * range_w;
@@ -364,7 +364,7 @@ pub(crate) fn approximate(
             return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec);
         }
     }
-    Affine::from_bounds(rlo, rhi, dec)
+    F::from_bounds(rlo, rhi, dec)
 }
 
 #[cfg(test)]

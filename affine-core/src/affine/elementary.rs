@@ -8,9 +8,9 @@
 //! of the Chebyshev line.
 
 use super::approx::{approximate, split, widen, Curve, Piece, Shape};
-use super::arith::{mul, sqr};
 use super::eft::{div_lh, mul_lh, sqrt_lh};
-use super::Affine;
+use super::form::Form;
+use super::form::{mul, sqr};
 use crate::interval::Decoration;
 use crate::round::libm_up;
 
@@ -183,106 +183,106 @@ impl Curve for Pow {
 }
 
 /// One monotone piece `[a, b]` of `curve` with the given shape.
-fn one_piece(
-    x: &Affine,
+fn one_piece<F: Form>(
+    x: &F,
     curve: &impl Curve,
     a: f64,
     b: f64,
     shape: Shape,
     dec: Decoration,
-) -> Affine {
+) -> F {
     let pieces = [Piece::new(curve, a, b, shape)];
     approximate(x, curve, &pieces, None, dec)
 }
 
 /// `1/x`. Entire (decorated `OutsideDomain`) over a range holding 0.
-pub(crate) fn recip(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+pub(crate) fn recip<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if a > 0.0 {
-        one_piece(x, &Recip, a, b, Shape::Convex, x.dec)
+        one_piece(x, &Recip, a, b, Shape::Convex, x.dec())
     } else if b < 0.0 {
-        one_piece(x, &Recip, a, b, Shape::Concave, x.dec)
+        one_piece(x, &Recip, a, b, Shape::Concave, x.dec())
     } else {
-        Affine::entire_with(Decoration::OutsideDomain)
+        F::entire_with(Decoration::OutsideDomain)
     }
 }
 
 /// `sqrt(x)` over the part of `x` at or above 0.
-pub(crate) fn sqrt(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+pub(crate) fn sqrt<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if b < 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let dec = if a < 0.0 {
         Decoration::OutsideDomain
     } else {
-        x.dec
+        x.dec()
     };
     let a = a.max(0.0);
     if b == 0.0 {
-        return Affine::constant(0.0).with_decoration(dec);
+        return F::constant(0.0).with_decoration(dec);
     }
     one_piece(x, &Sqrt, a, b, Shape::Concave, dec)
 }
 
 /// `1/sqrt(x)`; entire (decorated) when the range reaches 0.
-pub(crate) fn inversesqrt(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+pub(crate) fn inversesqrt<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if a <= 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
-    one_piece(x, &InvSqrt, a, b, Shape::Convex, x.dec)
+    one_piece(x, &InvSqrt, a, b, Shape::Convex, x.dec())
 }
 
 /// `exp(x)`; entire when the result overflows.
-pub(crate) fn exp(x: &Affine) -> Affine {
-    if x.entire {
+pub(crate) fn exp<F: Form>(x: &F) -> F {
+    if x.is_entire() {
         return x.clone();
     }
     let (a, b) = x.lo_hi();
-    one_piece(x, &Exp, a, b, Shape::Convex, x.dec)
+    one_piece(x, &Exp, a, b, Shape::Convex, x.dec())
 }
 
 /// `k ln(x)` over `x > 0`; entire (decorated) when the range reaches 0.
-fn log_k(x: &Affine, k: (f64, f64)) -> Affine {
-    if x.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+fn log_k<F: Form>(x: &F, k: (f64, f64)) -> F {
+    if x.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if a <= 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let shape = if k.0 > 0.0 {
         Shape::Concave
     } else {
         Shape::Convex
     };
-    one_piece(x, &Log { k }, a, b, shape, x.dec)
+    one_piece(x, &Log { k }, a, b, shape, x.dec())
 }
 
 /// `ln(x)`.
-pub(crate) fn ln(x: &Affine) -> Affine {
+pub(crate) fn ln<F: Form>(x: &F) -> F {
     log_k(x, (1.0, 1.0))
 }
 
 /// `ln(x) / ln(base)`; a base that is not positive, finite and different
 /// from 1 gives the entire form, decorated.
-pub(crate) fn log(x: &Affine, base: f64) -> Affine {
+pub(crate) fn log<F: Form>(x: &F, base: f64) -> F {
     if !(base > 0.0 && base.is_finite() && base != 1.0) {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (l, h) = widen(base.ln());
     if l <= 0.0 && h >= 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     // 1/t is decreasing on each side of 0, so 1/ln(base) is in [1/h, 1/l].
     log_k(x, (div_lh(1.0, h).0, div_lh(1.0, l).1))
@@ -292,12 +292,12 @@ pub(crate) fn log(x: &Affine, base: f64) -> Affine {
 /// (a negative integer exponent is entire, decorated, over a range holding 0);
 /// other exponents use the part of the range at or above 0 (above 0 for
 /// `p < 0`). `p = 0` gives 1 everywhere.
-pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
+pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
     if p.is_nan() || p.is_infinite() {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     if p == 0.0 {
-        return Affine::constant(1.0).with_decoration(x.dec);
+        return F::constant(1.0).with_decoration(x.dec());
     }
     if p == 1.0 {
         return x.clone();
@@ -317,13 +317,13 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
     // Every f64 of magnitude at least 2^53 is an even integer (as Interval's
     // powi and IEEE pow treat it): `(-1)^1e30` is 1, not outside the domain.
     let integer = p.fract() == 0.0;
-    if x.entire {
+    if x.is_entire() {
         let dec = if integer && p > 0.0 {
-            x.dec
+            x.dec()
         } else {
             Decoration::OutsideDomain
         };
-        return Affine::entire_with(dec);
+        return F::entire_with(dec);
     }
     let (a, b) = x.lo_hi();
     if integer {
@@ -334,7 +334,7 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
                 // Convex, not monotone: the range is [0, max of the ends].
                 let pieces = [Piece::new(&curve, a, b, Shape::Convex)];
                 let top = curve.eval(a).1.max(curve.eval(b).1);
-                return approximate(x, &curve, &pieces, Some((0.0, top)), x.dec);
+                return approximate(x, &curve, &pieces, Some((0.0, top)), x.dec());
             }
             if even || a >= 0.0 {
                 let shape = if even || a >= 0.0 {
@@ -342,17 +342,17 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
                 } else {
                     Shape::Concave
                 };
-                return one_piece(x, &curve, a, b, shape, x.dec);
+                return one_piece(x, &curve, a, b, shape, x.dec());
             }
             if b <= 0.0 {
-                return one_piece(x, &curve, a, b, Shape::Concave, x.dec);
+                return one_piece(x, &curve, a, b, Shape::Concave, x.dec());
             }
             // Odd power across 0: concave below, convex above, increasing.
             let pieces = split(&curve, a, b, Shape::Concave, &[(0.0, 0.0)]);
-            return approximate(x, &curve, &pieces, None, x.dec);
+            return approximate(x, &curve, &pieces, None, x.dec());
         }
         if a <= 0.0 && b >= 0.0 {
-            return Affine::entire_with(Decoration::OutsideDomain);
+            return F::entire_with(Decoration::OutsideDomain);
         }
         // x^-n: convex for x > 0; for x < 0 convex if n is even, concave if odd.
         let shape = if a > 0.0 || even {
@@ -360,22 +360,22 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
         } else {
             Shape::Concave
         };
-        return one_piece(x, &curve, a, b, shape, x.dec);
+        return one_piece(x, &curve, a, b, shape, x.dec());
     }
     if b < 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let dec = if a < 0.0 {
         Decoration::OutsideDomain
     } else {
-        x.dec
+        x.dec()
     };
     let a = a.max(0.0);
     if p < 0.0 && a == 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     if b == 0.0 {
-        return Affine::constant(0.0).with_decoration(dec);
+        return F::constant(0.0).with_decoration(dec);
     }
     let shape = if (0.0..=1.0).contains(&p) {
         Shape::Concave
@@ -388,32 +388,32 @@ pub(crate) fn powf(x: &Affine, p: f64) -> Affine {
 /// `x^e` for a varying exponent: `exp(e ln x)` where `x > 0`; where the base
 /// reaches 0 (allowed with `e > 0`), the range `[0, max]` of the corners; a
 /// base below 0 is outside the domain.
-pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
-    let dec = x.dec.combine(e.dec);
-    if !e.entire && e.terms.is_empty() {
-        let r = powf(x, e.x0);
+pub(crate) fn pow<F: Form>(x: &F, e: &F) -> F {
+    let dec = x.dec().combine(e.dec());
+    if !e.is_entire() && e.is_point() {
+        let r = powf(x, e.center());
         // powf's integer exponents accept negative bases (the enclosure holds
         // the IEEE value), but pow's domain is x > 0 (x = 0 with e > 0, any x
         // with e = 0): a base reaching below 0 is decorated, as Interval::pow does.
-        let below = if e.x0 != 0.0 && x.lo_hi().0 < 0.0 {
+        let below = if e.center() != 0.0 && x.lo_hi().0 < 0.0 {
             Decoration::OutsideDomain
         } else {
             Decoration::Defined
         };
-        let d = dec.combine(r.dec).combine(below);
+        let d = dec.combine(r.dec()).combine(below);
         return r.with_decoration(d);
     }
-    if x.entire || e.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+    if x.is_entire() || e.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if a > 0.0 {
         let r = exp(&mul(e, &ln(x)));
-        let d = dec.combine(r.dec);
+        let d = dec.combine(r.dec());
         return r.with_decoration(d);
     }
     if b < 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let dec = if a < 0.0 {
         Decoration::OutsideDomain
@@ -422,10 +422,10 @@ pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
     };
     let (el, eh) = e.lo_hi();
     if el <= 0.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     if b == 0.0 {
-        return Affine::constant(0.0).with_decoration(dec);
+        return F::constant(0.0).with_decoration(dec);
     }
     // x in [0, b], e in [el, eh] > 0: x^e is increasing in x, and in e it
     // increases for x > 1 and decreases for x < 1: the max is at b.
@@ -434,13 +434,14 @@ pub(crate) fn pow(x: &Affine, e: &Affine) -> Affine {
     } else {
         libm_up(b.powf(el))
     };
-    Affine::from_bounds(0.0, top, dec)
+    F::from_bounds(0.0, top, dec)
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::testkit::*;
     use super::*;
+    use crate::affine::Affine;
 
     fn each_range(mut f: impl FnMut(&Affine)) {
         for r in spicy_ranges() {

@@ -68,17 +68,18 @@ use core::fmt;
 
 use crate::interval::{Decoration, Interval, IntervalError};
 
-mod approx;
-mod arith;
-mod eft;
-mod elementary;
-mod nonsmooth;
+pub(crate) mod approx;
+pub(crate) mod arith;
+pub(crate) mod eft;
+pub(crate) mod elementary;
+pub(crate) mod form;
+pub(crate) mod nonsmooth;
 mod ops;
 mod scalar_impl;
-mod select;
+pub(crate) mod select;
 mod symbols;
-mod terms;
-mod trig;
+pub(crate) mod terms;
+pub(crate) mod trig;
 
 #[cfg(test)]
 mod testkit;

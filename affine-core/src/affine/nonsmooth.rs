@@ -34,10 +34,10 @@
 //!   approximated by the piecewise scheme of `approx.rs`.
 
 use super::approx::{approx_from_g, approximate, split, Approx, Curve, Piece, Shape, WIDTH_SLACK};
-use super::arith::{affine_approx, combo, div_scalar, mul, neg, shift, shift_interval, sub};
 use super::eft::{add_hi, mul_lh, sub_hi, sub_lo, two_sum};
 use super::elementary::recip;
-use super::Affine;
+use super::form::Form;
+use super::form::{affine_approx, combo, div_scalar, mul, neg, shift, shift_interval, sub};
 use crate::interval::Decoration;
 use crate::round::{div_down, div_up, mul_up};
 
@@ -55,27 +55,27 @@ fn pwl_approx(alpha: f64, pts: &[(f64, f64)]) -> Option<Approx> {
 
 /// The approximation of a piecewise-linear `f` over `[a, b]` with range
 /// `[rlo, rhi]`: the secant line if it fits, else the range.
-fn pwl(
-    x: &Affine,
+fn pwl<F: Form>(
+    x: &F,
     a: f64,
     b: f64,
     pts: &[(f64, f64)],
     rlo: f64,
     rhi: f64,
     dec: Decoration,
-) -> Affine {
+) -> F {
     let alpha = (pts[pts.len() - 1].1 - pts[0].1) / (b - a);
     if let Some(ap) = pwl_approx(alpha, pts) {
         if ap.width(a, b) <= WIDTH_SLACK * sub_hi(rhi, rlo) {
             return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec);
         }
     }
-    Affine::from_bounds(rlo, rhi, dec)
+    F::from_bounds(rlo, rhi, dec)
 }
 
 /// `|x|`.
-pub(crate) fn abs(x: &Affine) -> Affine {
-    if x.entire {
+pub(crate) fn abs<F: Form>(x: &F) -> F {
+    if x.is_entire() {
         return x.clone();
     }
     let (a, b) = x.lo_hi();
@@ -92,7 +92,7 @@ pub(crate) fn abs(x: &Affine) -> Affine {
         &[(a, -a), (0.0, 0.0), (b, b)],
         0.0,
         (-a).max(b),
-        x.dec,
+        x.dec(),
     )
 }
 
@@ -113,25 +113,25 @@ fn relu_approx(dl: f64, dh: f64) -> Approx {
 }
 
 /// The largest magnitude a form can take, rounded up.
-fn abs_max(x: &Affine) -> f64 {
+fn abs_max<F: Form>(x: &F) -> f64 {
     let (l, h) = x.lo_hi();
     (-l).max(h)
 }
 
 /// `max(x, y) = y + relu(x - y) ~ alpha x + (1 - alpha) y + zeta +- delta`.
-pub(crate) fn max(x: &Affine, y: &Affine) -> Affine {
+pub(crate) fn max<F: Form>(x: &F, y: &F) -> F {
     minmax(x, y, true)
 }
 
 /// `min(x, y) = x - relu(x - y) ~ (1 - alpha) x + alpha y - zeta +- delta`.
-pub(crate) fn min(x: &Affine, y: &Affine) -> Affine {
+pub(crate) fn min<F: Form>(x: &F, y: &F) -> F {
     minmax(x, y, false)
 }
 
-fn minmax(x: &Affine, y: &Affine, is_max: bool) -> Affine {
-    let dec = x.dec.combine(y.dec);
-    if x.entire || y.entire {
-        return Affine::entire_with(dec);
+fn minmax<F: Form>(x: &F, y: &F, is_max: bool) -> F {
+    let dec = x.dec().combine(y.dec());
+    if x.is_entire() || y.is_entire() {
+        return F::entire_with(dec);
     }
     let (dl, dh) = sub(x, y).lo_hi();
     if dl >= 0.0 {
@@ -154,22 +154,22 @@ fn minmax(x: &Affine, y: &Affine, is_max: bool) -> Affine {
 
 /// `min(max(x, lo), hi)` for constant limits (NaN limits: entire, decorated;
 /// `lo > hi` gives `hi`, as the formula does).
-pub(crate) fn clamp(x: &Affine, lo: f64, hi: f64) -> Affine {
+pub(crate) fn clamp<F: Form>(x: &F, lo: f64, hi: f64) -> F {
     if lo.is_nan() || hi.is_nan() {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     if lo > hi {
-        return Affine::constant(hi).with_decoration(x.dec);
+        return F::constant(hi).with_decoration(x.dec());
     }
-    if x.entire {
-        return Affine::from_bounds(lo, hi, x.dec);
+    if x.is_entire() {
+        return F::from_bounds(lo, hi, x.dec());
     }
     let (a, b) = x.lo_hi();
     if b <= lo {
-        return Affine::constant(lo).with_decoration(x.dec);
+        return F::constant(lo).with_decoration(x.dec());
     }
     if a >= hi {
-        return Affine::constant(hi).with_decoration(x.dec);
+        return F::constant(hi).with_decoration(x.dec());
     }
     if a >= lo && b <= hi {
         return x.clone();
@@ -184,13 +184,13 @@ pub(crate) fn clamp(x: &Affine, lo: f64, hi: f64) -> Affine {
         pts.push((hi, hi));
     }
     pts.push((b, fb));
-    pwl(x, a, b, &pts, fa, fb, x.dec)
+    pwl(x, a, b, &pts, fa, fb, x.dec())
 }
 
 /// `-1`, `0` or `1` (`sign(0) = 0`).
-pub(crate) fn sign(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::from_bounds(-1.0, 1.0, x.dec);
+pub(crate) fn sign<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::from_bounds(-1.0, 1.0, x.dec());
     }
     let (a, b) = x.lo_hi();
     let (lo, hi) = (
@@ -209,64 +209,64 @@ pub(crate) fn sign(x: &Affine) -> Affine {
             1.0
         },
     );
-    Affine::from_bounds(lo, hi, x.dec)
+    F::from_bounds(lo, hi, x.dec())
 }
 
 /// A non-decreasing staircase `f` with `f(t) - t` in `[g_lo, g_hi]`.
-fn staircase(x: &Affine, f: fn(f64) -> f64, g_lo: f64, g_hi: f64) -> Affine {
-    if x.entire {
+fn staircase<F: Form>(x: &F, f: fn(f64) -> f64, g_lo: f64, g_hi: f64) -> F {
+    if x.is_entire() {
         return x.clone();
     }
     let (a, b) = x.lo_hi();
     let (fa, fb) = (f(a), f(b));
     if fa == fb {
-        return Affine::constant(fa).with_decoration(x.dec);
+        return F::constant(fa).with_decoration(x.dec());
     }
     let line_w = add_hi(sub_hi(b, a), g_hi - g_lo);
     if line_w <= WIDTH_SLACK * (fb - fa) {
         let zeta = 0.5 * (g_lo + g_hi);
-        return affine_approx(x, 1.0, zeta, 0.5 * (g_hi - g_lo), x.dec);
+        return affine_approx(x, 1.0, zeta, 0.5 * (g_hi - g_lo), x.dec());
     }
-    Affine::from_bounds(fa, fb, x.dec)
+    F::from_bounds(fa, fb, x.dec())
 }
 
 /// `floor(x)`.
-pub(crate) fn floor(x: &Affine) -> Affine {
+pub(crate) fn floor<F: Form>(x: &F) -> F {
     staircase(x, f64::floor, -1.0, 0.0)
 }
 
 /// `ceil(x)`.
-pub(crate) fn ceil(x: &Affine) -> Affine {
+pub(crate) fn ceil<F: Form>(x: &F) -> F {
     staircase(x, f64::ceil, 0.0, 1.0)
 }
 
 /// `round(x)`, halves away from zero.
-pub(crate) fn round(x: &Affine) -> Affine {
+pub(crate) fn round<F: Form>(x: &F) -> F {
     staircase(x, f64::round, -0.5, 0.5)
 }
 
 /// `x - floor(x)`.
-pub(crate) fn fract(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::from_bounds(0.0, 1.0, x.dec);
+pub(crate) fn fract<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::from_bounds(0.0, 1.0, x.dec());
     }
     let (a, b) = x.lo_hi();
     let fa = a.floor();
     if fa == b.floor() {
         return shift(x, -fa);
     }
-    Affine::from_bounds(0.0, 1.0, x.dec)
+    F::from_bounds(0.0, 1.0, x.dec())
 }
 
 /// Floor modulo `x - m floor(x/m)`, in `[0, m)` for `m > 0` and `(m, 0]` for
 /// `m < 0`; `m = 0` or non-finite: entire, decorated.
-pub(crate) fn modulo(x: &Affine, m: f64) -> Affine {
+pub(crate) fn modulo<F: Form>(x: &F, m: f64) -> F {
     if m == 0.0 || !m.is_finite() {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let (rlo, rhi) = if m > 0.0 { (0.0, m) } else { (m, 0.0) };
-    if x.entire {
-        return Affine::from_bounds(rlo, rhi, x.dec);
+    if x.is_entire() {
+        return F::from_bounds(rlo, rhi, x.dec());
     }
     let (a, b) = x.lo_hi();
     // x/m over [a, b], outward.
@@ -285,22 +285,22 @@ pub(crate) fn modulo(x: &Affine, m: f64) -> Affine {
             shift_interval(x, -ph, -pl)
         };
     }
-    Affine::from_bounds(rlo, rhi, x.dec)
+    F::from_bounds(rlo, rhi, x.dec())
 }
 
 /// `1` where `x >= edge`, else `0`: exact when certain, else `1/2 +- 1/2`.
-pub(crate) fn step(edge: &Affine, x: &Affine) -> Affine {
-    let dec = edge.dec.combine(x.dec);
-    if edge.entire || x.entire {
-        return Affine::from_bounds(0.0, 1.0, dec);
+pub(crate) fn step<F: Form>(edge: &F, x: &F) -> F {
+    let dec = edge.dec().combine(x.dec());
+    if edge.is_entire() || x.is_entire() {
+        return F::from_bounds(0.0, 1.0, dec);
     }
     let (dl, dh) = sub(x, edge).lo_hi();
     if dl >= 0.0 {
-        Affine::constant(1.0).with_decoration(dec)
+        F::constant(1.0).with_decoration(dec)
     } else if dh < 0.0 {
-        Affine::constant(0.0).with_decoration(dec)
+        F::constant(0.0).with_decoration(dec)
     } else {
-        Affine::from_bounds(0.0, 1.0, dec)
+        F::from_bounds(0.0, 1.0, dec)
     }
 }
 
@@ -344,18 +344,18 @@ impl Curve for Hermite {
 /// `t = (x - e0)/(e1 - e0)`. Where `e0 < e1` everywhere this is `S(t)` with
 /// `S` clamped; where `e0 >= e1` everywhere nothing lies between and it is
 /// `step(e0, x)`; where the edges may cross, the hull `[0, 1]`.
-pub(crate) fn smoothstep(e0: &Affine, e1: &Affine, x: &Affine) -> Affine {
-    let dec = e0.dec.combine(e1.dec).combine(x.dec);
-    if e0.entire || e1.entire || x.entire {
-        return Affine::from_bounds(0.0, 1.0, dec);
+pub(crate) fn smoothstep<F: Form>(e0: &F, e1: &F, x: &F) -> F {
+    let dec = e0.dec().combine(e1.dec()).combine(x.dec());
+    if e0.is_entire() || e1.is_entire() || x.is_entire() {
+        return F::from_bounds(0.0, 1.0, dec);
     }
     let below = sub(x, e0);
     let (bl, bh) = below.lo_hi();
     if bh < 0.0 {
-        return Affine::constant(0.0).with_decoration(dec);
+        return F::constant(0.0).with_decoration(dec);
     }
     if bl >= 0.0 && sub(x, e1).lo_hi().0 >= 0.0 {
-        return Affine::constant(1.0).with_decoration(dec);
+        return F::constant(1.0).with_decoration(dec);
     }
     let w = sub(e1, e0);
     let (wl, wh) = w.lo_hi();
@@ -363,23 +363,23 @@ pub(crate) fn smoothstep(e0: &Affine, e1: &Affine, x: &Affine) -> Affine {
         return step(e0, x);
     }
     if wl <= 0.0 {
-        return Affine::from_bounds(0.0, 1.0, dec);
+        return F::from_bounds(0.0, 1.0, dec);
     }
-    let t = if w.terms.is_empty() {
-        div_scalar(&below, w.x0)
+    let t = if w.is_point() {
+        div_scalar(&below, w.center())
     } else {
         mul(&below, &recip(&w))
     };
-    let dec = dec.combine(t.dec);
-    if t.entire {
-        return Affine::from_bounds(0.0, 1.0, dec);
+    let dec = dec.combine(t.dec());
+    if t.is_entire() {
+        return F::from_bounds(0.0, 1.0, dec);
     }
     let (ta, tb) = t.lo_hi();
     if tb <= 0.0 {
-        return Affine::constant(0.0).with_decoration(dec);
+        return F::constant(0.0).with_decoration(dec);
     }
     if ta >= 1.0 {
-        return Affine::constant(1.0).with_decoration(dec);
+        return F::constant(1.0).with_decoration(dec);
     }
     let pieces = split(&Hermite, ta, tb, Shape::Convex, &[(0.5, 0.5)]);
     approximate(&t, &Hermite, &pieces, None, dec)
@@ -389,6 +389,7 @@ pub(crate) fn smoothstep(e0: &Affine, e1: &Affine, x: &Affine) -> Affine {
 mod tests {
     use super::super::testkit::*;
     use super::*;
+    use crate::affine::Affine;
 
     fn each_range(mut f: impl FnMut(&Affine)) {
         for r in spicy_ranges() {

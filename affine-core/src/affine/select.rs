@@ -28,16 +28,16 @@
 //! test); that is `mix`'s meaning, not a conditional's, and the blend stays
 //! available for it.
 
-use super::arith::{add, mul, sub};
 use super::eft::{add_hi, two_sum};
+use super::form::{add, join, mul, sub, Form};
 use super::terms::{merge_finish, ErrAcc};
 use super::Affine;
 use crate::round::mul_up;
 use crate::Truth;
 
 /// `True` when the mask is at least 1 over its range, `False` when at most 0.
-pub(crate) fn decide(mask: &Affine) -> Truth {
-    if mask.entire {
+pub(crate) fn decide<F: Form>(mask: &F) -> Truth {
+    if mask.is_entire() {
         return Truth::Unknown;
     }
     let (lo, hi) = mask.lo_hi();
@@ -51,14 +51,15 @@ pub(crate) fn decide(mask: &Affine) -> Truth {
 }
 
 /// `else + mask * (then - else)`.
-pub(crate) fn blend(mask: &Affine, then: &Affine, otherwise: &Affine) -> Affine {
+pub(crate) fn blend<F: Form>(mask: &F, then: &F, otherwise: &F) -> F {
     add(otherwise, &mul(mask, &sub(then, otherwise)))
 }
 
-/// `(a + b)/2 +- max |(a - b)/2|` on one fresh symbol.
-pub(crate) fn join(a: &Affine, b: &Affine) -> Affine {
+/// `(a + b)/2 +- max |(a - b)/2|` on one fresh symbol: [`Form::join`] for
+/// the sparse form.
+pub(crate) fn join_sparse(a: &Affine, b: &Affine) -> Affine {
     let dec = a.dec.combine(b.dec);
-    if a.entire || b.entire {
+    if a.is_entire() || b.is_entire() {
         return Affine::entire_with(dec);
     }
     // Upper bound of |a0 - b0| + sum |ai - bi|, each difference's magnitude
@@ -104,15 +105,15 @@ pub(crate) fn join(a: &Affine, b: &Affine) -> Affine {
 }
 
 /// `then` or `else` when the mask is certain, else their join.
-pub(crate) fn select(mask: &Affine, then: &Affine, otherwise: &Affine) -> Affine {
+pub(crate) fn select<F: Form>(mask: &F, then: &F, otherwise: &F) -> F {
     match decide(mask) {
-        Truth::True => then.clone().with_decoration(then.dec.combine(mask.dec)),
+        Truth::True => then.clone().with_decoration(then.dec().combine(mask.dec())),
         Truth::False => otherwise
             .clone()
-            .with_decoration(otherwise.dec.combine(mask.dec)),
+            .with_decoration(otherwise.dec().combine(mask.dec())),
         Truth::Unknown => {
             let j = join(then, otherwise);
-            let d = j.dec.combine(mask.dec);
+            let d = j.dec().combine(mask.dec());
             j.with_decoration(d)
         }
     }

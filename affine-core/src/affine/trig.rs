@@ -15,10 +15,10 @@
 use std::f64::consts::PI;
 
 use super::approx::{approximate, split, widen, Curve, Piece, Pieces, Shape};
-use super::arith::{mul, neg, shift_interval};
 use super::eft::{add_hi, add_lo, div_lh, mul_lh, sqrt_lh, sub_hi, sub_lo};
 use super::elementary::recip;
-use super::Affine;
+use super::form::Form;
+use super::form::{mul, neg, shift_interval};
 use crate::interval::Decoration;
 use crate::round::{add_down, add_up, div_down, div_up, mul_down, mul_up};
 
@@ -123,20 +123,20 @@ fn hits(tl: f64, th: f64, offset: f64) -> bool {
 }
 
 /// `sin` (phase 0) or `cos` (phase 1/2) of `x`.
-fn sinusoid(x: &Affine, phase: f64) -> Affine {
+fn sinusoid<F: Form>(x: &F, phase: f64) -> F {
     let curve = Sinusoid { phase };
-    if x.entire {
-        return Affine::from_bounds(-1.0, 1.0, x.dec);
+    if x.is_entire() {
+        return F::from_bounds(-1.0, 1.0, x.dec());
     }
-    if x.terms.is_empty() {
-        let (l, h) = curve.eval(x.x0);
-        return Affine::from_bounds(l, h, x.dec);
+    if x.is_point() {
+        let (l, h) = curve.eval(x.center());
+        return F::from_bounds(l, h, x.dec());
     }
     let (a, b) = x.lo_hi();
     let (ta, _) = curve.t(a);
     let (_, tb) = curve.t(b);
     if sub_hi(tb, ta).is_nan() || sub_hi(tb, ta) >= 2.0 {
-        return Affine::from_bounds(-1.0, 1.0, x.dec);
+        return F::from_bounds(-1.0, 1.0, x.dec());
     }
     // Inflections at integer t, i.e. x = (k - phase) pi.
     let mut cuts: smallvec::SmallVec<[(f64, f64); 4]> = smallvec::SmallVec::new();
@@ -170,16 +170,16 @@ fn sinusoid(x: &Affine, phase: f64) -> Affine {
     } else {
         fa.0.min(fb.0)
     };
-    approximate(x, &curve, &pieces, Some((lo, hi)), x.dec)
+    approximate(x, &curve, &pieces, Some((lo, hi)), x.dec())
 }
 
 /// `sin(x)`.
-pub(crate) fn sin(x: &Affine) -> Affine {
+pub(crate) fn sin<F: Form>(x: &F) -> F {
     sinusoid(x, 0.0)
 }
 
 /// `cos(x)`.
-pub(crate) fn cos(x: &Affine) -> Affine {
+pub(crate) fn cos<F: Form>(x: &F) -> F {
     sinusoid(x, 0.5)
 }
 
@@ -228,25 +228,25 @@ impl Curve for Tan {
 }
 
 /// `tan(x)`; entire (decorated) over a range that may hold a pole.
-pub(crate) fn tan(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::entire_with(Decoration::OutsideDomain);
+pub(crate) fn tan<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::entire_with(Decoration::OutsideDomain);
     }
-    if x.terms.is_empty() {
-        let (l, h) = Tan.eval(x.x0);
-        return Affine::from_bounds(l, h, x.dec);
+    if x.is_point() {
+        let (l, h) = Tan.eval(x.center());
+        return F::from_bounds(l, h, x.dec());
     }
     let (a, b) = x.lo_hi();
     // Poles at t = x/pi - 1/2 integer.
     let ta = sub_lo(div_pi(a).0, 0.5);
     let tb = sub_hi(div_pi(b).1, 0.5);
     if sub_hi(tb, ta).is_nan() || sub_hi(tb, ta) >= 1.0 || ta.ceil() <= tb.floor() {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     // The branch: t in (k - 1, k), inflection at x = k pi.
     let k = ta.floor() + 1.0;
     let pieces = split(&Tan, a, b, Shape::Concave, &[mul_pi(k)]);
-    approximate(x, &Tan, &pieces, None, x.dec)
+    approximate(x, &Tan, &pieces, None, x.dec())
 }
 
 /// `asin` (`sign = 1`) or `acos` (`sign = -1`) on `[-1, 1]`: `asin` is concave
@@ -290,29 +290,29 @@ impl Curve for ArcSin {
 }
 
 /// `asin` or `acos` of `x` over its part in `[-1, 1]`.
-fn arcsin(x: &Affine, sign: f64) -> Affine {
+fn arcsin<F: Form>(x: &F, sign: f64) -> F {
     let curve = ArcSin { sign };
     let full = if sign > 0.0 {
         (-HALF_PI_HI, HALF_PI_HI)
     } else {
         (0.0, PI_HI)
     };
-    if x.entire {
-        return Affine::from_bounds(full.0, full.1, Decoration::OutsideDomain);
+    if x.is_entire() {
+        return F::from_bounds(full.0, full.1, Decoration::OutsideDomain);
     }
     let (a, b) = x.lo_hi();
     if b < -1.0 || a > 1.0 {
-        return Affine::entire_with(Decoration::OutsideDomain);
+        return F::entire_with(Decoration::OutsideDomain);
     }
     let dec = if a < -1.0 || b > 1.0 {
         Decoration::OutsideDomain
     } else {
-        x.dec
+        x.dec()
     };
     let (a, b) = (a.max(-1.0), b.min(1.0));
-    if x.terms.is_empty() || a == b {
+    if x.is_point() || a == b {
         let (l, h) = curve.eval(a);
-        return Affine::from_bounds(l, h, dec);
+        return F::from_bounds(l, h, dec);
     }
     let below = if sign > 0.0 {
         Shape::Concave
@@ -338,12 +338,12 @@ fn flip(s: Shape) -> Shape {
 }
 
 /// `asin(x)`.
-pub(crate) fn asin(x: &Affine) -> Affine {
+pub(crate) fn asin<F: Form>(x: &F) -> F {
     arcsin(x, 1.0)
 }
 
 /// `acos(x)`.
-pub(crate) fn acos(x: &Affine) -> Affine {
+pub(crate) fn acos<F: Form>(x: &F) -> F {
     arcsin(x, -1.0)
 }
 
@@ -377,13 +377,13 @@ impl Curve for Atan {
 }
 
 /// `atan(x)`.
-pub(crate) fn atan(x: &Affine) -> Affine {
-    if x.entire {
-        return Affine::from_bounds(-HALF_PI_HI, HALF_PI_HI, x.dec);
+pub(crate) fn atan<F: Form>(x: &F) -> F {
+    if x.is_entire() {
+        return F::from_bounds(-HALF_PI_HI, HALF_PI_HI, x.dec());
     }
-    if x.terms.is_empty() {
-        let (l, h) = Atan.eval(x.x0);
-        return Affine::from_bounds(l, h, x.dec);
+    if x.is_point() {
+        let (l, h) = Atan.eval(x.center());
+        return F::from_bounds(l, h, x.dec());
     }
     let (a, b) = x.lo_hi();
     let pieces = if a >= 0.0 {
@@ -393,7 +393,7 @@ pub(crate) fn atan(x: &Affine) -> Affine {
     } else {
         split(&Atan, a, b, Shape::Convex, &[(0.0, 0.0)])
     };
-    approximate(x, &Atan, &pieces, None, x.dec)
+    approximate(x, &Atan, &pieces, None, x.dec())
 }
 
 /// `atan2(y, x)`, the angle of the point `(x, y)` in `(-pi, pi]`:
@@ -401,16 +401,16 @@ pub(crate) fn atan(x: &Affine) -> Affine {
 /// `pi + atan(y/x)` for `x < 0 <= y`. Where the box crosses the branch cut
 /// (`x < 0`, `y` of both signs) the result is `[-pi, pi]`; where it holds the
 /// origin (`atan2(0, 0)` is undefined) it is `[-pi, pi]` decorated.
-pub(crate) fn atan2(y: &Affine, x: &Affine) -> Affine {
-    let dec = y.dec.combine(x.dec);
-    let full = |d: Decoration| Affine::from_bounds(-PI_HI, PI_HI, d);
-    if x.entire || y.entire {
+pub(crate) fn atan2<F: Form>(y: &F, x: &F) -> F {
+    let dec = y.dec().combine(x.dec());
+    let full = |d: Decoration| F::from_bounds(-PI_HI, PI_HI, d);
+    if x.is_entire() || y.is_entire() {
         return full(Decoration::OutsideDomain);
     }
     let (xl, xh) = x.lo_hi();
     let (yl, yh) = y.lo_hi();
-    let with = |r: Affine| {
-        let d = dec.combine(r.dec);
+    let with = |r: F| {
+        let d = dec.combine(r.dec());
         r.with_decoration(d)
     };
     if xl > 0.0 {
@@ -443,6 +443,7 @@ mod tests {
     use super::super::arith::{add, sqr};
     use super::super::testkit::*;
     use super::*;
+    use crate::affine::Affine;
     use crate::Interval;
 
     fn each_range(mut f: impl FnMut(&Affine)) {

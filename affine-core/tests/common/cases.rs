@@ -7,7 +7,7 @@
 //! whether every finite component of a point result lies in the matching
 //! enclosure.
 
-use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Scalar};
+use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Raa, Scalar, Slot};
 
 /// What `check` may skip or forgive at one sample.
 #[derive(Clone, Copy, Debug)]
@@ -210,6 +210,45 @@ impl Case for Affine {
     }
     fn input(lo: f64, hi: f64) -> Self {
         Affine::from_range(lo, hi)
+    }
+    fn point(lo: f64, hi: f64, t: f64) -> f64 {
+        at(lo, hi, t)
+    }
+    fn check(&self, p: &f64, tol: &Tolerance) -> Result<(), String> {
+        check_component(self, *p, 0, tol)
+    }
+}
+
+std::thread_local! {
+    static RAA_INPUTS: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+}
+
+/// The fixed-size form: successive inputs take the `u` slot, the `v` slot,
+/// then seven uncorrelated ones (the error term), cyclically, so that any nine
+/// consecutive inputs (a ternary operation on divided-difference triples)
+/// are independent and both slots' arithmetic is exercised.
+impl Case for Raa {
+    type Point = f64;
+    const NAME: &'static str = "Raa";
+    type Exact = Interval;
+    fn exact(lo: f64, hi: f64, t: f64) -> Interval {
+        Interval::point(at(lo, hi, t))
+    }
+    fn confirm(&self, q: &Interval, tol: &Tolerance) -> Result<(), String> {
+        confirm_component(self, q, 0, tol)
+    }
+    fn input(lo: f64, hi: f64) -> Self {
+        let k = RAA_INPUTS.with(|c| {
+            let k = c.get();
+            c.set((k + 1) % 9);
+            k
+        });
+        let slot = match k {
+            0 => Some(Slot::U),
+            1 => Some(Slot::V),
+            _ => None,
+        };
+        Raa::try_input(slot, lo, hi).expect("a valid range")
     }
     fn point(lo: f64, hi: f64, t: f64) -> f64 {
         at(lo, hi, t)

@@ -9,7 +9,7 @@
 use super::cases::{at, Case, Tolerance};
 use super::ops::{Bin, Tern, Un};
 use affine_core::affine::Symbol;
-use affine_core::{Affine, Decoration, Interval, Scalar};
+use affine_core::{Affine, Decoration, Interval, Raa, Scalar};
 
 /// An expression in two variables `x` and `y`.
 #[derive(Clone, Debug, PartialEq)]
@@ -201,6 +201,56 @@ pub fn affine_assignments(
             if in_domain && (q.hi() < lo || hi < q.lo()) {
                 return Err(format!(
                     "Affine symbols: {e:?} on x={x:?} y={y:?} at e=({ex}, {ey}): f64 {want:e} vs {value:e} +- {slack:e}, exact point enclosure {q:?}"
+                ));
+            }
+            oracle_misses += 1;
+        }
+    }
+    Ok(oracle_misses)
+}
+
+/// [`affine_assignments`] for the fixed-size form: `x` in the `u` slot, `y` in
+/// the `v` slot; at random points of the box the f64 value must lie within
+/// `x0 + xu eu + xv ev +- err` at the slots' values for that point.
+pub fn raa_assignments(
+    e: &Expr,
+    x: (f64, f64),
+    y: (f64, f64),
+    seed: u64,
+    n: usize,
+) -> Result<usize, String> {
+    let (ax, ay) = (Raa::from_range_u(x.0, x.1), Raa::from_range_v(y.0, y.1));
+    let r = e.eval(&ax, &ay);
+    if r.is_entire() {
+        return Ok(0);
+    }
+    let slot = |a: &Raa, c: f64, p: f64| {
+        if c == 0.0 {
+            0.0
+        } else {
+            ((p - a.center()) / c).clamp(-1.0, 1.0)
+        }
+    };
+    let mut state = seed | 1;
+    let mut oracle_misses = 0;
+    for _ in 0..n {
+        let px = at(x.0, x.1, (uniform(&mut state) + 1.0) / 2.0);
+        let py = at(y.0, y.1, (uniform(&mut state) + 1.0) / 2.0);
+        let (eu, ev) = (slot(&ax, ax.coeff_u(), px), slot(&ay, ay.coeff_v(), py));
+        let Some(want) = e.eval_point(&px, &py).filter(|w: &f64| w.is_finite()) else {
+            continue;
+        };
+        let value = r.center() + r.coeff_u() * eu + r.coeff_v() * ev;
+        let slack = r.err();
+        let size = r.coeff_u().abs() + r.coeff_v().abs() + r.err();
+        let tol = 1e-9 * (value.abs() + size + r.center().abs()) + 1e-300;
+        if (want - value).abs() > slack + tol {
+            let q = e.eval(&Interval::point(px), &Interval::point(py)).bounds();
+            let (lo, hi) = (value - slack - tol, value + slack + tol);
+            let in_domain = q.decoration() == Decoration::Defined;
+            if in_domain && (q.hi() < lo || hi < q.lo()) {
+                return Err(format!(
+                    "Raa slots: {e:?} on x={x:?} y={y:?} at e=({eu}, {ev}): f64 {want:e} vs {value:e} +- {slack:e}, exact point enclosure {q:?}"
                 ));
             }
             oracle_misses += 1;

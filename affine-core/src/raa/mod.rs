@@ -1,0 +1,341 @@
+//! [`Raa`]: a fixed-size affine form, `x0 + xu eu + xv ev + err e_x`, `Copy`
+//! and without heap or thread-local state.
+//!
+//! The *reduced affine arithmetic* of Knoll et al. (2009) specialised to a
+//! bake's two inputs: the symbols `eu`, `ev` of the parameters `u` and `v` of
+//! the region have fixed slots, so every value keeps its first-order
+//! correlation with the point of the surface, and everything else (the
+//! approximation errors of nonlinear operations, rounding, inputs that are
+//! not `u` or `v`) is one non-negative error term `err` whose symbol `e_x` is
+//! private to the value: two values' error terms are treated as independent,
+//! which is always sound (their true correlation is one of the cases
+//! covered) but loses the cancellation `x - x = 0` of the error part.
+//!
+//! Against the sparse [`Affine`](crate::Affine) (up to 16 symbols, a fresh
+//! one minted by every inexact operation) it gives up the correlations
+//! between intermediate approximation errors; in exchange every operation is
+//! a handful of flops on five words, and no symbol is ever minted. A bake
+//! uses both: this carrier on every texel, the sparse form where this one
+//! misses the threshold (the *cascade* of `affine_shaders::bake`).
+//!
+//! # Rigour
+//! Exactly as [`Affine`](crate::Affine): every coefficient is computed in
+//! round-to-nearest and its rounding error (the TwoSum remainder of sums,
+//! `u |p| + eta` for products and quotients) is added, rounded up, to `err`;
+//! the approximations of nonlinear functions are the same code as the sparse
+//! form's (`affine/approx.rs` and its users, generic over the form), so the
+//! same Chebyshev, min-range and range choices, the same domains and
+//! decorations. The bounds `x0 -+ (|xu| + |xv| + err)` are rounded outward.
+//! A result that would not be finite is the entire form; nothing is ever NaN.
+//!
+//! ```
+//! use affine_core::{Raa, Scalar};
+//! let u = Raa::from_range_u(0.25, 0.5);
+//! let v = Raa::from_range_v(0.0, 1.0);
+//! // u - u is exactly 0: the input slots cancel.
+//! assert_eq!((u - u).bounds().width(), 0.0);
+//! // u (1 - u) over [0.25, 0.5] is [0.1875, 0.25]; intervals give [0.125, 0.375].
+//! let b = (u * u.rsub_f32(1.0)).bounds();
+//! assert!(b.lo() <= 0.1875 && b.hi() >= 0.25 && b.width() < 0.1);
+//! // An uncorrelated value only has the error term.
+//! let w = Raa::from_range(2.0, 3.0);
+//! assert_eq!((w.coeff_u(), w.coeff_v(), w.err()), (0.0, 0.0, 0.5));
+//! # let _ = v;
+//! ```
+
+use core::fmt;
+
+use crate::affine::eft::{add_hi, sub_hi, sub_lo};
+use crate::interval::{Decoration, Interval, IntervalError};
+
+mod arith;
+mod ops;
+mod scalar_impl;
+
+/// Which input slot a range enters: the region's `u` or `v` parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Slot {
+    /// The `eu` slot.
+    U,
+    /// The `ev` slot.
+    V,
+}
+
+/// A fixed-size affine form `x0 + xu eu + xv ev + err e_x` (see the
+/// [module documentation](self)), or the entire form, with a [`Decoration`].
+#[derive(Clone, Copy, PartialEq)]
+pub struct Raa {
+    /// The centre (finite; 0 for the entire form).
+    pub(crate) x0: f64,
+    /// The coefficient of the `u` input's symbol.
+    pub(crate) u: f64,
+    /// The coefficient of the `v` input's symbol.
+    pub(crate) v: f64,
+    /// The accumulated error: non-negative, the coefficient of a symbol private to this value.
+    pub(crate) err: f64,
+    /// Whether this is the entire form.
+    pub(crate) entire: bool,
+    /// Whether every operation so far saw only inputs inside its domain.
+    pub(crate) dec: Decoration,
+}
+
+impl Raa {
+    /// The exact constant `c`; a non-finite `c` gives the entire form decorated
+    /// [`Decoration::OutsideDomain`].
+    #[inline]
+    pub fn constant(c: f64) -> Raa {
+        if c.is_finite() {
+            Raa::parts(c, 0.0, 0.0, 0.0, Decoration::Defined)
+        } else {
+            Raa::entire_with(Decoration::OutsideDomain)
+        }
+    }
+
+    /// The entire form: any real number.
+    #[inline]
+    pub fn entire() -> Raa {
+        Raa::entire_with(Decoration::Defined)
+    }
+
+    #[inline(always)]
+    pub(crate) fn entire_with(dec: Decoration) -> Raa {
+        Raa {
+            x0: 0.0,
+            u: 0.0,
+            v: 0.0,
+            err: 0.0,
+            entire: true,
+            dec,
+        }
+    }
+
+    /// The form with these parts, or the entire form if one is not finite
+    /// (an overflow or a NaN from an infinite intermediate).
+    #[inline(always)]
+    pub(crate) fn parts(x0: f64, u: f64, v: f64, err: f64, dec: Decoration) -> Raa {
+        debug_assert!(err >= 0.0 || err.is_nan(), "negative error {err}");
+        if x0.is_finite() && u.is_finite() && v.is_finite() && err.is_finite() {
+            Raa {
+                x0,
+                u,
+                v,
+                err,
+                entire: false,
+                dec,
+            }
+        } else {
+            Raa::entire_with(dec)
+        }
+    }
+
+    /// `[lo, hi]` as `mid + rad e` in `slot` (`None`: the error term), or the
+    /// entire form for an infinite end. `lo <= hi`, not NaN.
+    pub(crate) fn from_bounds_in(lo: f64, hi: f64, dec: Decoration, slot: Option<Slot>) -> Raa {
+        debug_assert!(lo <= hi, "from_bounds({lo}, {hi})");
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Raa::entire_with(dec);
+        }
+        if lo == hi {
+            return Raa::parts(lo, 0.0, 0.0, 0.0, dec);
+        }
+        // mid is rounded; rad bounds the distance to both ends, so
+        // mid +- rad still covers [lo, hi] (and is exactly it when representable).
+        let mid = 0.5 * lo + 0.5 * hi;
+        let rad = sub_hi(hi, mid).max(sub_hi(mid, lo));
+        match slot {
+            Some(Slot::U) => Raa::parts(mid, rad, 0.0, 0.0, dec),
+            Some(Slot::V) => Raa::parts(mid, 0.0, rad, 0.0, dec),
+            None => Raa::parts(mid, 0.0, 0.0, rad, dec),
+        }
+    }
+
+    /// The input `u` over `[lo, hi]`: `mid + rad eu`.
+    ///
+    /// # Panics
+    /// As [`Interval::new`]: a NaN end, `lo > hi`, `lo = +inf` or `hi = -inf`.
+    #[track_caller]
+    pub fn from_range_u(lo: f64, hi: f64) -> Raa {
+        Raa::input(Slot::U, lo, hi)
+    }
+
+    /// The input `v` over `[lo, hi]`: `mid + rad ev`.
+    ///
+    /// # Panics
+    /// As [`Raa::from_range_u`].
+    #[track_caller]
+    pub fn from_range_v(lo: f64, hi: f64) -> Raa {
+        Raa::input(Slot::V, lo, hi)
+    }
+
+    /// The input of `slot` over `[lo, hi]`.
+    ///
+    /// # Panics
+    /// As [`Raa::from_range_u`]; [`Raa::try_input`] returns the error instead.
+    #[track_caller]
+    pub fn input(slot: Slot, lo: f64, hi: f64) -> Raa {
+        match Raa::try_input(Some(slot), lo, hi) {
+            Ok(x) => x,
+            Err(e) => panic!("Raa::input({slot:?}, {lo}, {hi}): {e}"),
+        }
+    }
+
+    /// `[lo, hi]` in `slot` (`None`: uncorrelated, in the error term), or why
+    /// `[lo, hi]` is not a range of reals.
+    ///
+    /// ```
+    /// use affine_core::{IntervalError, Raa};
+    /// assert_eq!(Raa::try_input(None, 1.0, 0.0).err(), Some(IntervalError::Reversed));
+    /// ```
+    pub fn try_input(slot: Option<Slot>, lo: f64, hi: f64) -> Result<Raa, IntervalError> {
+        let iv = Interval::try_new(lo, hi)?;
+        Ok(Raa::from_bounds_in(
+            iv.lo(),
+            iv.hi(),
+            Decoration::Defined,
+            slot,
+        ))
+    }
+
+    /// A value over `[lo, hi]` correlated with nothing (the error term only).
+    ///
+    /// # Panics
+    /// As [`Raa::from_range_u`].
+    #[track_caller]
+    pub fn from_range(lo: f64, hi: f64) -> Raa {
+        match Raa::try_input(None, lo, hi) {
+            Ok(x) => x,
+            Err(e) => panic!("Raa::from_range({lo}, {hi}): {e}"),
+        }
+    }
+
+    /// The interval as an uncorrelated form, with its decoration.
+    pub fn from_interval(iv: Interval) -> Raa {
+        Raa::from_bounds_in(iv.lo(), iv.hi(), iv.decoration(), None)
+    }
+
+    /// The centre `x0` (0 for the entire form).
+    #[inline]
+    pub fn center(&self) -> f64 {
+        self.x0
+    }
+
+    /// The coefficient of the `u` input's symbol.
+    #[inline]
+    pub fn coeff_u(&self) -> f64 {
+        self.u
+    }
+
+    /// The coefficient of the `v` input's symbol.
+    #[inline]
+    pub fn coeff_v(&self) -> f64 {
+        self.v
+    }
+
+    /// The error term: the part correlated with neither input.
+    #[inline]
+    pub fn err(&self) -> f64 {
+        self.err
+    }
+
+    /// Whether this is the entire form.
+    #[inline]
+    pub fn is_entire(&self) -> bool {
+        self.entire
+    }
+
+    /// Whether the form is a constant (no term) or entire.
+    #[inline]
+    pub fn is_point(&self) -> bool {
+        self.u == 0.0 && self.v == 0.0 && self.err == 0.0
+    }
+
+    /// The decoration.
+    #[inline]
+    pub fn decoration(&self) -> Decoration {
+        self.dec
+    }
+
+    /// This form with decoration `dec`.
+    #[inline]
+    pub fn with_decoration(mut self, dec: Decoration) -> Raa {
+        self.dec = dec;
+        self
+    }
+
+    /// The radius `|xu| + |xv| + err`, rounded up (infinite for the entire form).
+    #[inline]
+    pub fn radius(&self) -> f64 {
+        if self.entire {
+            return f64::INFINITY;
+        }
+        add_hi(add_hi(self.u.abs(), self.v.abs()), self.err)
+    }
+
+    /// The guaranteed enclosure `[x0 - r, x0 + r]`, rounded outward.
+    #[inline]
+    pub fn bounds(&self) -> Interval {
+        if self.entire {
+            return Interval::entire().with_decoration(self.dec);
+        }
+        let (lo, hi) = self.lo_hi();
+        Interval::raw(lo, hi, self.dec)
+    }
+
+    #[inline]
+    pub(crate) fn lo_hi(&self) -> (f64, f64) {
+        if self.entire {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let r = self.radius();
+        (sub_lo(self.x0, r), add_hi(self.x0, r))
+    }
+}
+
+impl fmt::Debug for Raa {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.entire {
+            write!(f, "Raa(entire)")?;
+        } else {
+            write!(
+                f,
+                "Raa({:?} {:+?}*eu {:+?}*ev +- {:?})",
+                self.x0, self.u, self.v, self.err
+            )?;
+        }
+        if self.dec != Decoration::Defined {
+            write!(f, "_{:?}", self.dec)?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for Raa {
+    /// Shows the bounds, like [`Interval`]'s `Display`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&self.bounds(), f)
+    }
+}
+
+impl Default for Raa {
+    /// The constant 0.
+    fn default() -> Raa {
+        Raa::constant(0.0)
+    }
+}
+
+impl From<f64> for Raa {
+    /// [`Raa::constant`].
+    fn from(c: f64) -> Raa {
+        Raa::constant(c)
+    }
+}
+
+impl From<Interval> for Raa {
+    /// [`Raa::from_interval`].
+    fn from(iv: Interval) -> Raa {
+        Raa::from_interval(iv)
+    }
+}
+
+#[cfg(test)]
+mod tests;
