@@ -1,6 +1,7 @@
 //! Cost per texel of every classic shader on `Scene::default()`: one `f32` point
-//! sample, an interval texel, an affine texel, and for the derivative shaders the
-//! affine texel with each derivative carrier (`Deriv`, `Grad`).
+//! sample, an interval texel, an affine texel, a fixed-size (`raa`) texel, and for
+//! the derivative shaders the affine and raa texels with each derivative carrier
+//! (`Deriv`, `Grad`).
 //!
 //! `cargo bench --bench texel`. Each iteration shades the 16 fixed texels of
 //! `common::regions` (texels of 1/512 on the sphere); criterion reports the time
@@ -45,13 +46,29 @@ fn texels(c: &mut Criterion) {
                     .sum::<f64>()
             })
         });
+        g.bench_function("raa", |b| {
+            b.iter(|| {
+                regions
+                    .iter()
+                    .map(|r| common::raa(&scene, sh, black_box(r)))
+                    .sum::<f64>()
+            })
+        });
         for (label, twin) in common::carrier_variants(e) {
             let tw = twin.as_ref();
-            g.bench_function(label, |b| {
+            g.bench_function(label.clone(), |b| {
                 b.iter(|| {
                     regions
                         .iter()
                         .map(|r| common::affine(&scene, tw, black_box(r)))
+                        .sum::<f64>()
+                })
+            });
+            g.bench_function(label.replace("affine", "raa"), |b| {
+                b.iter(|| {
+                    regions
+                        .iter()
+                        .map(|r| common::raa(&scene, tw, black_box(r)))
                         .sum::<f64>()
                 })
             });

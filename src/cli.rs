@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
-//! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine]
+//! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine|raa|cascade]
 //!                            [--threshold E] [--rate R] [--check K] [--threads T] [--out DIR]
 //! affine-shaders compare SHADER|all [--size N] [--report FILE]
 //! affine-shaders list
@@ -43,8 +43,8 @@ enum Command {
         /// Texels per side.
         #[arg(long, default_value = "512", allow_negative_numbers = true)]
         size: String,
-        /// point, mc:K (K random samples), interval or affine.
-        #[arg(long, default_value = "affine")]
+        /// point, mc:K (K random samples), interval, affine, raa (fixed-size affine) or cascade (raa, then affine where raa misses the threshold).
+        #[arg(long, default_value = "cascade")]
         method: String,
         /// Hierarchical mode: subdivide cells whose error is not below E.
         #[arg(long, allow_negative_numbers = true)]

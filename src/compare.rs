@@ -87,6 +87,12 @@ pub enum Kind {
     Hierarchical,
     /// Affine arithmetic (default cap) with this derivative carrier (`"Deriv"` / `"Grad"`).
     Carrier(&'static str),
+    /// The fixed-size affine form.
+    Raa,
+    /// The fixed-size form with this derivative carrier (`"Deriv"` / `"Grad"`).
+    RaaCarrier(&'static str),
+    /// The cascade (the default bake): `raa`, then `affine` where `raa` misses 0.01.
+    Cascade,
 }
 
 impl Kind {
@@ -101,6 +107,9 @@ impl Kind {
             Kind::Affine(n) => format!("affine, cap {n}"),
             Kind::Hierarchical => format!("affine, hier. {HIER_THRESHOLD}"),
             Kind::Carrier(c) => format!("affine, {c}"),
+            Kind::Raa => "raa".into(),
+            Kind::RaaCarrier(c) => format!("raa, {c}"),
+            Kind::Cascade => "cascade (default)".into(),
         }
     }
 
@@ -126,8 +135,11 @@ pub fn variants(name: &str) -> Vec<Kind> {
     v.push(Kind::Interval);
     v.extend([8, DEFAULT_MAX_TERMS, 32, 0].map(Kind::Affine));
     v.push(Kind::Hierarchical);
+    v.push(Kind::Raa);
+    v.push(Kind::Cascade);
     if carriers(name).is_some() {
         v.extend(["Deriv", "Grad"].map(Kind::Carrier));
+        v.extend(["Deriv", "Grad"].map(Kind::RaaCarrier));
     }
     v
 }
@@ -274,9 +286,11 @@ pub fn compare(entry: &Entry, size: u32, progress: bool) -> Report {
             Kind::Affine(n) => (Method::Affine, None, n),
             Kind::Hierarchical => (Method::Affine, Some(HIER_THRESHOLD), DEFAULT_MAX_TERMS),
             Kind::Carrier(_) => (Method::Affine, None, DEFAULT_MAX_TERMS),
+            Kind::Raa | Kind::RaaCarrier(_) => (Method::Raa, None, DEFAULT_MAX_TERMS),
+            Kind::Cascade => (Method::Cascade, None, DEFAULT_MAX_TERMS),
         };
         let sh: &dyn DynShader = match (kind, &pair) {
-            (Kind::Carrier(c), Some(p)) => p
+            (Kind::Carrier(c) | Kind::RaaCarrier(c), Some(p)) => p
                 .iter()
                 .find(|(name, _)| *name == c)
                 .map_or(shader.as_ref(), |(_, s)| s.as_ref()),
@@ -358,27 +372,28 @@ pub fn table(r: &Report) -> String {
 /// the issue's targets name.
 pub fn summary(reports: &[Report]) -> String {
     let mut s = String::from(
-        "| shader | point us | mc:256 us | interval us | affine us | affine / point | mc:256 / affine | affine sound | mc:256 missed |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| shader | point us | mc:256 us | interval us | affine us | raa us | cascade us | raa / point | affine / point | mc:256 / cascade | mc:256 / affine | cascade sound | mc:256 missed |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in reports {
         let t = |k: Kind| r.row(k).map_or(f64::NAN, |x| x.micros_per_texel);
-        let (p, mc, i, a) = (
+        let (p, mc, i, a, f, c) = (
             t(Kind::Point),
             t(Kind::MonteCarlo(256)),
             t(Kind::Interval),
             t(Kind::Affine(DEFAULT_MAX_TERMS)),
+            t(Kind::Raa),
+            t(Kind::Cascade),
         );
         let _ = writeln!(
             s,
-            "| {} | {p:.2} | {mc:.2} | {i:.2} | {a:.2} | {:.1}x | {:.2}x | {} | {} |",
+            "| {} | {p:.2} | {mc:.2} | {i:.2} | {a:.2} | {f:.2} | {c:.2} | {:.1}x | {:.1}x | {:.2}x | {:.2}x | {} | {} |",
             r.shader,
+            f / p,
             a / p,
+            mc / c,
             mc / a,
-            opt(
-                r.row(Kind::Affine(DEFAULT_MAX_TERMS)).and_then(|x| x.sound),
-                6
-            ),
+            opt(r.row(Kind::Cascade).and_then(|x| x.sound), 6),
             opt(r.row(Kind::MonteCarlo(256)).and_then(|x| x.missed), 3),
         );
     }
@@ -522,6 +537,8 @@ fn colour(k: Kind) -> RGBColor {
         Kind::Affine(_) => RGBColor(20, 150, 60),
         Kind::Hierarchical => RGBColor(140, 50, 170),
         Kind::Carrier(_) => RGBColor(230, 130, 0),
+        Kind::Raa | Kind::RaaCarrier(_) => RGBColor(0, 170, 190),
+        Kind::Cascade => RGBColor(0, 0, 0),
     }
 }
 
@@ -535,6 +552,9 @@ fn short(k: Kind) -> String {
         Kind::Affine(n) => format!("aa {n}"),
         Kind::Hierarchical => "hier".into(),
         Kind::Carrier(c) => c.to_lowercase(),
+        Kind::Raa => "raa".into(),
+        Kind::RaaCarrier(c) => format!("raa {}", c.to_lowercase()),
+        Kind::Cascade => "cascade".into(),
     }
 }
 
@@ -685,6 +705,8 @@ pub fn plot(r: &Report) -> Canvas {
         ("affine caps", Kind::Affine(0)),
         ("hierarchical", Kind::Hierarchical),
         ("Deriv / Grad", Kind::Carrier("")),
+        ("raa (fixed-size)", Kind::Raa),
+        ("cascade (default)", Kind::Cascade),
     ];
     for (n, (s, k)) in legend.iter().enumerate() {
         let (x, y) = (W as i64 - 215, top as i64 + 8 + 12 * n as i64);

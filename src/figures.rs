@@ -89,7 +89,7 @@ pub const FIGURES: [Figure; 6] = [
 pub fn figure_options(fig: &Figure, size: u32, progress: bool) -> BakeOptions {
     BakeOptions {
         size,
-        method: Method::Affine,
+        method: Method::Cascade,
         rate: fig.rate,
         progress,
         ..BakeOptions::default()

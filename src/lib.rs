@@ -48,7 +48,7 @@ pub use surface::{SceneSurface, Sphere};
 pub use shaders_stdlib as __rt;
 
 pub use affine_core::affine::Affine;
-pub use affine_core::{Color, Deriv, Grad, Interval, Scalar, Vec3};
+pub use affine_core::{Color, Deriv, Grad, Interval, Raa, Scalar, Slot, Vec3};
 pub use shaders_stdlib::{
     shade, shader, DynShader, Globals, Lights, Needs, Plane, Real, Shaded, Shader,
 };
@@ -59,7 +59,7 @@ pub mod prelude {
     pub use crate::scene::Scene;
     pub use crate::surface::Sphere;
     pub use affine_core::affine::Affine;
-    pub use affine_core::{Color, Deriv, Grad, Interval, Scalar, Vec3};
+    pub use affine_core::{Color, Deriv, Grad, Interval, Raa, Scalar, Vec3};
     pub use shaders_stdlib::{
         shade, shader, DynShader, GlobalSet, Globals, Light, Lights, Needs, Plane, Real,
         ShadeInput, Shaded, Shader, Surface,

@@ -1,6 +1,6 @@
 //! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
 
-use affine_core::{affine::Affine, Interval};
+use affine_core::{affine::Affine, Interval, Raa, Slot};
 use shaders_stdlib::{
     add_lights, shade, DerivKind, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader,
     Surface,
@@ -43,10 +43,17 @@ impl Default for Scene {
 }
 
 /// Number types a region of the parameter square can be given in: [`Interval`]
-/// (the range itself) and [`Affine`] (`mid + rad*e` with a fresh symbol `e`).
+/// (the range itself), [`Affine`] (`mid + rad*e` with a fresh symbol `e`) and
+/// [`Raa`] (`mid + rad*eu` in its `u` slot, `ev` for `v`).
 pub trait Region: DynEval {
     /// The parameter range `[lo, hi]` as a value of this type (`lo <= hi`, finite).
     fn over(lo: f64, hi: f64) -> Self;
+    /// The range of the region's `u` (`Slot::U`) or `v` parameter: [`Region::over`]
+    /// except for [`Raa`], which keeps the two in their fixed slots.
+    fn over_slot(slot: Slot, lo: f64, hi: f64) -> Self {
+        let _ = slot;
+        Self::over(lo, hi)
+    }
 }
 
 impl Region for Interval {
@@ -61,8 +68,17 @@ impl Region for Affine {
     }
 }
 
+impl Region for Raa {
+    fn over(lo: f64, hi: f64) -> Raa {
+        Raa::from_range(lo, hi)
+    }
+    fn over_slot(slot: Slot, lo: f64, hi: f64) -> Raa {
+        Raa::input(slot, lo, hi)
+    }
+}
+
 /// The number types a type-erased shader ([`DynShader`]) runs on: `f32`, `f64`,
-/// [`Interval`] and [`Affine`].
+/// [`Interval`], [`Affine`] and [`Raa`].
 pub trait DynEval: Real {
     /// Whether values of this type are ranges (interval, affine) rather than points.
     const RANGE: bool;
@@ -110,6 +126,16 @@ impl DynEval for Affine {
     }
     fn enclose(lo: f64, hi: f64) -> Affine {
         Affine::from_range(lo, hi)
+    }
+}
+
+impl DynEval for Raa {
+    const RANGE: bool = true;
+    fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Raa>) -> Shaded<Raa> {
+        shader.shade_raa(input)
+    }
+    fn enclose(lo: f64, hi: f64) -> Raa {
+        Raa::from_range(lo, hi)
     }
 }
 
@@ -206,8 +232,8 @@ impl Scene {
         [t0, t1]: [f32; 2],
     ) -> Shaded<S> {
         let (du, dv) = (step_of(s0, s1, self.step), step_of(t0, t1, self.step));
-        let u = S::over(s0 as f64, s1 as f64);
-        let v = S::over(t0 as f64, t1 as f64);
+        let u = S::over_slot(Slot::U, s0 as f64, s1 as f64);
+        let v = S::over_slot(Slot::V, t0 as f64, t1 as f64);
         shader.shade(&self.input(&u, &v, du, dv, Sh::NEEDS))
     }
 

@@ -268,7 +268,7 @@ fn point_and_monte_carlo_are_estimates() {
 
 #[test]
 fn methods_parse_and_print() {
-    for s in ["point", "mc:16", "interval", "affine"] {
+    for s in ["point", "mc:16", "interval", "affine", "raa", "cascade"] {
         assert_eq!(s.parse::<Method>().unwrap().to_string(), s);
     }
     for s in ["mc:0", "mc:", "mc:x", "affine2", "", "mc:70000"] {
@@ -282,5 +282,8 @@ fn methods_parse_and_print() {
     assert!(o.validate().is_err());
     o.threshold = Some(0.1);
     o.method = Method::Point;
-    assert!(o.validate().unwrap_err().contains("interval or affine"));
+    assert!(o
+        .validate()
+        .unwrap_err()
+        .contains("interval, affine, raa or cascade"));
 }

@@ -119,7 +119,7 @@ fn bad_thresholds() {
             "--out",
             "o",
         ],
-        &["interval or affine"],
+        &["interval, affine, raa or cascade"],
     );
 }
 

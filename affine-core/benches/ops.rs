@@ -9,7 +9,7 @@
 
 use std::hint::black_box;
 
-use affine_core::{affine, Affine, Deriv, Grad, Interval, Scalar};
+use affine_core::{affine, Affine, Deriv, Grad, Interval, Raa, Scalar};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 /// The chain the issue names: mul, add, sqrt, mul, div.
@@ -19,6 +19,40 @@ fn chain<S: Scalar>(x: &S, y: &S) -> S {
     let c = b.abs().sqrt();
     let d = c * y.clone();
     d / x.add_f32(4.0)
+}
+
+/// The fixed chain of the speed targets, on the inputs `u`, `v` of a texel:
+/// `x = 10u + 3v; y = sin(x) cos(7v) + sqrt(u^2 + v^2 + 1); z = exp(0.1 y) y - x u`.
+fn texel_chain<S: Scalar>(u: &S, v: &S) -> S {
+    let x = u.mul_f32(10.0) + v.mul_f32(3.0);
+    let y = x.sin() * v.mul_f32(7.0).cos() + (u.sqr() + v.sqr()).add_f32(1.0).sqrt();
+    y.mul_f32(0.1).exp() * y.clone() - x * u.clone()
+}
+
+/// [`texel_chain`] on a point and on a texel of 1/512 at `(0.3, 0.6)` on every
+/// range type: the ratios to the f64 point of BENCHMARKS.md.
+fn chains(c: &mut Criterion) {
+    let (u0, v0, w) = (0.3, 0.6, 1.0 / 512.0);
+    let mut g = c.benchmark_group("texel_chain");
+    g.bench_function("f64", |b| {
+        b.iter(|| texel_chain(black_box(&(u0 + 0.5 * w)), black_box(&(v0 + 0.5 * w))))
+    });
+    let (iu, iv) = (Interval::new(u0, u0 + w), Interval::new(v0, v0 + w));
+    g.bench_function("Interval", |b| {
+        b.iter(|| texel_chain(black_box(&iu), black_box(&iv)))
+    });
+    let (au, av) = (
+        Affine::from_range(u0, u0 + w),
+        Affine::from_range(v0, v0 + w),
+    );
+    g.bench_function("Affine", |b| {
+        b.iter(|| texel_chain(black_box(&au), black_box(&av)))
+    });
+    let (ru, rv) = (Raa::from_range_u(u0, u0 + w), Raa::from_range_v(v0, v0 + w));
+    g.bench_function("Raa", |b| {
+        b.iter(|| texel_chain(black_box(&ru), black_box(&rv)))
+    });
+    g.finish();
 }
 
 fn bench_type<S: Scalar>(c: &mut Criterion, name: &str, x: S, y: S) {
@@ -72,6 +106,14 @@ fn ops(c: &mut Criterion) {
     let dy = Deriv::new(y.clone(), y.add_f32(0.01), y.add_f32(0.02));
     bench_type(c, "Deriv<Affine2>", dx, dy);
     bench_type(c, "Grad<Affine2>", Grad::variable_u(x), Grad::variable_v(y));
+    let (rx, ry) = (
+        Raa::from_range_u(0.55, 0.65),
+        Raa::from_range_v(0.35, 0.45) + Raa::from_range_u(0.0, 0.01),
+    );
+    bench_type(c, "Raa", rx, ry);
+    let drx = Deriv::new(rx, rx.add_f32(0.01), rx.add_f32(0.02));
+    let dry = Deriv::new(ry, ry.add_f32(0.01), ry.add_f32(0.02));
+    bench_type(c, "Deriv<Raa>", drx, dry);
     affine::set_max_terms(16);
     let mut g = c.benchmark_group("term_count");
     for n in [2usize, 8, 16] {
@@ -108,7 +150,7 @@ fn inari_ops(c: &mut Criterion) {
 }
 
 #[cfg(feature = "compare-inari")]
-criterion_group!(benches, ops, inari_ops);
+criterion_group!(benches, ops, chains, inari_ops);
 #[cfg(not(feature = "compare-inari"))]
-criterion_group!(benches, ops);
+criterion_group!(benches, ops, chains);
 criterion_main!(benches);

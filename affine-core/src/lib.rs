@@ -24,6 +24,7 @@ pub mod round;
 mod scalar;
 
 pub mod affine;
+mod carrier;
 mod color;
 mod deriv;
 mod grad;
@@ -33,6 +34,7 @@ pub mod raa;
 mod vec3;
 
 pub use affine::Affine;
+pub use carrier::AffineCarrier;
 pub use color::Color;
 pub use deriv::{Deriv, Differential};
 pub use grad::Grad;

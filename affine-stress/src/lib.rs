@@ -3,7 +3,7 @@
 //! A byte string decodes ([`decode`]) into a random expression tree over every
 //! `Scalar` operation, an input box `x` by `y` and sample positions;
 //! [`check`] evaluates the tree on [`Interval`], [`Affine`],
-//! `Deriv<Affine>` and `Grad<Affine>` and returns a [`Violation`] if any
+//! `Deriv<Affine>`, `Grad<Affine>`, [`Raa`], `Deriv<Raa>` and `Grad<Raa>` and returns a [`Violation`] if any
 //! enclosure misses the f64 point value at a sample, or (Affine) the value at
 //! a random assignment of the input noise symbols, or if an evaluation
 //! panics. The same decoder serves the libFuzzer target (`fuzz/`, which feeds
@@ -33,8 +33,8 @@ pub mod ranges;
 use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use affine_core::{Affine, Deriv, Grad, Interval};
-use expr::{affine_assignments, contains_samples, Expr};
+use affine_core::{Affine, Deriv, Grad, Interval, Raa};
+use expr::{affine_assignments, contains_samples, raa_assignments, Expr};
 use ops::{BINARY, TERNARY, UNARY};
 
 /// Deepest tree [`decode`] builds.
@@ -255,13 +255,14 @@ fn guarded(
     }
 }
 
-/// Evaluate the case on the four carriers and check every enclosure.
+/// Evaluate the case on the seven carriers and check every enclosure.
 ///
-/// Interval, Affine, `Deriv<Affine>` and `Grad<Affine>` must hold the f64
+/// Interval, Affine, `Deriv<Affine>`, `Grad<Affine>`, Raa, `Deriv<Raa>` and
+/// `Grad<Raa>` must hold the f64
 /// (resp. `Deriv<f64>`, `Grad<f64>`) value at every sample position where
 /// every operation's input stayed in its domain, with no NaN or reversed
 /// bound; Affine must also hold it at [`ASSIGNMENTS`] random assignments of
-/// its input symbols. A miss counts as a violation only when the enclosure is
+/// its input symbols, and Raa at as many values of its `u` and `v` slots. A miss counts as a violation only when the enclosure is
 /// also disjoint from a rigorous enclosure of the exact value at that point
 /// (the tree on point intervals; see `expr::contains_samples`): a deep f64
 /// evaluation can be far off. A panic anywhere is a violation too.
@@ -282,6 +283,16 @@ pub fn check(input: &Input) -> Result<usize, Violation> {
     })?;
     misses += guarded(input, "Grad", || {
         contains_samples::<Grad<Affine>>(e, x, y, ts)
+    })?;
+    misses += guarded(input, "Raa", || contains_samples::<Raa>(e, x, y, ts))?;
+    misses += guarded(input, "Raa slots", || {
+        raa_assignments(e, x, y, input.seed, ASSIGNMENTS)
+    })?;
+    misses += guarded(input, "Deriv<Raa>", || {
+        contains_samples::<Deriv<Raa>>(e, x, y, ts)
+    })?;
+    misses += guarded(input, "Grad<Raa>", || {
+        contains_samples::<Grad<Raa>>(e, x, y, ts)
     })?;
     Ok(misses)
 }

@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use affine_shaders::compare::carriers;
 use affine_shaders::shaders_stdlib::shaders::{registry, Entry};
-use affine_shaders::{Affine, DynShader, Interval, Scene};
+use affine_shaders::{Affine, DynShader, Interval, Raa, Scene};
 use criterion::Criterion;
 
 /// The texture side the texel regions are cut from: texels of `1/512`, the
@@ -68,6 +68,19 @@ pub fn affine(scene: &Scene, shader: &dyn DynShader, (a, b): &([f64; 2], [f64; 2
     let v = Affine::from_range(b[0], b[1]);
     scene
         .shade_dyn::<Affine>(shader, &u, &v, step(), step())
+        .ci
+        .r
+        .bounds()
+        .width()
+}
+
+/// The fixed-size texel (inputs in the `u` and `v` slots, as the bake makes
+/// them); returns the width of `Ci.r`'s bounds.
+pub fn raa(scene: &Scene, shader: &dyn DynShader, (a, b): &([f64; 2], [f64; 2])) -> f64 {
+    let u = Raa::from_range_u(a[0], a[1]);
+    let v = Raa::from_range_v(b[0], b[1]);
+    scene
+        .shade_dyn::<Raa>(shader, &u, &v, step(), step())
         .ci
         .r
         .bounds()

@@ -36,4 +36,5 @@ pub use runtime::*;
 
 pub use affine_core::affine::Affine;
 pub use affine_core::{Color, Deriv, Differential, Grad, Interval, Scalar, Truth, Vec3};
+pub use affine_core::{Raa, Slot};
 pub use shader_macro::shader;

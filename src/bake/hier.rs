@@ -1,23 +1,138 @@
 //! Hierarchical mode: coarse cells first, subdivided only where the error is too big.
+//!
+//! A block of sample cells is evaluated once over its whole area. Each of its
+//! cells would get the block's form *restricted* to the cell (tighter than the
+//! block's own enclosure: the input symbols' part shrinks with the cell), so the
+//! block is accepted when every restricted cell passes the threshold, which is
+//! exactly what each cell then stores.
+//!
+//! A rejected block is split `k x k`. The restricted width of a cell is its part
+//! along the inputs (about the cell's own variation, nearly independent of the
+//! block) plus twice the radius of the other terms, the linearisation error,
+//! which grows quadratically with the block's side. So with `lin` the largest
+//! input part and `rest` the largest error part seen, a block `k` times smaller
+//! is predicted to give `lin + rest / k^2`: `k` is the smallest power of two that
+//! brings this below the threshold, and a cell whose input part alone misses it
+//! goes straight to single cells (every hierarchy must evaluate those anyway).
+//! Only the cost depends on the prediction, never a result: every accepted
+//! block passed its test.
 
-use super::{affine_texel, edge, interval_texel, Ctx, Method, Texel, Tile};
+use affine_core::Interval;
+
+use super::texel::Linear;
+use super::{edge, interval_texel, Ctx, Evals, InputSymbol, Method, Texel, Tile};
 
 /// Bakes one tile hierarchically with threshold `e`: returns its cells (row-major)
 /// and the evaluations made.
-pub(crate) fn tile(ctx: &Ctx<'_>, tile: &Tile, e: f64) -> (Vec<Texel>, u64) {
+pub(crate) fn tile(ctx: &Ctx<'_>, tile: &Tile, e: f64) -> (Vec<Texel>, Evals) {
     let w = tile.i[1] - tile.i[0];
     let h = tile.j[1] - tile.j[0];
     let mut out = vec![Texel::exact([0.0; 3]); (w * h) as usize];
-    let mut evals = 0;
+    let mut evals = Evals::default();
     cell(ctx, tile, tile.i, tile.j, e, &mut out, &mut evals);
     (out, evals)
 }
 
+/// A block's evaluation as its cells would store it.
+struct Coarse {
+    /// The cells' texels, row-major over the block.
+    texels: Vec<Texel>,
+    /// The largest input part of a cell's width (channels and cells).
+    lin: f64,
+    /// The largest error part of a cell's width (twice the other terms' radius).
+    rest: f64,
+    /// Whether `rest` shrinks linearly with the side (intervals) rather than quadratically.
+    linear: bool,
+}
+
+/// The restricted texels of a block from the three channels' parts.
+fn restricted(
+    ctx: &Ctx<'_>,
+    i: [u32; 2],
+    j: [u32; 2],
+    parts: [Option<(Linear, Interval)>; 3],
+    su: &InputSymbol,
+    sv: &InputSymbol,
+) -> Coarse {
+    let mut out = Coarse {
+        texels: Vec::with_capacity(((i[1] - i[0]) * (j[1] - j[0])) as usize),
+        lin: 0.0,
+        rest: 0.0,
+        linear: false,
+    };
+    for p in parts.iter() {
+        out.rest = out.rest.max(p.map_or(f64::INFINITY, |(l, _)| 2.0 * l.rest));
+    }
+    for jj in j[0]..j[1] {
+        for ii in i[0]..i[1] {
+            let a = [edge(ii, ctx.m), edge(ii + 1, ctx.m)];
+            let b = [edge(jj, ctx.m), edge(jj + 1, ctx.m)];
+            let mut t = Texel::exact([0.0; 3]);
+            for (c, p) in parts.iter().enumerate() {
+                let (est, range, mean) = match p {
+                    Some((l, bounds)) => {
+                        let r = l.restrict(su, sv, a, b, *bounds);
+                        out.lin = out.lin.max(r.1.width() - 2.0 * l.rest);
+                        r
+                    }
+                    None => {
+                        out.lin = f64::INFINITY;
+                        (0.0, Interval::entire(), Interval::entire())
+                    }
+                };
+                t.mean[c] = est;
+                t.lo[c] = range.lo();
+                t.hi[c] = range.hi();
+                t.mean_lo[c] = mean.lo();
+                t.mean_hi[c] = mean.hi();
+            }
+            out.texels.push(t);
+        }
+    }
+    out
+}
+
+/// Evaluates the block `[i0, i1) x [j0, j1)` on the method's coarse carrier
+/// (the cascade's first stage, `raa`, for a cascade).
+fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
+    match ctx.method {
+        Method::Affine => {
+            let (ci, su, sv) = ctx.affine(i, j);
+            let parts = [0, 1, 2].map(|c| {
+                (!ci[c].is_entire()).then(|| (Linear::of_affine(&ci[c], &su, &sv), ci[c].bounds()))
+            });
+            restricted(ctx, i, j, parts, &su, &sv)
+        }
+        Method::Raa | Method::Cascade => {
+            let (ci, su, sv) = ctx.raa(i, j);
+            let parts = [0, 1, 2]
+                .map(|c| (!ci[c].is_entire()).then(|| (Linear::of_raa(&ci[c]), ci[c].bounds())));
+            restricted(ctx, i, j, parts, &su, &sv)
+        }
+        Method::Interval => {
+            let t = interval_texel(ctx.interval(i, j));
+            let n = ((i[1] - i[0]) * (j[1] - j[0])) as usize;
+            // No restriction: the whole width shrinks about linearly with the side.
+            Coarse {
+                texels: vec![t; n],
+                lin: 0.0,
+                rest: t.max_error(),
+                linear: true,
+            }
+        }
+        // Validated away: hierarchical mode needs a guaranteed method.
+        Method::Point | Method::MonteCarlo(_) => Coarse {
+            texels: Vec::new(),
+            lin: f64::INFINITY,
+            rest: f64::INFINITY,
+            linear: false,
+        },
+    }
+}
+
 /// Cells `[i0, i1) x [j0, j1)` of `tile`: one sample cell is evaluated as in flat
-/// mode; a larger one is evaluated over its whole area, accepted when every
-/// channel's error is below `e` (each sample cell then gets the coarse result
-/// restricted to it), and split otherwise (into four, or finer where the error
-/// says the next level would fail too).
+/// mode; a larger block is evaluated over its whole area and accepted when every
+/// cell's restricted texel passes `e`, and split otherwise (see the module docs).
 fn cell(
     ctx: &Ctx<'_>,
     tile: &Tile,
@@ -25,68 +140,34 @@ fn cell(
     j: [u32; 2],
     e: f64,
     out: &mut [Texel],
-    evals: &mut u64,
+    evals: &mut Evals,
 ) {
     let w = tile.i[1] - tile.i[0];
     let mut put = |ii: u32, jj: u32, t: Texel| {
         out[((jj - tile.j[0]) * w + (ii - tile.i[0])) as usize] = t;
     };
-    *evals += 1;
     if i[1] - i[0] == 1 && j[1] - j[0] == 1 {
-        put(i[0], j[0], ctx.cell(i[0], j[0]));
+        let (t, second) = ctx.cell_counted(i[0], j[0]);
+        evals.add(Evals::cell(ctx.method, second));
+        put(i[0], j[0], t);
         return;
     }
-    // The largest channel error of the cell (infinite when unbounded).
-    let error = match ctx.method {
-        Method::Affine => {
-            let (ci, su, sv) = ctx.affine(i, j);
-            let err = ci.iter().map(|c| c.bounds().width()).fold(0.0, f64::max);
-            if err < e {
-                for jj in j[0]..j[1] {
-                    for ii in i[0]..i[1] {
-                        let a = [edge(ii, ctx.m), edge(ii + 1, ctx.m)];
-                        let b = [edge(jj, ctx.m), edge(jj + 1, ctx.m)];
-                        put(
-                            ii,
-                            jj,
-                            affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b),
-                        );
-                    }
-                }
-            }
-            err
+    evals.add(Evals::cell(ctx.method, false));
+    let block = coarse(ctx, i, j);
+    let error = block
+        .texels
+        .iter()
+        .map(Texel::max_error)
+        .fold(0.0, f64::max);
+    if !block.texels.is_empty() && error < e {
+        let bw = i[1] - i[0];
+        for (k, t) in block.texels.into_iter().enumerate() {
+            put(i[0] + k as u32 % bw, j[0] + k as u32 / bw, t);
         }
-        Method::Interval => {
-            let ci = ctx.interval(i, j);
-            let err = ci.iter().map(|c| c.width()).fold(0.0, f64::max);
-            if err < e {
-                let t = interval_texel(ci);
-                for jj in j[0]..j[1] {
-                    for ii in i[0]..i[1] {
-                        put(ii, jj, t);
-                    }
-                }
-            }
-            err
-        }
-        // Validated away: hierarchical mode needs a guaranteed method.
-        Method::Point | Method::MonteCarlo(_) => f64::INFINITY,
-    };
-    let accepted = error < e;
-    if accepted {
         return;
     }
-    // Split into k x k parts, k a power of two: the first k whose predicted error
-    // (errors shrink about linearly with the cell's side where the shader is smooth)
-    // is below twice the threshold, so levels that would surely fail are skipped.
-    // Unbounded or NaN errors go straight down to single cells. Only the cost
-    // depends on this guess, never a result: every accepted cell passed its test.
     let side = (i[1] - i[0]).max(j[1] - j[0]);
-    let mut k = 2u32;
-    while k < side && !(error.is_finite() && error / (k as f64) < 2.0 * e) {
-        k *= 2;
-    }
-    let k = k.min(side);
+    let k = split_factor(block.lin, block.rest, block.linear, e, side);
     let cuts = |r: [u32; 2]| -> Vec<u32> {
         let n = r[1] - r[0];
         let mut c: Vec<u32> = (0..=k).map(|q| r[0] + (n * q).div_ceil(k)).collect();
@@ -98,5 +179,45 @@ fn cell(
         for wi in ci.windows(2) {
             cell(ctx, tile, [wi[0], wi[1]], [wj[0], wj[1]], e, out, evals);
         }
+    }
+}
+
+/// The split of a rejected block of `side` cells: the smallest power of two
+/// `k >= 2` with `lin + rest / k^2 < e` (`rest / k` when the error part grows
+/// `linear`ly), or `side` (single cells) when none is predicted to pass (see the
+/// module docs).
+fn split_factor(lin: f64, rest: f64, linear: bool, e: f64, side: u32) -> u32 {
+    if !(lin.is_finite() && rest.is_finite()) || lin >= e {
+        return side;
+    }
+    let shrink = |k: u32| {
+        if linear {
+            k as f64
+        } else {
+            k as f64 * k as f64
+        }
+    };
+    let mut k = 2u32;
+    while k < side && lin + rest / shrink(k) >= e {
+        k *= 2;
+    }
+    k.min(side)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::split_factor;
+
+    #[test]
+    fn the_split_follows_the_quadratic_error() {
+        // 1/4 of the threshold left for an error part of 4e: k^2 > 16, k = 8.
+        assert_eq!(split_factor(0.0075, 0.04, false, 0.01, 16), 8);
+        assert_eq!(split_factor(0.0, 0.015, false, 0.01, 16), 2);
+        // Linear growth (intervals): 0.04 / k < 0.01 needs k = 8.
+        assert_eq!(split_factor(0.0, 0.04, true, 0.01, 16), 8);
+        // The input part alone misses: single cells.
+        assert_eq!(split_factor(0.02, 0.0, false, 0.01, 16), 16);
+        assert_eq!(split_factor(f64::INFINITY, 0.0, false, 0.01, 16), 16);
+        assert_eq!(split_factor(0.0, 1.0, false, 0.01, 4), 4);
     }
 }

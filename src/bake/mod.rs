@@ -37,13 +37,13 @@ use std::io::IsTerminal;
 use std::str::FromStr;
 use std::time::Instant;
 
-use affine_core::{affine::Affine, Interval};
+use affine_core::{affine::Affine, Interval, Raa};
 use rayon::prelude::*;
 use serde::Serialize;
 use shaders_stdlib::DynShader;
 
 use crate::Scene;
-pub use texel::{affine_texel, interval_texel, restrict, InputSymbol, Texel};
+pub use texel::{affine_texel, interval_texel, raa_texel, restrict, InputSymbol, Texel};
 
 /// How a texel is evaluated.
 ///
@@ -66,15 +66,31 @@ pub enum Method {
     Interval,
     /// Affine arithmetic: guaranteed, first-order correlations kept.
     Affine,
+    /// The fixed-size affine form [`Raa`]: guaranteed, the correlation with the
+    /// texel's `u` and `v` kept, every other error in one term.
+    Raa,
+    /// `raa` on every cell, then `affine` on the cells where some channel's
+    /// enclosure is at least [`CASCADE_THRESHOLD`] wide (or the bake's threshold,
+    /// when hierarchical), keeping per channel the intersection of the two
+    /// guaranteed results. The default.
+    Cascade,
 }
+
+/// The enclosure width from which a cascade bake re-evaluates a flat cell with
+/// the sparse affine form (the `within_1` limit of the statistics).
+pub const CASCADE_THRESHOLD: f64 = 0.01;
 
 impl Method {
     /// The valid spellings, for messages.
-    pub const CHOICES: &'static str = "point, mc:K (K from 1 to 65536), interval, affine";
+    pub const CHOICES: &'static str =
+        "point, mc:K (K from 1 to 65536), interval, affine, raa, cascade";
 
     /// Whether the method's enclosures are guaranteed.
     pub fn guaranteed(&self) -> bool {
-        matches!(self, Method::Interval | Method::Affine)
+        matches!(
+            self,
+            Method::Interval | Method::Affine | Method::Raa | Method::Cascade
+        )
     }
 
     /// Shader evaluations per cell.
@@ -93,6 +109,8 @@ impl fmt::Display for Method {
             Method::MonteCarlo(k) => write!(f, "mc:{k}"),
             Method::Interval => write!(f, "interval"),
             Method::Affine => write!(f, "affine"),
+            Method::Raa => write!(f, "raa"),
+            Method::Cascade => write!(f, "cascade"),
         }
     }
 }
@@ -100,7 +118,8 @@ impl fmt::Display for Method {
 impl FromStr for Method {
     type Err = String;
 
-    /// `point`, `mc:K` (`1 <= K <= 65536`), `interval`, `affine`; the error names
+    /// `point`, `mc:K` (`1 <= K <= 65536`), `interval`, `affine`, `raa`,
+    /// `cascade`; the error names
     /// the valid choices.
     fn from_str(s: &str) -> Result<Method, String> {
         let bad = || {
@@ -113,6 +132,8 @@ impl FromStr for Method {
             "point" => Ok(Method::Point),
             "interval" => Ok(Method::Interval),
             "affine" => Ok(Method::Affine),
+            "raa" => Ok(Method::Raa),
+            "cascade" => Ok(Method::Cascade),
             _ => {
                 let k = s.strip_prefix("mc:").ok_or_else(bad)?;
                 match k.parse::<u32>() {
@@ -149,7 +170,7 @@ pub struct BakeOptions {
     pub size: u32,
     /// The method.
     pub method: Method,
-    /// `Some(E)`: hierarchical mode with error threshold `E` (interval or affine only).
+    /// `Some(E)`: hierarchical mode with error threshold `E` (guaranteed methods only).
     pub threshold: Option<f64>,
     /// Sample cells per texel side (1 = one evaluation region per texel).
     pub rate: u32,
@@ -164,11 +185,11 @@ pub struct BakeOptions {
 }
 
 impl Default for BakeOptions {
-    /// 64 x 64, affine, flat, rate 1, 4 check samples per texel, seed 1.
+    /// 64 x 64, cascade, flat, rate 1, 4 check samples per texel, seed 1.
     fn default() -> BakeOptions {
         BakeOptions {
             size: 64,
-            method: Method::Affine,
+            method: Method::Cascade,
             threshold: None,
             rate: 1,
             check_samples: 4,
@@ -207,7 +228,7 @@ impl BakeOptions {
             }
             if !self.method.guaranteed() {
                 return Err(format!(
-                    "a threshold (hierarchical mode) needs a guaranteed method: interval or affine, not {}",
+                    "a threshold (hierarchical mode) needs a guaranteed method: interval, affine, raa or cascade, not {}",
                     self.method
                 ));
             }
@@ -257,8 +278,11 @@ pub struct Stats {
     pub mean_bound_width: f64,
     /// Colour values whose enclosure is unbounded.
     pub unbounded: u64,
-    /// Shader evaluations done.
+    /// Shader evaluations done (every stage).
     pub evaluations: u64,
+    /// Of those, the cascade's second-stage evaluations on the sparse affine
+    /// form (0 for the other methods).
+    pub fallback_evaluations: u64,
     /// Shader evaluations flat mode would do (cells x evaluations per cell).
     pub flat_evaluations: u64,
     /// `flat_evaluations - evaluations` (negative when subdivision cost more).
@@ -326,6 +350,8 @@ pub(crate) struct Ctx<'a> {
     pub du: f32,
     pub method: Method,
     pub seed: u64,
+    /// The width from which a cascade cell gets its second stage.
+    pub cascade_threshold: f64,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -381,6 +407,44 @@ impl Ctx<'_> {
         ([c.r, c.g, c.b], su, sv)
     }
 
+    /// The fixed-size colour over cells `[i0, i1) x [j0, j1)` and its inputs.
+    pub(crate) fn raa(&self, i: [u32; 2], j: [u32; 2]) -> ([Raa; 3], InputSymbol, InputSymbol) {
+        let [a0, a1] = self.span(i[0], i[1]);
+        let [b0, b1] = self.span(j[0], j[1]);
+        let u = Raa::from_range_u(a0, a1);
+        let v = Raa::from_range_v(b0, b1);
+        let (su, sv) = (InputSymbol::of_raa(&u), InputSymbol::of_raa(&v));
+        let r = self.scene.shade_dyn(self.shader, &u, &v, self.du, self.du);
+        let c = r.ci;
+        ([c.r, c.g, c.b], su, sv)
+    }
+
+    /// Cell `(i, j)` on the sparse affine form.
+    fn affine_cell(&self, i: u32, j: u32) -> Texel {
+        let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
+        let (ci, su, sv) = self.affine([i, i + 1], [j, j + 1]);
+        affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
+    }
+
+    /// Cell `(i, j)` on the fixed-size form.
+    fn raa_cell(&self, i: u32, j: u32) -> Texel {
+        let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
+        let (ci, su, sv) = self.raa([i, i + 1], [j, j + 1]);
+        raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
+    }
+
+    /// Cell `(i, j)` on the flat method, and whether the cascade's second stage ran.
+    pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, bool) {
+        if self.method == Method::Cascade {
+            let fast = self.raa_cell(i, j);
+            if fast.max_error() < self.cascade_threshold {
+                return (fast, false);
+            }
+            return (Texel::tighter(&fast, &self.affine_cell(i, j)), true);
+        }
+        (self.cell(i, j), false)
+    }
+
     /// Cell `(i, j)` on the flat method.
     pub(crate) fn cell(&self, i: u32, j: u32) -> Texel {
         let a = self.span(i, i + 1);
@@ -407,10 +471,9 @@ impl Ctx<'_> {
                 t
             }
             Method::Interval => interval_texel(self.interval([i, i + 1], [j, j + 1])),
-            Method::Affine => {
-                let (ci, su, sv) = self.affine([i, i + 1], [j, j + 1]);
-                affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
-            }
+            Method::Affine => self.affine_cell(i, j),
+            Method::Raa => self.raa_cell(i, j),
+            Method::Cascade => self.cell_counted(i, j).0,
         }
     }
 }
@@ -488,11 +551,12 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
         du: 1.0 / options.size as f32,
         method: options.method,
         seed: options.seed,
+        cascade_threshold: options.threshold.unwrap_or(CASCADE_THRESHOLD),
     };
     let tiles = tiles(m);
     let bar = progress_bar(options.progress, tiles.len(), shader.name());
     let start = Instant::now();
-    let results: Vec<(Vec<Texel>, u64)> = tiles
+    let results: Vec<(Vec<Texel>, Evals)> = tiles
         .par_iter()
         .map(|tile| {
             let out = match options.threshold {
@@ -507,9 +571,9 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
     bar.finish_and_clear();
 
     let mut cells = vec![Texel::exact([0.0; 3]); (m * m) as usize];
-    let mut evaluations = 0;
+    let mut evaluations = Evals::default();
     for (tile, (texels, evals)) in tiles.iter().zip(results) {
-        evaluations += evals;
+        evaluations.add(evals);
         let w = tile.i[1] - tile.i[0];
         for (k, t) in texels.into_iter().enumerate() {
             let (i, j) = (tile.i[0] + k as u32 % w, tile.j[0] + k as u32 / w);
@@ -536,22 +600,47 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
     }
 }
 
-fn flat_tile(ctx: &Ctx<'_>, tile: &Tile) -> (Vec<Texel>, u64) {
-    let mut out = Vec::with_capacity(((tile.i[1] - tile.i[0]) * (tile.j[1] - tile.j[0])) as usize);
-    for j in tile.j[0]..tile.j[1] {
-        for i in tile.i[0]..tile.i[1] {
-            out.push(ctx.cell(i, j));
+/// Shader evaluations of a tile or a bake: all of them, and the cascade's
+/// second-stage ones among them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Evals {
+    pub total: u64,
+    pub fallback: u64,
+}
+
+impl Evals {
+    pub(crate) fn add(&mut self, o: Evals) {
+        self.total += o.total;
+        self.fallback += o.fallback;
+    }
+
+    /// One cell's evaluations on `method` (with its second stage, if it ran).
+    pub(crate) fn cell(method: Method, second: bool) -> Evals {
+        Evals {
+            total: method.evaluations_per_cell() + second as u64,
+            fallback: second as u64,
         }
     }
-    let n = out.len() as u64 * ctx.method.evaluations_per_cell();
-    (out, n)
+}
+
+fn flat_tile(ctx: &Ctx<'_>, tile: &Tile) -> (Vec<Texel>, Evals) {
+    let mut out = Vec::with_capacity(((tile.i[1] - tile.i[0]) * (tile.j[1] - tile.j[0])) as usize);
+    let mut evals = Evals::default();
+    for j in tile.j[0]..tile.j[1] {
+        for i in tile.i[0]..tile.i[1] {
+            let (t, second) = ctx.cell_counted(i, j);
+            evals.add(Evals::cell(ctx.method, second));
+            out.push(t);
+        }
+    }
+    (out, evals)
 }
 
 fn stats_of(
     name: &str,
     o: &BakeOptions,
     cells: &[Texel],
-    evaluations: u64,
+    evaluations: Evals,
     seconds: f64,
     (checked, inside, check_seconds): (u64, u64, f64),
 ) -> Stats {
@@ -596,9 +685,10 @@ fn stats_of(
         mean_error: err_sum / bounded.max(1) as f64,
         mean_bound_width: mean_sum / bounded.max(1) as f64,
         unbounded,
-        evaluations,
+        evaluations: evaluations.total,
+        fallback_evaluations: evaluations.fallback,
         flat_evaluations,
-        evaluations_saved: flat_evaluations as i64 - evaluations as i64,
+        evaluations_saved: flat_evaluations as i64 - evaluations.total as i64,
         seconds,
         micros_per_cell: seconds * 1e6 / cells.len() as f64,
         check_seconds,

@@ -1,6 +1,6 @@
 //! The texel record and the affine restriction that fills it.
 
-use affine_core::{affine::Affine, affine::Symbol, Interval};
+use affine_core::{affine::Affine, affine::Symbol, Interval, Raa};
 
 /// One texel (or one sample cell) of a bake, per colour channel `r, g, b` of `Ci`.
 ///
@@ -38,6 +38,40 @@ impl Texel {
     /// The error per channel: the enclosure width `hi - lo` (infinite if unbounded).
     pub fn error(&self) -> [f64; 3] {
         [0, 1, 2].map(|c| self.hi[c] - self.lo[c])
+    }
+
+    /// Per channel, the tighter of two sound texels of the same cell: both
+    /// enclosures and both mean bounds hold, so their intersections do; the
+    /// estimate is the one of the narrower enclosure, clamped into the result.
+    pub fn tighter(a: &Texel, b: &Texel) -> Texel {
+        let mut t = *a;
+        for c in 0..3 {
+            let ra = interval_of(a.lo[c], a.hi[c]);
+            let rb = interval_of(b.lo[c], b.hi[c]);
+            let range = ra
+                .intersect(rb)
+                .unwrap_or(if rb.width() < ra.width() { rb } else { ra });
+            let ma = interval_of(a.mean_lo[c], a.mean_hi[c]);
+            let mb = interval_of(b.mean_lo[c], b.mean_hi[c]);
+            let mean = ma
+                .intersect(mb)
+                .unwrap_or(if mb.width() < ma.width() { mb } else { ma });
+            let est = if rb.width() < ra.width() {
+                b.mean[c]
+            } else {
+                a.mean[c]
+            };
+            t.lo[c] = range.lo();
+            t.hi[c] = range.hi();
+            t.mean_lo[c] = mean.lo();
+            t.mean_hi[c] = mean.hi();
+            t.mean[c] = if range.is_bounded() {
+                est.clamp(range.lo(), range.hi())
+            } else {
+                est
+            };
+        }
+        t
     }
 
     /// The largest error over the channels.
@@ -101,6 +135,16 @@ pub struct InputSymbol {
 }
 
 impl InputSymbol {
+    /// The centre and radius of an input made by `Raa::from_range_u` or `_v`
+    /// (the slot is known from the side, so no symbol is recorded).
+    pub fn of_raa(x: &Raa) -> InputSymbol {
+        InputSymbol {
+            symbol: None,
+            center: x.center(),
+            radius: x.coeff_u().abs() + x.coeff_v().abs(),
+        }
+    }
+
     /// Reads the symbol, centre and radius of an input made by `Affine::from_range`.
     pub fn of(x: &Affine) -> InputSymbol {
         match x.terms() {
@@ -159,34 +203,104 @@ pub fn restrict(
     if x.is_entire() {
         return (0.0, Interval::entire(), Interval::entire());
     }
-    let (eu, mu) = su.range_and_mean(a0, a1);
-    let (ev, mv) = sv.range_and_mean(b0, b1);
-    let mut range = Interval::point(x.center());
-    let mut mean = range;
-    let mut est = x.center();
-    let mut rest = Interval::point(0.0);
-    for &(s, c) in x.terms() {
-        let k = Interval::point(c);
-        if Some(s) == su.symbol {
-            range += k * eu;
-            mean += k * mu;
-            est += c * mu.mid();
-        } else if Some(s) == sv.symbol {
-            range += k * ev;
-            mean += k * mv;
-            est += c * mv.mid();
-        } else {
-            rest += Interval::new(-c.abs(), c.abs());
+    Linear::of_affine(x, su, sv).restrict(su, sv, [a0, a1], [b0, b1], x.bounds())
+}
+
+/// A form as seen from one region: `center + cu eu + cv ev +- rest`, the input
+/// symbols' coefficients and the radius of every other term.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Linear {
+    pub center: f64,
+    pub cu: f64,
+    pub cv: f64,
+    pub rest: f64,
+}
+
+impl Linear {
+    /// The parts of a sparse form whose input symbols are `su`, `sv` (the
+    /// radius of the other terms rounded up).
+    pub(crate) fn of_affine(x: &Affine, su: &InputSymbol, sv: &InputSymbol) -> Linear {
+        let (mut cu, mut cv) = (0.0, 0.0);
+        let mut rest = Interval::point(0.0);
+        for &(s, c) in x.terms() {
+            if Some(s) == su.symbol {
+                cu = c;
+            } else if Some(s) == sv.symbol {
+                cv = c;
+            } else {
+                rest += Interval::new(-c.abs(), c.abs());
+            }
+        }
+        Linear {
+            center: x.center(),
+            cu,
+            cv,
+            rest: rest.hi(),
         }
     }
-    let range = range + rest;
-    let mean = mean + rest;
-    // The form's own bounds also hold on every sub-rectangle: keep the tighter.
-    let range = range.intersect(x.bounds()).unwrap_or(range);
-    // A mean of values in `range` lies in `range` too.
-    let mean = mean.intersect(range).unwrap_or(range);
-    let est = est.clamp(range.lo(), range.hi());
-    (est, range, mean)
+
+    /// The parts of a fixed-size form whose `u`, `v` slots are the region's inputs.
+    pub(crate) fn of_raa(x: &Raa) -> Linear {
+        Linear {
+            center: x.center(),
+            cu: x.coeff_u(),
+            cv: x.coeff_v(),
+            rest: x.err(),
+        }
+    }
+
+    /// `(estimate, enclosure, mean bound)` over the sub-rectangle (see
+    /// [`restrict`]); `bounds` is the form's own enclosure, which holds on every
+    /// sub-rectangle too.
+    pub(crate) fn restrict(
+        &self,
+        su: &InputSymbol,
+        sv: &InputSymbol,
+        a: [f64; 2],
+        b: [f64; 2],
+        bounds: Interval,
+    ) -> (f64, Interval, Interval) {
+        let (eu, mu) = su.range_and_mean(a[0], a[1]);
+        let (ev, mv) = sv.range_and_mean(b[0], b[1]);
+        let (ku, kv) = (Interval::point(self.cu), Interval::point(self.cv));
+        let c = Interval::point(self.center);
+        let rest = Interval::new(-self.rest, self.rest);
+        let range = c + ku * eu + kv * ev + rest;
+        let mean = c + ku * mu + kv * mv + rest;
+        let est = self.center + self.cu * mu.mid() + self.cv * mv.mid();
+        // The form's own bounds also hold on every sub-rectangle: keep the tighter.
+        let range = range.intersect(bounds).unwrap_or(range);
+        // A mean of values in `range` lies in `range` too.
+        let mean = mean.intersect(range).unwrap_or(range);
+        let est = est.clamp(range.lo(), range.hi());
+        (est, range, mean)
+    }
+}
+
+/// The texel of a fixed-size colour over `[a0, a1] x [b0, b1]` of the region
+/// whose inputs `u` (centre and radius `su`) and `v` (`sv`) are its slots:
+/// [`restrict`] with the error term as the rest.
+pub fn raa_texel(
+    ci: [&Raa; 3],
+    su: &InputSymbol,
+    sv: &InputSymbol,
+    a: [f64; 2],
+    b: [f64; 2],
+) -> Texel {
+    let mut t = Texel::exact([0.0; 3]);
+    for (c, x) in ci.into_iter().enumerate() {
+        let (est, range, mean) = if x.is_entire() {
+            (0.0, Interval::entire(), Interval::entire())
+        } else {
+            Linear::of_raa(x).restrict(su, sv, a, b, x.bounds())
+        };
+        t.mean[c] = est;
+        t.lo[c] = range.lo();
+        t.hi[c] = range.hi();
+        t.mean_lo[c] = mean.lo();
+        t.mean_hi[c] = mean.hi();
+    }
+    t
 }
 
 /// The texel of an affine colour restricted to a sub-rectangle (see [`restrict`]).

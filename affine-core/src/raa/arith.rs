@@ -4,63 +4,98 @@
 //! code of `crate::affine`, applied through these.
 //!
 //! Rounding: each centre and slot coefficient is one round-to-nearest result
-//! whose error goes into [`ErrAcc`] (the exact TwoSum remainder for sums,
-//! `u |p| + eta` for products and quotients), and the non-negative error terms
-//! of the operands (and every other bound already rounded up) are added to it
-//! by [`ErrAcc::bound`] (one directed addition each, so a large error term is
-//! not inflated by the slack that covers the summation of rounding errors);
-//! [`ErrAcc::total`] rounds the sum up.
+//! whose error goes into an [`Acc`] (the exact TwoSum remainder for the sums
+//! of `add`, `u |r| + eta` for the other results), together with the
+//! non-negative error terms of the operands and the quadratic bounds, all
+//! summed in round-to-nearest; [`Acc::total`] covers that summation with one
+//! relative slack and one upward rounding, so no term costs a branch.
 
-use crate::affine::eft::{add_hi, mul_lh, mul_up, sub_hi, two_sum};
+use crate::affine::eft::{mul_lh, sub_hi, two_sum, up};
 use crate::affine::form::Form;
-use crate::affine::terms::{is_pow2, scale_pow2, ErrAcc};
+use crate::affine::terms::{is_pow2, underflow_floor};
 use crate::interval::Decoration;
+use crate::round::UNIT_ROUNDOFF;
 
 use super::Raa;
 
+/// `1 + 2^-46`: covers the round-to-nearest evaluation of [`Acc`]'s sum.
+///
+/// The sum has at most 32 non-negative terms, each a rounded product or sum of
+/// exact non-negative quantities (at most two roundings, relative error
+/// `<= 2u`) or an exact value, summed in round-to-nearest (relative error
+/// `<= gamma_31`): the computed sum is at least the exact one divided by
+/// `1 + gamma_33 < 1 + 2^-47`.
+const SLACK: f64 = 1.0 + 1.0 / 70_368_744_177_664.0;
+
+/// An upper bound of a sum of non-negative error terms, built without a branch
+/// per term: the terms are summed in round-to-nearest, and [`Acc::total`]
+/// multiplies by [`SLACK`], adds the underflow floor (`eta` per rounded
+/// product, which may have lost up to half the smallest subnormal) and rounds
+/// up once.
+#[derive(Clone, Copy, Default)]
+struct Acc {
+    s: f64,
+    n: u64,
+}
+
+impl Acc {
+    /// An exactly known error `e` (a TwoSum remainder).
+    #[inline(always)]
+    fn exact(&mut self, e: f64) {
+        self.s += e.abs();
+    }
+    /// The rounding error of the round-to-nearest result `r`: `u |r|`, plus
+    /// the underflow floor.
+    #[inline(always)]
+    fn rounded(&mut self, r: f64) {
+        self.s += r.abs() * UNIT_ROUNDOFF;
+        self.n += 1;
+    }
+    /// A non-negative value (an operand's error term, a bound rounded up).
+    #[inline(always)]
+    fn bound(&mut self, b: f64) {
+        self.s += b;
+    }
+    /// The product `m * e` of non-negative quantities (rounded here).
+    #[inline(always)]
+    fn product(&mut self, m: f64, e: f64) {
+        self.s += m * e;
+        self.n += 1;
+    }
+    /// The accumulated bound: exactly 0 when nothing inexact was added.
+    #[inline(always)]
+    fn total(&self) -> f64 {
+        if self.s == 0.0 && self.n == 0 {
+            0.0
+        } else {
+            up(self.s * SLACK + underflow_floor(self.n))
+        }
+    }
+}
+
 /// `a + b` with its exact rounding error recorded.
 #[inline(always)]
-fn sum(a: f64, b: f64, acc: &mut ErrAcc) -> f64 {
+fn sum(a: f64, b: f64, acc: &mut Acc) -> f64 {
     let (s, e) = two_sum(a, b);
     acc.exact(e);
     s
 }
 
-/// `c * a` with its rounding error recorded (exact for a power-of-two `c`
-/// with a normal result).
+/// `c * a` with its rounding error recorded (none for a zero factor, or for a
+/// power-of-two `c` with a normal result).
 #[inline(always)]
-fn prod(c: f64, a: f64, exact: bool, acc: &mut ErrAcc) -> f64 {
-    if exact {
-        scale_pow2(c, a, acc)
-    } else {
-        let p = c * a;
+fn prod(c: f64, a: f64, exact: bool, acc: &mut Acc) -> f64 {
+    let p = c * a;
+    if a != 0.0 && c != 0.0 && !(exact && p.abs() >= f64::MIN_POSITIVE && p.abs() < f64::INFINITY) {
         acc.rounded(p);
-        p
     }
-}
-
-/// Records the bound `m * e` (`m, e >= 0`, rounded up) in `acc`.
-#[inline(always)]
-fn scaled_err(m: f64, e: f64, acc: &mut ErrAcc) {
-    if e != 0.0 && m != 0.0 {
-        acc.bound(mul_up(m, e));
-    }
-}
-
-/// An upper bound of the exact `a * b` for `a, b >= 0`; exactly 0 when a factor is.
-#[inline(always)]
-fn mul_up0(a: f64, b: f64) -> f64 {
-    if a == 0.0 || b == 0.0 {
-        0.0
-    } else {
-        mul_up(a, b)
-    }
+    p
 }
 
 impl Raa {
     /// The form `(x0, u, v)` with error `acc.total()`.
     #[inline(always)]
-    fn finish(x0: f64, u: f64, v: f64, acc: &ErrAcc, dec: Decoration) -> Raa {
+    fn finish(x0: f64, u: f64, v: f64, acc: &Acc, dec: Decoration) -> Raa {
         Raa::parts(x0, u, v, acc.total(), dec)
     }
 }
@@ -125,7 +160,7 @@ impl Form for Raa {
         if x.entire || y.entire {
             return Raa::entire_with(dec);
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let x0 = sum(x.x0, y.x0, &mut acc);
         let u = sum(x.u, y.u, &mut acc);
         let v = sum(x.v, y.v, &mut acc);
@@ -148,7 +183,7 @@ impl Form for Raa {
         if x.entire {
             return *x;
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let x0 = sum(x.x0, c, &mut acc);
         acc.bound(x.err);
         Raa::finish(x0, x.u, x.v, &acc, x.dec)
@@ -162,7 +197,7 @@ impl Form for Raa {
         }
         let mid = 0.5 * lo + 0.5 * hi;
         let rad = sub_hi(hi, mid).max(sub_hi(mid, lo));
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let x0 = sum(x.x0, mid, &mut acc);
         acc.bound(x.err);
         acc.bound(rad);
@@ -183,16 +218,11 @@ impl Form for Raa {
             return *x;
         }
         let exact = is_pow2(c);
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let x0 = prod(c, x.x0, exact, &mut acc);
         let u = prod(c, x.u, exact, &mut acc);
         let v = prod(c, x.v, exact, &mut acc);
-        if exact {
-            let e = scale_pow2(c.abs(), x.err, &mut acc);
-            acc.bound(e);
-        } else {
-            scaled_err(c.abs(), x.err, &mut acc);
-        }
+        acc.product(c.abs(), x.err);
         Raa::finish(x0, u, v, &acc, x.dec)
     }
 
@@ -211,15 +241,20 @@ impl Form for Raa {
         if x.entire {
             return *x;
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let mut quot = |a: f64| {
             let q = a / c;
-            acc.rounded(q);
+            if a != 0.0 {
+                acc.rounded(q);
+            }
             q
         };
         let (x0, u, v) = (quot(x.x0), quot(x.u), quot(x.v));
         if x.err != 0.0 {
-            acc.bound(crate::affine::eft::div_lh(x.err, c.abs()).1);
+            // The quotient rounds like a product: `u |q| + eta`.
+            let q = x.err / c.abs();
+            acc.bound(q);
+            acc.rounded(q);
         }
         Raa::finish(x0, u, v, &acc, x.dec)
     }
@@ -250,37 +285,31 @@ impl Form for Raa {
         if y.is_point() {
             return Form::scale(x, y.x0).with_decoration(dec);
         }
-        let mut acc = ErrAcc::default();
-        // The linear part.
+        let mut acc = Acc::default();
+        // The linear part (each sum's rounding as `u |s|`: cheaper than TwoSum).
         let c0 = prod(x.x0, y.x0, false, &mut acc);
-        let (p, q) = (
-            prod(x.x0, y.u, false, &mut acc),
-            prod(y.x0, x.u, false, &mut acc),
-        );
-        let u = sum(p, q, &mut acc);
-        let (p, q) = (
-            prod(x.x0, y.v, false, &mut acc),
-            prod(y.x0, x.v, false, &mut acc),
-        );
-        let v = sum(p, q, &mut acc);
-        scaled_err(x.x0.abs(), y.err, &mut acc);
-        scaled_err(y.x0.abs(), x.err, &mut acc);
-        // The diagonal of the quadratic part: d eu^2 in [min(0, d), max(0, d)].
-        let du = prod(x.u, y.u, false, &mut acc);
-        let dv = prod(x.v, y.v, false, &mut acc);
-        let (s, e) = two_sum(du, dv);
-        acc.exact(0.5 * e);
-        let shift = 0.5 * s;
-        acc.rounded(shift);
-        let x0 = sum(c0, shift, &mut acc);
-        acc.bound(add_hi(mul_up0(du.abs(), 0.5), mul_up0(dv.abs(), 0.5)));
-        // The cross term and the terms with an error symbol, each rounded up.
-        let cross = add_hi(mul_up0(x.u.abs(), y.v.abs()), mul_up0(x.v.abs(), y.u.abs()));
-        acc.bound(cross);
-        let ry = add_hi(add_hi(y.u.abs(), y.v.abs()), y.err);
-        let rx = add_hi(x.u.abs(), x.v.abs());
-        acc.bound(mul_up0(x.err, ry));
-        acc.bound(mul_up0(y.err, rx));
+        let u = x.x0 * y.u + y.x0 * x.u;
+        let v = x.x0 * y.v + y.x0 * x.v;
+        for r in [x.x0 * y.u, y.x0 * x.u, u, x.x0 * y.v, y.x0 * x.v, v] {
+            acc.rounded(r);
+        }
+        acc.product(x.x0.abs(), y.err);
+        acc.product(y.x0.abs(), x.err);
+        // The diagonal of the quadratic part: d eu^2 in [min(0, d), max(0, d)],
+        // its midpoint d/2 into the centre and |d|/2 into the error.
+        let (du, dv) = (x.u * y.u, x.v * y.v);
+        let shift = 0.5 * (du + dv);
+        let x0 = c0 + shift;
+        for r in [du, dv, shift, x0] {
+            acc.rounded(r);
+        }
+        acc.bound(0.5 * (du.abs() + dv.abs()));
+        // The cross term and the terms with an error symbol.
+        let (xu, xv, yu, yv) = (x.u.abs(), x.v.abs(), y.u.abs(), y.v.abs());
+        acc.product(xu, yv);
+        acc.product(xv, yu);
+        acc.product(x.err, yu + yv + y.err);
+        acc.product(y.err, xu + xv);
         Raa::finish(x0, u, v, &acc, dec)
     }
 
@@ -294,18 +323,20 @@ impl Form for Raa {
             let (lo, hi) = mul_lh(x.x0, x.x0);
             return Raa::from_bounds_in(lo, hi, x.dec, None);
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let c0 = prod(x.x0, x.x0, false, &mut acc);
         // Exact (an overflow makes the slots infinite: the entire form).
         let two = 2.0 * x.x0;
         let u = prod(two, x.u, false, &mut acc);
         let v = prod(two, x.v, false, &mut acc);
-        scaled_err(two.abs(), x.err, &mut acc);
-        let r = x.radius();
-        let half = 0.5 * mul_up0(r, r);
-        acc.rounded(half);
-        let x0 = sum(c0, half, &mut acc);
-        acc.bound(half);
+        acc.product(two.abs(), x.err);
+        let r = x.u.abs() + x.v.abs() + x.err;
+        let half = 0.5 * (r * r);
+        let x0 = c0 + half;
+        acc.rounded(x0);
+        // `half` and `r` as computed are within three roundings of the exact
+        // values: bound it as a product (covered by the slack) once more.
+        acc.product(0.5 * r, r);
         Raa::finish(x0, u, v, &acc, x.dec)
     }
 
@@ -315,13 +346,13 @@ impl Form for Raa {
             return Raa::entire_with(dec);
         }
         let exact = is_pow2(alpha);
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         acc.bound(delta);
         let p = prod(alpha, x.x0, exact, &mut acc);
         let x0 = sum(p, zeta, &mut acc);
         let u = prod(alpha, x.u, exact, &mut acc);
         let v = prod(alpha, x.v, exact, &mut acc);
-        scaled_err(alpha.abs(), x.err, &mut acc);
+        acc.product(alpha.abs(), x.err);
         Raa::finish(x0, u, v, &acc, dec)
     }
 
@@ -333,9 +364,9 @@ impl Form for Raa {
         {
             return Raa::entire_with(dec);
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         acc.bound(delta);
-        let lin = |a: f64, b: f64, acc: &mut ErrAcc| {
+        let lin = |a: f64, b: f64, acc: &mut Acc| {
             let p = prod(ax, a, false, acc);
             let q = prod(ay, b, false, acc);
             sum(p, q, acc)
@@ -344,8 +375,8 @@ impl Form for Raa {
         let u = lin(x.u, y.u, &mut acc);
         let v = lin(x.v, y.v, &mut acc);
         let x0 = sum(s0, zeta, &mut acc);
-        scaled_err(ax.abs(), x.err, &mut acc);
-        scaled_err(ay.abs(), y.err, &mut acc);
+        acc.product(ax.abs(), x.err);
+        acc.product(ay.abs(), y.err);
         Raa::finish(x0, u, v, &acc, dec)
     }
 
@@ -357,11 +388,11 @@ impl Form for Raa {
         if a.entire || b.entire {
             return Raa::entire_with(dec);
         }
-        let mut acc = ErrAcc::default();
+        let mut acc = Acc::default();
         let mut diff = 0.0f64;
-        let mut mid = |p: f64, q: f64, acc: &mut ErrAcc| {
+        let mut mid = |p: f64, q: f64, acc: &mut Acc| {
             let (ds, de) = two_sum(p, -q);
-            diff = add_hi(add_hi(diff, ds.abs()), de.abs());
+            diff += ds.abs() + de.abs();
             // (p + q)/2 = s/2 + e/2; halving s is exact unless subnormal.
             let (s, e) = two_sum(p, q);
             let m = 0.5 * s;
@@ -374,7 +405,7 @@ impl Form for Raa {
         let x0 = mid(a.x0, b.x0, &mut acc);
         let u = mid(a.u, b.u, &mut acc);
         let v = mid(a.v, b.v, &mut acc);
-        acc.bound(mul_up0(diff, 0.5));
+        acc.bound(0.5 * diff);
         acc.bound(a.err.max(b.err));
         Raa::finish(x0, u, v, &acc, dec)
     }

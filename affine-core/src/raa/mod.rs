@@ -46,6 +46,7 @@
 use core::fmt;
 
 use crate::affine::eft::{add_hi, sub_hi, sub_lo};
+use crate::affine::form::Form;
 use crate::interval::{Decoration, Interval, IntervalError};
 
 mod arith;
@@ -288,6 +289,38 @@ impl Raa {
         }
         let r = self.radius();
         (sub_lo(self.x0, r), add_hi(self.x0, r))
+    }
+}
+
+impl Raa {
+    /// The affine approximation `alpha * self + zeta +- delta` of some function
+    /// `f`, for callers that derive their own: the caller guarantees
+    /// `|f(t) - (alpha t + zeta)| <= delta` for every real `t` in
+    /// `self.bounds()`. Non-finite arguments give the entire form.
+    ///
+    /// ```
+    /// use affine_core::{Raa, Scalar};
+    /// let x = Raa::from_range_u(-1.0, 1.0);
+    /// let a = x.affine_approx(0.0, 0.5, 0.5); // |t| as 0.5 +- 0.5
+    /// let b = a.bounds(); // [0, 1] up to the error term's relative slack of 2^-46
+    /// assert!(b.lo() <= 0.0 && b.lo() > -1e-13 && b.hi() >= 1.0 && b.hi() < 1.0 + 1e-13);
+    /// ```
+    pub fn affine_approx(&self, alpha: f64, zeta: f64, delta: f64) -> Raa {
+        crate::counter::count(crate::counter::Op::AffineNonlinear);
+        Form::affine_approx(self, alpha, zeta, delta.abs(), self.dec)
+    }
+
+    /// A form that encloses `a` and `b` for every value of the slots: their
+    /// midpoint, with the largest deviation from it in the error term.
+    ///
+    /// ```
+    /// use affine_core::{Raa, Scalar};
+    /// let u = Raa::from_range_u(0.0, 1.0);
+    /// let j = Raa::join(&u, &u.add_f32(0.5));
+    /// assert!(j.bounds().contains(0.0) && j.bounds().contains(1.5));
+    /// ```
+    pub fn join(a: &Raa, b: &Raa) -> Raa {
+        Form::join(a, b)
     }
 }
 

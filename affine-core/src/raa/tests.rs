@@ -32,7 +32,7 @@ fn products_keep_the_correlation() {
     );
     // The dedicated square of a symmetric range is [0, r^2].
     let s = Raa::from_range_v(-1.0, 1.0).sqr().bounds();
-    assert!(s.lo() <= 0.0 && s.lo() > -1e-15 && s.hi() >= 1.0 && s.hi() < 1.0 + 1e-15);
+    assert!(s.lo() <= 0.0 && s.lo() > -1e-13 && s.hi() >= 1.0 && s.hi() < 1.0 + 1e-13);
 }
 
 #[test]

@@ -144,6 +144,18 @@ pub fn check_ternary<S: Case>(op: Tern, r3: [(f64, f64); 3], failures: &mut Vec<
                     &S::point(clo, chi, tc),
                 );
                 if let Err(e) = r.check(&p, &tol) {
+                    // A composite operation's f64 oracle can overflow in an
+                    // intermediate (`t (b - a)`) where the real result is
+                    // finite: a miss counts only if the rigorous point
+                    // enclosure confirms it.
+                    let q = op.apply(
+                        &S::exact(alo, ahi, ta),
+                        &S::exact(blo, bhi, tb),
+                        &S::exact(clo, chi, tc),
+                    );
+                    if op.composite() && r.confirm(&q, &tol).is_ok() {
+                        continue;
+                    }
                     failures.push(Failure {
                         what: format!("{}: {op:?} on {r3:?} at ({ta}, {tb}, {tc}): {e}", S::NAME),
                     });

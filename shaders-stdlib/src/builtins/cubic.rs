@@ -23,7 +23,7 @@
 //! cubic (a spline segment's `[0, 1]`): the results enclose `p(t)` for the `t` of
 //! that part only, which is all a piecewise function merged by masks needs.
 
-use affine_core::{affine::Affine, Interval, Scalar};
+use affine_core::{AffineCarrier, Interval, Scalar};
 
 /// The parts [`cubic_range`] cuts its range into.
 pub const PIECES: usize = 12;
@@ -77,7 +77,7 @@ pub fn cubic_range(c: &[Interval; 4], l: f64, h: f64) -> Interval {
 /// `alpha t + zeta +- delta` with the secant slope over that part and
 /// `zeta +- delta` enclosing `p(t) - alpha t` there (see the module docs).
 /// `None` where `t`'s range misses `[lo, hi]` or is not finite.
-pub fn cubic_affine(t: &Affine, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Affine> {
+pub fn cubic_affine<F: AffineCarrier>(t: &F, c: &[Interval; 4], lo: f64, hi: f64) -> Option<F> {
     let part = t.bounds().intersect(Interval::new(lo, hi))?;
     let (l, h) = (part.lo(), part.hi());
     if !(l.is_finite() && h.is_finite()) {
@@ -112,6 +112,7 @@ pub fn cubic_affine(t: &Affine, c: &[Interval; 4], lo: f64, hi: f64) -> Option<A
 #[cfg(test)]
 mod tests {
     use super::*;
+    use affine_core::{Affine, Raa};
 
     fn coeffs(c: [f64; 4]) -> [Interval; 4] {
         c.map(Interval::point)
@@ -185,6 +186,28 @@ mod tests {
                         (p(c, tv) - at).abs() <= slack,
                         "{c:?} t in [{a}, {b}]: p({tv}) = {} vs {at} +- {slack}",
                         p(c, tv)
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fixed_size_form_encloses_p_at_every_value_of_its_slot() {
+        for c in CUBICS {
+            for (a, b) in [(0.1, 0.4), (-0.3, 0.6), (0.0, 1.0), (0.7, 1.4)] {
+                let t = Raa::from_range_u(a, b);
+                let r = cubic_affine(&t, &coeffs(c), 0.0, 1.0).expect("overlaps [0, 1]");
+                for k in 0..=400 {
+                    let x = -1.0 + 2.0 * k as f64 / 400.0;
+                    let tv = t.center() + t.coeff_u() * x;
+                    if !(0.0..=1.0).contains(&tv) {
+                        continue;
+                    }
+                    let at = r.center() + r.coeff_u() * x;
+                    assert!(
+                        (p(c, tv) - at).abs() <= r.err() + 1e-12,
+                        "{c:?} on [{a}, {b}]"
                     );
                 }
             }

@@ -83,7 +83,7 @@
 
 use affine_core::affine::{fresh_symbol, Affine, Symbol};
 use affine_core::round::{add_up, mul_up, rounding_error, sub_up};
-use affine_core::{Decoration, Interval, Scalar};
+use affine_core::{AffineCarrier, Decoration, Interval, Scalar};
 use smallvec::SmallVec;
 
 use super::bound::INV_BOUND;
@@ -201,13 +201,14 @@ pub fn fade_affine(t: &Affine) -> Affine {
     fade_affine_with(t, true)
 }
 
-/// [`fade_affine`] of the clamped coordinate (`clamp`) or of the polynomial.
-pub fn fade_affine_with(t: &Affine, clamp: bool) -> Affine {
+/// [`fade_affine`] of the clamped coordinate (`clamp`) or of the polynomial,
+/// on either affine carrier.
+pub fn fade_affine_with<F: AffineCarrier>(t: &F, clamp: bool) -> F {
     let b = t.bounds();
     if b.lo() == b.hi() {
         let x = b.lo();
         let f = R::point(if clamp { x.clamp(0.0, 1.0) } else { x }).fade();
-        return from_r(f, t.decoration());
+        return F::from_interval(Interval::new(f.lo, f.hi).with_decoration(b.decoration()));
     }
     let (alpha, zeta, delta) = fade_chebyshev(b.lo(), b.hi(), clamp);
     t.affine_approx(alpha, zeta, delta)
@@ -221,20 +222,36 @@ fn full(dec: Decoration) -> Affine {
     Affine::from_interval(Interval::new(-1.0, 1.0).with_decoration(dec))
 }
 
-/// The raw formula in one cell with affine operations (the paper's in-cell step).
-fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: bool) -> Affine {
-    let u: [Affine; D] = core::array::from_fn(|k| fade_affine_with(&t[k], clamp));
-    let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
+/// The raw formula in one cell with affine operations (the paper's in-cell
+/// step), on either affine carrier.
+pub(crate) fn formula_in_cell<F: AffineCarrier, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[F; D],
+    clamp: bool,
+) -> F {
+    let u: [F; D] = core::array::from_fn(|k| fade_affine_with(&t[k], clamp));
+    formula_in_cell_faded(w, t, &u)
+}
+
+/// [`formula_in_cell`] with the fades `u` of the local coordinates given (a
+/// box across cells shares them: each axis has at most two cells, so the
+/// `2^D` cells need only `2 D` fades).
+pub(crate) fn formula_in_cell_faded<F: AffineCarrier, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[F; D],
+    u: &[F; D],
+) -> F {
+    let tm1: [F; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
     let n = 1usize << D;
     // The 2^D corner values; inline up to D = 3 (no heap allocation per texel).
-    let mut v: Cells<Affine> = SmallVec::with_capacity(n);
+    let mut v: Cells<F> = SmallVec::with_capacity(n);
     for b in 0..n {
         let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
-        let mut s = Affine::constant(0.0);
+        let mut s = F::cst(0.0);
         for k in 0..D {
             if g[k] != 0.0 {
                 let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
-                s += d.mul_f32(g[k]);
+                s = s + d.mul_f32(g[k]);
             }
         }
         v.push(s);
@@ -250,18 +267,56 @@ fn formula_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D], clamp: 
     v.swap_remove(0)
 }
 
-/// Per-cell or per-corner values: at most `2^D` of them, inline up to `D = 3` (the
-/// noise of points and vectors), so the affine noise makes no heap allocation.
-type Cells<T> = SmallVec<[T; 8]>;
-
-struct Boxed<const D: usize> {
-    lo: [f64; D],
-    hi: [f64; D],
-    dec: Decoration,
-    entire: bool,
+/// The local coordinates `t = x - i` and their unclamped fades for each of the
+/// (at most two) cells of each axis of a box: computed once per axis instead of
+/// once per cell.
+pub(crate) struct AxisLocals<F, const D: usize> {
+    t: [[F; 2]; D],
+    u: [[F; 2]; D],
 }
 
-fn boxed<const D: usize>(p: &[Affine; D]) -> Boxed<D> {
+impl<F: AffineCarrier, const D: usize> AxisLocals<F, D> {
+    /// For a box of at most two cells per axis (`cells`).
+    pub(crate) fn new(p: &[F; D], cells: &[(i64, i64); D]) -> Self {
+        let t: [[F; 2]; D] = core::array::from_fn(|k| {
+            core::array::from_fn(|c| p[k].shift(-((cells[k].0 + c as i64) as f64)))
+        });
+        let u = core::array::from_fn(|k| {
+            let second = cells[k].1 > cells[k].0;
+            let f0 = fade_affine_with(&t[k][0], false);
+            let f1 = if second {
+                fade_affine_with(&t[k][1], false)
+            } else {
+                f0.clone()
+            };
+            [f0, f1]
+        });
+        AxisLocals { t, u }
+    }
+
+    /// The local coordinates and fades of cell `i`.
+    pub(crate) fn at(&self, cells: &[(i64, i64); D], i: &[i64; D]) -> ([F; D], [F; D]) {
+        let c = |k: usize| (i[k] - cells[k].0) as usize;
+        (
+            core::array::from_fn(|k| self.t[k][c(k)].clone()),
+            core::array::from_fn(|k| self.u[k][c(k)].clone()),
+        )
+    }
+}
+
+/// Per-cell or per-corner values: at most `2^D` of them, inline up to `D = 3` (the
+/// noise of points and vectors), so the affine noise makes no heap allocation.
+pub(crate) type Cells<T> = SmallVec<[T; 8]>;
+
+pub(crate) struct Boxed<const D: usize> {
+    pub(crate) lo: [f64; D],
+    pub(crate) hi: [f64; D],
+    pub(crate) dec: Decoration,
+    pub(crate) entire: bool,
+}
+
+/// The bounds of the inputs of a box, their decoration, and whether one is unbounded.
+pub(crate) fn boxed<S: Scalar, const D: usize>(p: &[S; D]) -> Boxed<D> {
     let mut b = Boxed {
         lo: [0.0; D],
         hi: [0.0; D],
@@ -273,7 +328,7 @@ fn boxed<const D: usize>(p: &[Affine; D]) -> Boxed<D> {
         b.lo[k] = iv.lo();
         b.hi[k] = iv.hi();
         b.dec = b.dec.combine(iv.decoration());
-        b.entire |= p[k].is_entire() || !(iv.lo().is_finite() && iv.hi().is_finite());
+        b.entire |= !(iv.lo().is_finite() && iv.hi().is_finite());
     }
     b
 }
@@ -491,11 +546,12 @@ pub fn snoise_cell_join<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -
         return snoise_mean_value(p, lattice);
     }
     let inv = Affine::constant(INV_BOUND[D - 1]);
+    let axes = AxisLocals::new(p, &cells);
     let mut forms: Cells<Affine> = SmallVec::with_capacity(1 << D);
     for_each_cell(&cells, |i| {
-        let t: [Affine; D] = core::array::from_fn(|k| p[k].clone() - Affine::constant(i[k] as f64));
+        let (t, u) = axes.at(&cells, i);
         let w = lattice.cell(i);
-        forms.push(formula_in_cell(&w, &t, false) * inv.clone());
+        forms.push(formula_in_cell_faded(&w, &t, &u) * inv.clone());
     });
     if forms.len() == 1 {
         return forms.swap_remove(0).with_decoration(bx.dec);
@@ -561,7 +617,7 @@ pub fn snoise_affine<const D: usize>(
 /// Half the spread of `snoise` over the corners of the box (and the
 /// centre), minus a margin for the point rounding: a lower bound of the
 /// radius of any enclosure. (It only steers the choice, never soundness.)
-fn spread_lower_bound<const D: usize>(bx: &Boxed<D>, lattice: &Lattice<D>) -> f64 {
+pub(crate) fn spread_lower_bound<const D: usize>(bx: &Boxed<D>, lattice: &Lattice<D>) -> f64 {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let corners = if D <= 2 { 1usize << D } else { 4 };
     for c in 0..corners {
@@ -618,34 +674,37 @@ impl Noise for Affine {
 /// unclamped local coordinates (the cell polynomial's gradient, valid over the
 /// whole box): the reduction of [`perlin::raw_grad_in_cell`](super::perlin::raw_grad_in_cell)
 /// with `fade'(t) = 30 (t (1 - t))^2` from affine products and the dedicated square.
-fn formula_grad_in_cell<const D: usize>(w: &[[usize; 2]; D], t: &[Affine; D]) -> [Affine; D] {
-    let u: [Affine; D] = core::array::from_fn(|k| fade_affine_with(&t[k], false));
-    let du: [Affine; D] =
+pub(crate) fn formula_grad_in_cell<F: AffineCarrier, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[F; D],
+) -> [F; D] {
+    let u: [F; D] = core::array::from_fn(|k| fade_affine_with(&t[k], false));
+    let du: [F; D] =
         core::array::from_fn(|k| (t[k].clone() * t[k].rsub_f32(1.0)).sqr().mul_f32(30.0));
-    let tm1: [Affine; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
+    let tm1: [F; D] = core::array::from_fn(|k| t[k].sub_f32(1.0));
     let n = 1usize << D;
-    let mut v: Cells<Affine> = SmallVec::with_capacity(n);
-    let mut gr: Cells<[Affine; D]> = SmallVec::with_capacity(n);
+    let mut v: Cells<F> = SmallVec::with_capacity(n);
+    let mut gr: Cells<[F; D]> = SmallVec::with_capacity(n);
     let hs = Lattice::<D>::corner_hashes(w);
     for &h in hs.iter().take(n) {
         let g = gradient::<D>(h);
         let b = v.len();
-        let mut s = Affine::constant(0.0);
+        let mut s = F::cst(0.0);
         for k in 0..D {
             if g[k] != 0.0 {
                 let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
-                s += d.mul_f32(g[k]);
+                s = s + d.mul_f32(g[k]);
             }
         }
         v.push(s);
-        gr.push(core::array::from_fn(|k| Affine::constant(g[k] as f64)));
+        gr.push(core::array::from_fn(|k| F::cst(g[k])));
     }
     let mut m = n;
     for k in 0..D {
         m /= 2;
         for j in 0..m {
             let (a, b) = (v[2 * j].clone(), v[2 * j + 1].clone());
-            let mut gj: [Affine; D] = core::array::from_fn(|l| {
+            let mut gj: [F; D] = core::array::from_fn(|l| {
                 let (ga, gb) = (&gr[2 * j][l], &gr[2 * j + 1][l]);
                 ga.clone() + u[k].clone() * (gb.clone() - ga.clone())
             });

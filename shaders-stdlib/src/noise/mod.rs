@@ -69,6 +69,7 @@ pub mod fractal;
 pub mod periodic;
 pub mod perlin;
 mod point;
+pub mod raa;
 pub mod range;
 pub mod rig;
 

@@ -24,11 +24,11 @@ pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
 pub use surface::{add_lights, shade, shade_input, Plane, Surface};
 
-use affine_core::{affine::Affine, Deriv, Grad, Interval, Scalar};
+use affine_core::{affine::Affine, Deriv, Grad, Interval, Raa, Scalar};
 
 use crate::noise::{Lattice, Noise, NoiseGradient};
 
-/// The number types shaders run on: `f32`, `f64`, `Interval`, `Affine`, and the
+/// The number types shaders run on: `f32`, `f64`, `Interval`, `Affine`, `Raa`, and the
 /// derivative carriers `Deriv<S>` / `Grad<S>` over any of them.
 ///
 /// Beside [`Scalar`] it requires the noise ([`Noise`]) and its gradient
@@ -37,7 +37,7 @@ use crate::noise::{Lattice, Noise, NoiseGradient};
 /// [`Real::extent`] and [`Real::unknown`].
 #[diagnostic::on_unimplemented(
     message = "`{Self}` is not a number type shaders run on",
-    label = "shaders run on `f32`, `f64`, `Interval`, `Affine`, `Deriv<S>` and `Grad<S>`",
+    label = "shaders run on `f32`, `f64`, `Interval`, `Affine`, `Raa`, `Deriv<S>` and `Grad<S>`",
     note = "implement `shaders_stdlib::Real` (with `affine_core::Scalar`, `noise::Noise` and `noise::NoiseGradient`) for a new number type"
 )]
 pub trait Real: Scalar + Noise + NoiseGradient {
@@ -93,6 +93,14 @@ impl Real for Interval {
 impl Real for Affine {
     fn unknown() -> Self {
         Affine::entire()
+    }
+    fn cubic_on(&self, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Self> {
+        crate::builtins::cubic::cubic_affine(self, c, lo, hi)
+    }
+}
+impl Real for Raa {
+    fn unknown() -> Self {
+        Raa::entire()
     }
     fn cubic_on(&self, c: &[Interval; 4], lo: f64, hi: f64) -> Option<Self> {
         crate::builtins::cubic::cubic_affine(self, c, lo, hi)

@@ -1,7 +1,7 @@
 //! The [`Shader`] trait the macro implements, its object-safe companion
 //! [`DynShader`], and the values passed in and out.
 
-use affine_core::{affine::Affine, Color, Deriv, Grad, Interval};
+use affine_core::{affine::Affine, Color, Deriv, Grad, Interval, Raa};
 
 use super::{Globals, Lights, Needs, Real, Spaces};
 
@@ -110,6 +110,8 @@ pub trait DynShader: Send + Sync {
     fn shade_interval(&self, input: &ShadeInput<'_, Interval>) -> Shaded<Interval>;
     /// Shade on affine forms.
     fn shade_affine(&self, input: &ShadeInput<'_, Affine>) -> Shaded<Affine>;
+    /// Shade on fixed-size affine forms.
+    fn shade_raa(&self, input: &ShadeInput<'_, Raa>) -> Shaded<Raa>;
 }
 
 impl<T: Shader + Send + Sync> DynShader for T {
@@ -129,6 +131,9 @@ impl<T: Shader + Send + Sync> DynShader for T {
         self.shade(input)
     }
     fn shade_affine(&self, input: &ShadeInput<'_, Affine>) -> Shaded<Affine> {
+        self.shade(input)
+    }
+    fn shade_raa(&self, input: &ShadeInput<'_, Raa>) -> Shaded<Raa> {
         self.shade(input)
     }
 }

@@ -1,0 +1,139 @@
+//! The fixed-size carrier (`raa`) and the cascade (the default method): sound on
+//! every classic shader, the cascade never looser than its first stage and as
+//! tight as `affine` wherever its second stage ran, and hierarchical mode on both.
+
+use affine_shaders::bake::{bake, Bake, BakeOptions, Method, CASCADE_THRESHOLD};
+use affine_shaders::shaders_stdlib::shaders::{find, registry};
+use affine_shaders::Scene;
+
+fn run(name: &str, o: &BakeOptions) -> Bake {
+    let shader = (find(name).expect("registry").make)();
+    bake(&Scene::default(), shader.as_ref(), o)
+}
+
+fn opts(size: u32, method: Method) -> BakeOptions {
+    BakeOptions {
+        size,
+        method,
+        check_samples: 4,
+        ..BakeOptions::default()
+    }
+}
+
+#[test]
+fn the_cascade_is_the_default() {
+    assert_eq!(BakeOptions::default().method, Method::Cascade);
+    assert_eq!("raa".parse::<Method>(), Ok(Method::Raa));
+    assert_eq!("cascade".parse::<Method>(), Ok(Method::Cascade));
+    assert!(Method::Raa.guaranteed() && Method::Cascade.guaranteed());
+    assert!("fast"
+        .parse::<Method>()
+        .unwrap_err()
+        .contains("raa, cascade"));
+}
+
+#[test]
+fn raa_and_cascade_bakes_are_sound_for_every_shader() {
+    for e in registry() {
+        for method in [Method::Raa, Method::Cascade] {
+            let b = run(e.name, &opts(48, method));
+            assert_eq!(
+                b.stats.sound,
+                Some(1.0),
+                "{} {method}: {:?}",
+                e.name,
+                b.stats
+            );
+            for t in &b.cells {
+                for c in 0..3 {
+                    assert!(
+                        t.lo[c] <= t.mean[c] && t.mean[c] <= t.hi[c],
+                        "{}: {t:?}",
+                        e.name
+                    );
+                    assert!(t.mean_lo[c] <= t.mean_hi[c], "{}: {t:?}", e.name);
+                    assert!(!t.lo[c].is_nan() && !t.hi[c].is_nan());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_cascade_keeps_the_tighter_stage_and_counts_its_second_stage() {
+    for name in ["wood", "eroded", "bluemarble", "plastic"] {
+        let fast = run(name, &opts(40, Method::Raa));
+        let full = run(name, &opts(40, Method::Affine));
+        let cas = run(name, &opts(40, Method::Cascade));
+        let mut second = 0;
+        for ((f, a), c) in fast.cells.iter().zip(&full.cells).zip(&cas.cells) {
+            let missed = f.max_error() >= CASCADE_THRESHOLD;
+            second += missed as u64;
+            for k in 0..3 {
+                // Never looser than the first stage.
+                assert!(
+                    c.lo[k] >= f.lo[k] && c.hi[k] <= f.hi[k],
+                    "{name}: {f:?} {c:?}"
+                );
+                if missed {
+                    // Where the sparse form ran, never looser than it either.
+                    assert!(
+                        c.lo[k] >= a.lo[k] && c.hi[k] <= a.hi[k],
+                        "{name}: {a:?} {c:?}"
+                    );
+                } else {
+                    assert_eq!((c.lo[k], c.hi[k]), (f.lo[k], f.hi[k]));
+                }
+            }
+        }
+        assert_eq!(cas.stats.fallback_evaluations, second, "{name}");
+        assert_eq!(cas.stats.evaluations, 40 * 40 + second, "{name}");
+        assert!(cas.stats.within_1 >= full.stats.within_1, "{name}");
+        assert!(cas.stats.within_5 >= full.stats.within_5, "{name}");
+    }
+}
+
+#[test]
+fn hierarchical_raa_and_cascade_agree_with_flat_within_the_threshold() {
+    let e = 0.05;
+    for method in [Method::Raa, Method::Cascade] {
+        for name in ["screen", "wood", "matte", "checker"] {
+            let flat = run(name, &opts(64, method));
+            let hier = run(
+                name,
+                &BakeOptions {
+                    threshold: Some(e),
+                    ..opts(64, method)
+                },
+            );
+            assert_eq!(hier.stats.sound, Some(1.0), "{name} {method}");
+            for (f, h) in flat.cells.iter().zip(&hier.cells) {
+                if f.max_error() < e {
+                    assert!(h.max_error() < e, "{name} {method}: flat {f:?} hier {h:?}");
+                }
+                for c in 0..3 {
+                    assert!(
+                        h.lo[c] <= f.hi[c] && f.lo[c] <= h.hi[c],
+                        "{name}: {f:?} {h:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_smooth_shader_saves_most_evaluations_with_the_restricted_test() {
+    // matte varies smoothly: whole blocks pass once restricted to their cells.
+    let flat = 128 * 128;
+    let b = run(
+        "matte",
+        &BakeOptions {
+            threshold: Some(0.05),
+            check_samples: 0,
+            ..opts(128, Method::Raa)
+        },
+    );
+    assert!(b.stats.evaluations < flat / 2, "{:?}", b.stats);
+    assert!(b.cells.iter().all(|t| t.max_error() < 0.05));
+}
