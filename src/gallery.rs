@@ -139,19 +139,20 @@ pub fn copy_bench_plots(bench: &Path, out: &Path) -> std::io::Result<Vec<String>
 /// use affine_shaders::figures::FIGURES;
 /// use affine_shaders::gallery::figure_command;
 /// let (cmd, file) = figure_command(&FIGURES[3], 512, std::path::Path::new("out"));
-/// assert_eq!(cmd, "cargo run --release -- bake bluemarble --size 512 --method affine --rate 2 --out out/bluemarble_2x");
+/// assert_eq!(cmd, "cargo run --release -- bake bluemarble --size 512 --method cascade --rate 2 --out out/bluemarble_2x");
 /// assert_eq!(file, "out/bluemarble_2x/bluemarble.png");
 /// ```
 pub fn figure_command(fig: &Figure, size: u32, out: &Path) -> (String, String) {
-    // The options of `figures::figure_options`: affine, flat, the figure's rate, and
+    // The options of `figures::figure_options`: the method, flat, the figure's rate, and
     // the defaults `bake` shares with `BakeOptions::default()` (4 check samples, seed 1).
     let dir = if fig.stem == fig.shader {
         out.to_path_buf()
     } else {
         out.join(fig.stem)
     };
+    let method = crate::figures::figure_options(fig, size, false).method;
     let mut cmd = format!(
-        "cargo run --release -- bake {} --size {size} --method affine",
+        "cargo run --release -- bake {} --size {size} --method {method}",
         fig.shader
     );
     if fig.rate != 1 {
@@ -709,7 +710,7 @@ mod tests {
         let (cmd, file) = figure_command(&FIGURES[1], 16, out);
         assert_eq!(
             cmd,
-            "cargo run --release -- bake wood --size 16 --method affine --out o"
+            "cargo run --release -- bake wood --size 16 --method cascade --out o"
         );
         assert_eq!(file, "o/wood.png");
         assert_eq!(

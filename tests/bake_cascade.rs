@@ -135,5 +135,15 @@ fn a_smooth_shader_saves_most_evaluations_with_the_restricted_test() {
         },
     );
     assert!(b.stats.evaluations < flat / 2, "{:?}", b.stats);
-    assert!(b.cells.iter().all(|t| t.max_error() < 0.05));
+    // A cell that misses the threshold kept its own flat evaluation.
+    let f = run(
+        "matte",
+        &BakeOptions {
+            check_samples: 0,
+            ..opts(128, Method::Raa)
+        },
+    );
+    for (h, f) in b.cells.iter().zip(&f.cells) {
+        assert!(h.max_error() < 0.05 || h == f, "{h:?} {f:?}");
+    }
 }

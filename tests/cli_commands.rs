@@ -71,14 +71,18 @@ fn bake_writes_five_whole_files() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("o/screen_stats.json")).unwrap())
             .unwrap();
     assert_eq!(json["shader"], "screen");
-    assert_eq!(json["method"], "affine");
+    assert_eq!(json["method"], "cascade");
     assert_eq!(json["size"], 16);
     assert_eq!(json["sound"], 1.0);
     for k in ["within_5", "within_1"] {
         let x = json[k].as_f64().unwrap();
         assert!((0.0..=1.0).contains(&x), "{k} {x}");
     }
-    assert_eq!(json["evaluations"], 256);
+    // The cascade: one raa evaluation per texel, and the sparse affine form
+    // again on the texels that raa left at least 0.01 wide.
+    let second = json["fallback_evaluations"].as_u64().unwrap();
+    assert!(second <= 256);
+    assert_eq!(json["evaluations"].as_u64().unwrap(), 256 + second);
     assert!(json["seconds"].as_f64().unwrap() >= 0.0);
     let _ = std::fs::remove_dir_all(&dir);
 }

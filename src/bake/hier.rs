@@ -2,20 +2,23 @@
 //!
 //! A block of sample cells is evaluated once over its whole area. Each of its
 //! cells would get the block's form *restricted* to the cell (tighter than the
-//! block's own enclosure: the input symbols' part shrinks with the cell), so the
-//! block is accepted when every restricted cell passes the threshold, which is
-//! exactly what each cell then stores.
+//! block's own enclosure: the input symbols' part shrinks with the cell), so
+//! every cell whose restricted texel passes the threshold takes it, which is
+//! exactly what that cell then stores; only the others go on.
 //!
-//! A rejected block is split `k x k`. The restricted width of a cell is its part
-//! along the inputs (about the cell's own variation, nearly independent of the
-//! block) plus twice the radius of the other terms, the linearisation error,
-//! which grows quadratically with the block's side. So with `lin` the largest
-//! input part and `rest` the largest error part seen, a block `k` times smaller
-//! is predicted to give `lin + rest / k^2`: `k` is the smallest power of two that
-//! brings this below the threshold, and a cell whose input part alone misses it
-//! goes straight to single cells (every hierarchy must evaluate those anyway).
-//! Only the cost depends on the prediction, never a result: every accepted
-//! block passed its test.
+//! A cell's restricted width is its part along the inputs (about the cell's own
+//! variation, nearly independent of the block) plus twice the radius of the
+//! other terms, the linearisation error, which grows quadratically with the
+//! block's side. A failing cell whose input part alone misses the threshold
+//! cannot pass at any level: it is evaluated on its own at once (every
+//! hierarchy must evaluate those). For the others, with `lin` their largest
+//! input part and `rest` the block's error part, a block `k` times smaller is
+//! predicted to give `lin + rest / k^2`: the block is split `k x k` with the
+//! smallest power of two `k` that brings this below the threshold (but never
+//! from 4 cells or more straight to single cells: the 2 x 2 blocks pay), and
+//! only the sub-blocks holding a cell that still needs a value are evaluated. Only the
+//! cost depends on the prediction, never a result: every stored texel passed
+//! its test or is the cell's own flat evaluation.
 
 use affine_core::Interval;
 
@@ -27,18 +30,43 @@ use super::{edge, interval_texel, Ctx, Evals, InputSymbol, Method, Texel, Tile};
 pub(crate) fn tile(ctx: &Ctx<'_>, tile: &Tile, e: f64) -> (Vec<Texel>, Evals) {
     let w = tile.i[1] - tile.i[0];
     let h = tile.j[1] - tile.j[0];
-    let mut out = vec![Texel::exact([0.0; 3]); (w * h) as usize];
+    let mut out = Tiled {
+        tile: *tile,
+        texels: vec![Texel::exact([0.0; 3]); (w * h) as usize],
+        done: vec![false; (w * h) as usize],
+    };
     let mut evals = Evals::default();
-    cell(ctx, tile, tile.i, tile.j, e, &mut out, &mut evals);
-    (out, evals)
+    block(ctx, tile.i, tile.j, e, &mut out, &mut evals);
+    (out.texels, evals)
+}
+
+/// A tile's texels and which of them have their value.
+struct Tiled {
+    tile: Tile,
+    texels: Vec<Texel>,
+    done: Vec<bool>,
+}
+
+impl Tiled {
+    fn index(&self, i: u32, j: u32) -> usize {
+        ((j - self.tile.j[0]) * (self.tile.i[1] - self.tile.i[0]) + (i - self.tile.i[0])) as usize
+    }
+    fn put(&mut self, i: u32, j: u32, t: Texel) {
+        let k = self.index(i, j);
+        self.texels[k] = t;
+        self.done[k] = true;
+    }
+    fn done(&self, i: u32, j: u32) -> bool {
+        self.done[self.index(i, j)]
+    }
 }
 
 /// A block's evaluation as its cells would store it.
 struct Coarse {
     /// The cells' texels, row-major over the block.
     texels: Vec<Texel>,
-    /// The largest input part of a cell's width (channels and cells).
-    lin: f64,
+    /// Per cell (row-major), the largest input part of its width over the channels.
+    lin: Vec<f64>,
     /// The largest error part of a cell's width (twice the other terms' radius).
     rest: f64,
     /// Whether `rest` shrinks linearly with the side (intervals) rather than quadratically.
@@ -56,7 +84,7 @@ fn restricted(
 ) -> Coarse {
     let mut out = Coarse {
         texels: Vec::with_capacity(((i[1] - i[0]) * (j[1] - j[0])) as usize),
-        lin: 0.0,
+        lin: Vec::with_capacity(((i[1] - i[0]) * (j[1] - j[0])) as usize),
         rest: 0.0,
         linear: false,
     };
@@ -68,15 +96,16 @@ fn restricted(
             let a = [edge(ii, ctx.m), edge(ii + 1, ctx.m)];
             let b = [edge(jj, ctx.m), edge(jj + 1, ctx.m)];
             let mut t = Texel::exact([0.0; 3]);
+            let mut lin = 0.0f64;
             for (c, p) in parts.iter().enumerate() {
                 let (est, range, mean) = match p {
                     Some((l, bounds)) => {
                         let r = l.restrict(su, sv, a, b, *bounds);
-                        out.lin = out.lin.max(r.1.width() - 2.0 * l.rest);
+                        lin = lin.max(r.1.width() - 2.0 * l.rest);
                         r
                     }
                     None => {
-                        out.lin = f64::INFINITY;
+                        lin = f64::INFINITY;
                         (0.0, Interval::entire(), Interval::entire())
                     }
                 };
@@ -87,6 +116,7 @@ fn restricted(
                 t.mean_hi[c] = mean.hi();
             }
             out.texels.push(t);
+            out.lin.push(lin);
         }
     }
     out
@@ -115,7 +145,7 @@ fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
             // No restriction: the whole width shrinks about linearly with the side.
             Coarse {
                 texels: vec![t; n],
-                lin: 0.0,
+                lin: vec![0.0; n],
                 rest: t.max_error(),
                 linear: true,
             }
@@ -123,51 +153,65 @@ fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
         // Validated away: hierarchical mode needs a guaranteed method.
         Method::Point | Method::MonteCarlo(_) => Coarse {
             texels: Vec::new(),
-            lin: f64::INFINITY,
+            lin: Vec::new(),
             rest: f64::INFINITY,
             linear: false,
         },
     }
 }
 
-/// Cells `[i0, i1) x [j0, j1)` of `tile`: one sample cell is evaluated as in flat
-/// mode; a larger block is evaluated over its whole area and accepted when every
-/// cell's restricted texel passes `e`, and split otherwise (see the module docs).
-fn cell(
-    ctx: &Ctx<'_>,
-    tile: &Tile,
-    i: [u32; 2],
-    j: [u32; 2],
-    e: f64,
-    out: &mut [Texel],
-    evals: &mut Evals,
-) {
-    let w = tile.i[1] - tile.i[0];
-    let mut put = |ii: u32, jj: u32, t: Texel| {
-        out[((jj - tile.j[0]) * w + (ii - tile.i[0])) as usize] = t;
-    };
+/// The cell `(i, j)` evaluated on its own, as in flat mode.
+fn leaf(ctx: &Ctx<'_>, i: u32, j: u32, out: &mut Tiled, evals: &mut Evals) {
+    let (t, second) = ctx.cell_counted(i, j);
+    evals.add(Evals::cell(ctx.method, second));
+    out.put(i, j, t);
+}
+
+/// The cells of the block `[i0, i1) x [j0, j1)` that have no value yet (see
+/// the module docs).
+fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals: &mut Evals) {
     if i[1] - i[0] == 1 && j[1] - j[0] == 1 {
-        let (t, second) = ctx.cell_counted(i[0], j[0]);
-        evals.add(Evals::cell(ctx.method, second));
-        put(i[0], j[0], t);
+        leaf(ctx, i[0], j[0], out, evals);
         return;
     }
     evals.add(Evals::cell(ctx.method, false));
-    let block = coarse(ctx, i, j);
-    let error = block
-        .texels
-        .iter()
-        .map(Texel::max_error)
-        .fold(0.0, f64::max);
-    if !block.texels.is_empty() && error < e {
-        let bw = i[1] - i[0];
-        for (k, t) in block.texels.into_iter().enumerate() {
-            put(i[0] + k as u32 % bw, j[0] + k as u32 / bw, t);
+    let coarse = coarse(ctx, i, j);
+    let bw = i[1] - i[0];
+    // Cells that pass take the restricted texel; the others wait, grouped by
+    // whether a smaller block can help them.
+    let mut lin_refine = 0.0f64;
+    let mut refine = false;
+    for (k, t) in coarse.texels.iter().enumerate() {
+        let (ii, jj) = (i[0] + k as u32 % bw, j[0] + k as u32 / bw);
+        if out.done(ii, jj) {
+            continue;
+        }
+        let lin = coarse.lin[k];
+        if t.max_error() < e {
+            out.put(ii, jj, *t);
+        } else if lin >= e || lin.is_nan() {
+            leaf(ctx, ii, jj, out, evals);
+        } else {
+            refine = true;
+            lin_refine = lin_refine.max(lin);
+        }
+    }
+    if coarse.texels.is_empty() {
+        // (Validated away: no coarse carrier. Every cell on its own.)
+        for jj in j[0]..j[1] {
+            for ii in i[0]..i[1] {
+                leaf(ctx, ii, jj, out, evals);
+            }
         }
         return;
     }
+    if !refine {
+        return;
+    }
     let side = (i[1] - i[0]).max(j[1] - j[0]);
-    let k = split_factor(block.lin, block.rest, block.linear, e, side);
+    // Measured (wood, screen, matte at 512^2): going from a block of 4 or more
+    // straight to single cells skips the 2 x 2 blocks that still pass.
+    let k = split_factor(lin_refine, coarse.rest, coarse.linear, e, side).min((side / 2).max(2));
     let cuts = |r: [u32; 2]| -> Vec<u32> {
         let n = r[1] - r[0];
         let mut c: Vec<u32> = (0..=k).map(|q| r[0] + (n * q).div_ceil(k)).collect();
@@ -177,7 +221,10 @@ fn cell(
     let (ci, cj) = (cuts(i), cuts(j));
     for wj in cj.windows(2) {
         for wi in ci.windows(2) {
-            cell(ctx, tile, [wi[0], wi[1]], [wj[0], wj[1]], e, out, evals);
+            let pending = (wj[0]..wj[1]).any(|jj| (wi[0]..wi[1]).any(|ii| !out.done(ii, jj)));
+            if pending {
+                block(ctx, [wi[0], wi[1]], [wj[0], wj[1]], e, out, evals);
+            }
         }
     }
 }
