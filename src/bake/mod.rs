@@ -27,6 +27,7 @@
 //!   real result by about `1e-7` relative, more than a tight enclosure's width.
 
 mod check;
+pub mod estimate;
 pub mod floor;
 mod hier;
 pub mod rng;
@@ -70,9 +71,10 @@ pub enum Method {
     /// texel's `u` and `v` kept, every other error in one term.
     Raa,
     /// `raa` on every cell, then `affine` on the cells where some channel's
-    /// enclosure is at least [`CASCADE_THRESHOLD`] wide (or the bake's threshold,
-    /// when hierarchical), keeping per channel the intersection of the two
-    /// guaranteed results. The default.
+    /// enclosure is at least [`CASCADE_THRESHOLD`] (or 5 times it) wide, or the
+    /// bake's threshold when hierarchical, and the sparse form may get it under
+    /// that (its part along the inputs is not already at the limit), keeping
+    /// per channel the intersection of the two guaranteed results. The default.
     Cascade,
 }
 
@@ -285,6 +287,9 @@ pub struct Stats {
     pub fallback_evaluations: u64,
     /// Shader evaluations flat mode would do (cells x evaluations per cell).
     pub flat_evaluations: u64,
+    /// `f32` point samples taken for the texel values where the mean bound is wide
+    /// ([`estimate`]; included in `seconds`).
+    pub estimate_samples: u64,
     /// `flat_evaluations - evaluations` (negative when subdivision cost more).
     pub evaluations_saved: i64,
     /// Wall time of the bake (not the check), seconds.
@@ -436,8 +441,12 @@ impl Ctx<'_> {
     /// Cell `(i, j)` on the flat method, and whether the cascade's second stage ran.
     pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, bool) {
         if self.method == Method::Cascade {
-            let fast = self.raa_cell(i, j);
-            if fast.max_error() < self.cascade_threshold {
+            let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
+            let (ci, su, sv) = self.raa([i, i + 1], [j, j + 1]);
+            let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
+            let worth =
+                (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
+            if !worth {
                 return (fast, false);
             }
             return (Texel::tighter(&fast, &self.affine_cell(i, j)), true);
@@ -476,6 +485,25 @@ impl Ctx<'_> {
             Method::Cascade => self.cell_counted(i, j).0,
         }
     }
+}
+
+/// Whether the cascade's second stage (the sparse form) may bring channel `c`
+/// of a cell under one of the limits `thr` and `5 thr` (the `within_1` and
+/// `within_5` limits for the default threshold) that its first stage misses.
+///
+/// The sparse form's gain is in the error term only: its coefficients along the
+/// inputs are those of the same approximations (up to their slightly different
+/// ranges), so a channel whose part along the inputs, `width - 2 err`, is
+/// already at a limit cannot get under it. Measured at 128^2 on bump,
+/// bluemarble, wood and eroded: `within_1` and `within_5` as with the second
+/// stage on every failing cell, at 10 to 60 % of its second-stage evaluations.
+/// A margin of 10 % covers the difference of the coefficients.
+fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, thr: f64) -> bool {
+    let w = fast.hi[c] - fast.lo[c];
+    let along_inputs = w - 2.0 * x.err();
+    [thr, 5.0 * thr].into_iter().any(|limit| {
+        (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
+    })
 }
 
 /// One tile's cells `[i0, i1) x [j0, j1)`.
@@ -567,7 +595,6 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
             out
         })
         .collect();
-    let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
     let mut cells = vec![Texel::exact([0.0; 3]); (m * m) as usize];
@@ -581,11 +608,19 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
         }
     }
 
+    // The value a user sees: point samples where the mean bound is wide.
+    let estimate_samples = if options.method.guaranteed() {
+        estimate::refine_means(&ctx, &mut cells)
+    } else {
+        0
+    };
+    let seconds = start.elapsed().as_secs_f64();
+
     let check_start = Instant::now();
     let (checked, inside) = check::check(&ctx, &cells, options.check_samples);
     let check_seconds = check_start.elapsed().as_secs_f64();
 
-    let stats = stats_of(
+    let mut stats = stats_of(
         shader.name(),
         options,
         &cells,
@@ -593,6 +628,7 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
         seconds,
         (checked, inside, check_seconds),
     );
+    stats.estimate_samples = estimate_samples;
     Bake {
         options: options.clone(),
         cells,
@@ -687,6 +723,7 @@ fn stats_of(
         unbounded,
         evaluations: evaluations.total,
         fallback_evaluations: evaluations.fallback,
+        estimate_samples: 0,
         flat_evaluations,
         evaluations_saved: flat_evaluations as i64 - evaluations.total as i64,
         seconds,

@@ -10,8 +10,10 @@ use affine_core::{affine::Affine, affine::Symbol, Interval, Raa};
 /// and `mc:K` they are only the sampled estimates (no guarantee).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Texel {
-    /// The representative value: the affine centre, the interval midpoint, the
-    /// Monte Carlo average, or the point sample.
+    /// The representative value: for the guaranteed methods the affine centre or
+    /// the interval midpoint where the mean bound is narrow, else the average of
+    /// stratified point samples clamped into the mean bound (see
+    /// [`estimate`](super::estimate)); the Monte Carlo average; or the point sample.
     pub mean: [f64; 3],
     /// Lower ends of the enclosures.
     pub lo: [f64; 3],

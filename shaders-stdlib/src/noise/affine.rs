@@ -135,6 +135,9 @@ fn residual(t: f64, alpha: f64, clamp: bool) -> R {
 /// `1/2 ± sqrt(1/4 + sqrt(alpha/30))`, and there are no kinks.
 pub fn fade_chebyshev(a: f64, b: f64, clamp: bool) -> (f64, f64, f64) {
     debug_assert!(a < b);
+    if b - a <= TAYLOR_WIDTH && a >= 0.0 && b <= 1.0 {
+        return fade_taylor(a, b);
+    }
     let cl = |t: f64| if clamp { t.clamp(0.0, 1.0) } else { t };
     let fa = R::point(cl(a)).fade();
     let fb = R::point(cl(b)).fade();
@@ -192,6 +195,43 @@ pub fn fade_chebyshev(a: f64, b: f64, clamp: bool) -> (f64, f64, f64) {
     }
     let zeta = 0.5 * lo + 0.5 * hi;
     let delta = sub_up(hi, zeta).max(sub_up(zeta, lo));
+    (alpha, zeta, delta)
+}
+
+/// The widest range [`fade_chebyshev`] bounds by [`fade_taylor`] (texel-sized
+/// local coordinates: a few hundredths of a lattice cell).
+const TAYLOR_WIDTH: f64 = 1.0 / 16.0;
+
+/// The linear approximation of the fade *polynomial* over a small `[a, b]` by
+/// its tangent at the midpoint `m` with a second-order remainder: with
+/// `alpha ~ fade'(m)` (any float; `d` bounds `fade'(m) - alpha`),
+///
+/// ```text
+/// fade(t) - alpha t = fade(m) - alpha m + d (t - m) + fade''(xi) (t - m)^2 / 2
+/// ```
+///
+/// for some `xi` in `[a, b]`, with `(t - m)^2` in `[0, r^2]`. So the residual lies
+/// in `g(m) + [-|d| r, |d| r] + [min(0, F_lo), max(0, F_hi)] r^2 / 2` for `F` an
+/// enclosure of `fade'' = 60 t (1 - t)(1 - 2t)` over `[a, b]`: where `fade''`
+/// keeps its sign (every range that misses `1/2` and the cell's corners) this is
+/// as tight as the minimax line (`max|fade''| r^2 / 4` either side), at a fraction
+/// of the cost of [`fade_chebyshev`]'s critical points. Everything is in
+/// outward-rounded arithmetic; the result is `(alpha, zeta, delta)` as there.
+fn fade_taylor(a: f64, b: f64) -> (f64, f64, f64) {
+    let m = 0.5 * a + 0.5 * b;
+    let r = sub_up(b, m).max(sub_up(m, a));
+    let rm = R::point(m);
+    let d1 = rm.dfade();
+    let alpha = d1.mid().max(0.0);
+    let d = sub_up(d1.hi, alpha).max(sub_up(alpha, d1.lo));
+    let t = R::new(a, b);
+    let f2 = (t * (R::point(1.0) - t) * (R::point(1.0) - t.scale(2.0))).scale(60.0);
+    let r2 = R::point(r) * R::point(r);
+    let quad = R::new(f2.lo.min(0.0), f2.hi.max(0.0)) * r2.scale(0.5);
+    let lin = R::point(d) * R::new(-r, r);
+    let g = rm.fade() - R::point(alpha) * rm + lin + quad;
+    let zeta = g.mid();
+    let delta = sub_up(g.hi, zeta).max(sub_up(zeta, g.lo));
     (alpha, zeta, delta)
 }
 
