@@ -61,7 +61,7 @@ fn raa_and_cascade_bakes_are_sound_for_every_shader() {
 
 #[test]
 fn the_cascade_keeps_the_tighter_stage_and_counts_its_second_stage() {
-    for name in ["wood", "eroded", "bluemarble", "plastic"] {
+    for name in ["wood", "bluemarble", "plastic"] {
         let fast = run(name, &opts(40, Method::Raa));
         let full = run(name, &opts(40, Method::Affine));
         let cas = run(name, &opts(40, Method::Cascade));
@@ -95,6 +95,22 @@ fn the_cascade_keeps_the_tighter_stage_and_counts_its_second_stage() {
         // Skipped where it cannot help: the statistics are the sparse form's.
         assert!(cas.stats.within_1 >= full.stats.within_1 - 1e-3, "{name}");
         assert!(cas.stats.within_5 >= full.stats.within_5 - 1e-3, "{name}");
+    }
+}
+
+#[test]
+fn divided_difference_shaders_cascade_straight_to_the_sparse_form() {
+    for name in ["eroded", "bump"] {
+        let full = run(name, &opts(24, Method::Affine));
+        let cas = run(name, &opts(24, Method::Cascade));
+        for (a, c) in full.cells.iter().zip(&cas.cells) {
+            assert_eq!(
+                (a.lo, a.hi, a.mean_lo, a.mean_hi),
+                (c.lo, c.hi, c.mean_lo, c.mean_hi)
+            );
+        }
+        assert_eq!(cas.stats.evaluations, 24 * 24);
+        assert_eq!(cas.stats.fallback_evaluations, 24 * 24);
     }
 }
 

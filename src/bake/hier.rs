@@ -122,17 +122,22 @@ fn restricted(
     out
 }
 
+/// The block on the sparse affine form.
+fn coarse_affine(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
+    let (ci, su, sv) = ctx.affine(i, j);
+    let parts = [0, 1, 2].map(|c| {
+        (!ci[c].is_entire()).then(|| (Linear::of_affine(&ci[c], &su, &sv), ci[c].bounds()))
+    });
+    restricted(ctx, i, j, parts, &su, &sv)
+}
+
 /// Evaluates the block `[i0, i1) x [j0, j1)` on the method's coarse carrier
-/// (the cascade's first stage, `raa`, for a cascade).
+/// (the cascade's first stage, `raa`, for a cascade; `affine` for a cascade
+/// that skips it).
 fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
     match ctx.method {
-        Method::Affine => {
-            let (ci, su, sv) = ctx.affine(i, j);
-            let parts = [0, 1, 2].map(|c| {
-                (!ci[c].is_entire()).then(|| (Linear::of_affine(&ci[c], &su, &sv), ci[c].bounds()))
-            });
-            restricted(ctx, i, j, parts, &su, &sv)
-        }
+        Method::Cascade if ctx.cascade_sparse_only => coarse_affine(ctx, i, j),
+        Method::Affine => coarse_affine(ctx, i, j),
         Method::Raa | Method::Cascade => {
             let (ci, su, sv) = ctx.raa(i, j);
             let parts = [0, 1, 2]
@@ -162,8 +167,8 @@ fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
 
 /// The cell `(i, j)` evaluated on its own, as in flat mode.
 fn leaf(ctx: &Ctx<'_>, i: u32, j: u32, out: &mut Tiled, evals: &mut Evals) {
-    let (t, second) = ctx.cell_counted(i, j);
-    evals.add(Evals::cell(ctx.method, second));
+    let (t, e) = ctx.cell_counted(i, j);
+    evals.add(e);
     out.put(i, j, t);
 }
 
@@ -174,7 +179,11 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
         leaf(ctx, i[0], j[0], out, evals);
         return;
     }
-    evals.add(Evals::cell(ctx.method, false));
+    let sparse_only = ctx.method == Method::Cascade && ctx.cascade_sparse_only;
+    evals.add(Evals {
+        total: 1,
+        fallback: sparse_only as u64,
+    });
     let coarse = coarse(ctx, i, j);
     let bw = i[1] - i[0];
     // Cells that pass take the restricted texel; the others wait, grouped by

@@ -75,6 +75,14 @@ pub enum Method {
     /// bake's threshold when hierarchical, and the sparse form may get it under
     /// that (its part along the inputs is not already at the limit), keeping
     /// per channel the intersection of the two guaranteed results. The default.
+    ///
+    /// Shaders whose derivatives are divided differences (`Deriv`, the default
+    /// of `calculatenormal`, `Du`, ...) go to `affine` directly: `f(u + du) - f(u)`
+    /// divides the *uncorrelated* error of two evaluations by `du`, and `raa` keeps
+    /// every intermediate error uncorrelated. Measured at 512^2: `raa` alone gives
+    /// `within_5` 0.57 on bump and 0.03 on eroded where `affine` gives 0.93 and
+    /// 0.09, so its stage would cost time and almost never pass. `Grad` shaders
+    /// (blue marble) keep both stages.
     Cascade,
 }
 
@@ -357,6 +365,9 @@ pub(crate) struct Ctx<'a> {
     pub seed: u64,
     /// The width from which a cascade cell gets its second stage.
     pub cascade_threshold: f64,
+    /// Whether a cascade skips its first stage: shaders whose derivatives are
+    /// divided differences (see [`Method::Cascade`]).
+    pub cascade_sparse_only: bool,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -438,8 +449,15 @@ impl Ctx<'_> {
         raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
     }
 
-    /// Cell `(i, j)` on the flat method, and whether the cascade's second stage ran.
-    pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, bool) {
+    /// Cell `(i, j)` on the flat method, with the evaluations it took.
+    pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, Evals) {
+        let sparse = Evals {
+            total: 1,
+            fallback: 1,
+        };
+        if self.method == Method::Cascade && self.cascade_sparse_only {
+            return (self.affine_cell(i, j), sparse);
+        }
         if self.method == Method::Cascade {
             let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
             let (ci, su, sv) = self.raa([i, i + 1], [j, j + 1]);
@@ -447,11 +465,12 @@ impl Ctx<'_> {
             let worth =
                 (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
             if !worth {
-                return (fast, false);
+                return (fast, Evals::cell(self.method, false));
             }
-            return (Texel::tighter(&fast, &self.affine_cell(i, j)), true);
+            let both = Evals::cell(self.method, true);
+            return (Texel::tighter(&fast, &self.affine_cell(i, j)), both);
         }
-        (self.cell(i, j), false)
+        (self.cell(i, j), Evals::cell(self.method, false))
     }
 
     /// Cell `(i, j)` on the flat method.
@@ -500,6 +519,10 @@ impl Ctx<'_> {
 /// A margin of 10 % covers the difference of the coefficients.
 fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, thr: f64) -> bool {
     let w = fast.hi[c] - fast.lo[c];
+    if x.is_entire() || !w.is_finite() {
+        // Unbounded here says nothing of the sparse form: try it.
+        return true;
+    }
     let along_inputs = w - 2.0 * x.err();
     [thr, 5.0 * thr].into_iter().any(|limit| {
         (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
@@ -580,6 +603,10 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
         method: options.method,
         seed: options.seed,
         cascade_threshold: options.threshold.unwrap_or(CASCADE_THRESHOLD),
+        cascade_sparse_only: {
+            let needs = shader.needs();
+            needs.kind == shaders_stdlib::DerivKind::Deriv && !needs.deriv.is_empty()
+        },
     };
     let tiles = tiles(m);
     let bar = progress_bar(options.progress, tiles.len(), shader.name());
@@ -664,8 +691,8 @@ fn flat_tile(ctx: &Ctx<'_>, tile: &Tile) -> (Vec<Texel>, Evals) {
     let mut evals = Evals::default();
     for j in tile.j[0]..tile.j[1] {
         for i in tile.i[0]..tile.i[1] {
-            let (t, second) = ctx.cell_counted(i, j);
-            evals.add(Evals::cell(ctx.method, second));
+            let (t, e) = ctx.cell_counted(i, j);
+            evals.add(e);
             out.push(t);
         }
     }
