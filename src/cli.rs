@@ -334,7 +334,7 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
     }
     let t = table(&rows);
     let note = format!(
-        "Affine, flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
+        "The default method (cascade: raa, then affine where it can still pass), flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
          Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
          no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
          Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).\n\

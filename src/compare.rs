@@ -166,6 +166,9 @@ pub struct Row {
     pub missed: Option<f64>,
     /// Shader evaluations.
     pub evaluations: u64,
+    /// The RMS of the texture a user sees against the dense reference's texel
+    /// means (see `rms_from_mean`).
+    pub rms: f64,
 }
 
 /// The comparison of one shader.
@@ -190,32 +193,59 @@ impl Report {
     }
 }
 
-/// Per texel and channel, the `[lo, hi]` of `REFERENCE_SIDE^2` `f32` point samples
-/// on a grid over the closed texel (the bake's step `du = dv = 1/size`).
-fn reference(scene: &Scene, shader: &dyn DynShader, size: u32) -> Vec<[[f64; 2]; 3]> {
+/// The dense reference of a shader: per texel and channel the `[lo, hi]` and the
+/// mean of `REFERENCE_SIDE^2` `f32` point samples on a grid over the closed texel
+/// (the bake's step `du = dv = 1/size`).
+struct Reference {
+    ranges: Vec<[[f64; 2]; 3]>,
+    means: Vec<[f64; 3]>,
+}
+
+fn reference(scene: &Scene, shader: &dyn DynShader, size: u32) -> Reference {
     let du = 1.0 / size as f32;
     let q = REFERENCE_SIDE;
-    (0..size * size)
+    let per_texel: Vec<([[f64; 2]; 3], [f64; 3])> = (0..size * size)
         .into_par_iter()
         .map(|k| {
             let (i, j) = (k % size, k / size);
             let (a0, a1) = (edge(i, size), edge(i + 1, size));
             let (b0, b1) = (edge(j, size), edge(j + 1, size));
             let mut r = [[f64::INFINITY, f64::NEG_INFINITY]; 3];
+            let mut sum = [0.0; 3];
             for y in 0..q {
                 for x in 0..q {
                     let u = (a0 + (a1 - a0) * x as f64 / (q - 1) as f64) as f32;
                     let v = (b0 + (b1 - b0) * y as f64 / (q - 1) as f64) as f32;
                     let c = scene.shade_dyn::<f32>(shader, &u, &v, du, du).ci;
-                    for (rc, x) in r.iter_mut().zip([c.r, c.g, c.b]) {
+                    for ((rc, sc), x) in r.iter_mut().zip(sum.iter_mut()).zip([c.r, c.g, c.b]) {
                         rc[0] = rc[0].min(x as f64);
                         rc[1] = rc[1].max(x as f64);
+                        *sc += x as f64;
                     }
                 }
             }
-            r
+            (r, sum.map(|x| x / (q * q) as f64))
         })
-        .collect()
+        .collect();
+    Reference {
+        ranges: per_texel.iter().map(|t| t.0).collect(),
+        means: per_texel.iter().map(|t| t.1).collect(),
+    }
+}
+
+/// The RMS over texels and channels of the displayed texel value (its mean,
+/// clipped to `[0, 1]`) minus the reference mean (clipped likewise); a NaN value
+/// counts as 1 off.
+fn rms_from_mean(cells: &[crate::Texel], means: &[[f64; 3]]) -> f64 {
+    let (mut sum, mut n) = (0.0, 0u64);
+    for (t, m) in cells.iter().zip(means) {
+        for (x, r) in t.mean.iter().zip(m) {
+            let d = x.clamp(0.0, 1.0) - r.clamp(0.0, 1.0);
+            sum += if d.is_nan() { 1.0 } else { d * d };
+            n += 1;
+        }
+    }
+    (sum / n.max(1) as f64).sqrt()
 }
 
 /// The mean fraction of the true range an estimate misses: per texel channel with
@@ -265,7 +295,8 @@ impl Drop for CapGuard {
 pub fn compare(entry: &Entry, size: u32, progress: bool) -> Report {
     let scene = Scene::default();
     let shader = (entry.make)();
-    let reference = reference(&scene, shader.as_ref(), size);
+    let dense = reference(&scene, shader.as_ref(), size);
+    let reference = &dense.ranges;
     let reference_width = {
         let w: Vec<f64> = reference
             .iter()
@@ -319,8 +350,9 @@ pub fn compare(entry: &Entry, size: u32, progress: bool) -> Report {
             sound: s.sound,
             mean_width: clipped_width(&b.cells),
             unbounded: s.unbounded as f64 / (b.cells.len() as f64 * 3.0),
-            missed: kind.estimate().then(|| missed(&b.cells, &reference)),
+            missed: kind.estimate().then(|| missed(&b.cells, reference)),
             evaluations: s.evaluations,
+            rms: rms_from_mean(&b.cells, &dense.means),
         });
     }
     Report {
@@ -339,14 +371,14 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 /// One shader's table in Markdown.
 pub fn table(r: &Report) -> String {
     let mut s = format!(
-        "| {} {}x{} | us/texel | within_5 | within_1 | sound | range missed | mean width | unbounded | evaluations |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| {} {}x{} | us/texel | within_5 | within_1 | sound | range missed | mean width | unbounded | evaluations | rms vs mean |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
         r.shader, r.size, r.size
     );
     for row in &r.rows {
         let _ = writeln!(
             s,
-            "| {} | {:.2} | {:.4} | {:.4} | {} | {} | {:.4} | {:.4} | {} |",
+            "| {} | {:.2} | {:.4} | {:.4} | {} | {} | {:.4} | {:.4} | {} | {:.4} |",
             row.kind.label(),
             row.micros_per_texel,
             row.within_5,
@@ -355,12 +387,13 @@ pub fn table(r: &Report) -> String {
             opt(row.missed, 4),
             row.mean_width,
             row.unbounded,
-            row.evaluations
+            row.evaluations,
+            row.rms
         );
     }
     let _ = writeln!(
         s,
-        "| dense reference ({q}x{q} f32 per texel) | | | | | | {:.4} | | {} |",
+        "| dense reference ({q}x{q} f32 per texel) | | | | | | {:.4} | | {} | 0 |",
         r.reference_width,
         r.size as u64 * r.size as u64 * (REFERENCE_SIDE * REFERENCE_SIDE) as u64,
         q = REFERENCE_SIDE
@@ -462,7 +495,9 @@ pub fn write_report(
          fraction of a dense {q}x{q} f32 reference range per texel that the estimate misses; \
          `mean width` is the mean range width per colour value with each width clipped to 1 \
          (colours lie in [0, 1]; an unbounded range counts 1), the error the plots show against time; \
-         `unbounded` the fraction of colour values with an infinite range.\n",
+         `unbounded` the fraction of colour values with an infinite range; `rms vs mean` the RMS of \
+         the texture a user sees (texel values clipped to [0, 1]) against the dense reference's \
+         texel means.\n",
         reports.first().map_or(0, |r| r.threads),
         q = REFERENCE_SIDE
     );

@@ -570,7 +570,7 @@ fn progress_bar(show: bool, len: usize, what: &str) -> indicatif::ProgressBar {
 /// use affine_shaders::shaders_stdlib::shaders::find;
 ///
 /// let wood = (find("wood").unwrap().make)(); // a classic shader from the registry
-/// let options = BakeOptions { size: 8, ..BakeOptions::default() }; // affine, flat mode
+/// let options = BakeOptions { size: 8, ..BakeOptions::default() }; // cascade, flat mode
 /// let b = bake(&Scene::default(), wood.as_ref(), &options);
 /// assert_eq!(b.texels().len(), 64);
 /// assert_eq!(b.stats.sound, Some(1.0)); // every checked point sample inside its texel
