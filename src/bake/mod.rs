@@ -2,21 +2,23 @@
 //!
 //! An `N x N` texture over `(s, t)` in `[0, 1]^2`: texel `(i, j)` covers
 //! `[i/N, (i+1)/N] x [j/N, (j+1)/N]` (`j` along `t`). Each texel is evaluated on a
-//! [`Method`] and stored as a [`Texel`]: its mean (the affine centre), its enclosure,
-//! and a guaranteed bound on its *mean* (see [`restrict`]).
+//! [`Method`] (by default the cascade: [`Raa`], then [`Affine`] where it can still
+//! help) and stored as a [`Texel`]: its value (the affine centre, or where the mean
+//! bound is wide the average of stratified point samples clamped into it: see
+//! [`estimate`]), its enclosure, and a guaranteed bound on its *mean* (see [`restrict`]).
 //!
 //! - **Flat mode** evaluates every cell. With `rate = R > 1` every texel is split into
 //!   `R x R` sample cells (the paper's "sampled at twice the rate" is `R = 2`); the
 //!   statistics count the sample cells and the texel merges its cells
 //!   ([`Texel::merge`]). The derivative steps stay one texel, `du = dv = 1/N`, so the
 //!   shaded function (e.g. blue marble's octave count) does not change with `R`.
-//! - **Hierarchical mode** (`threshold = Some(E)`, paper section 1) starts from cells
-//!   of `16 x 16` sample cells, evaluates each over its whole area and accepts it when
-//!   every channel's error is below `E`; otherwise it splits it into four and goes
-//!   on, down to single sample cells (evaluated exactly as in flat mode). An accepted
-//!   coarse affine cell fills each of its sample cells with the form *restricted* to
-//!   that cell (tighter than the coarse enclosure); a coarse interval cell fills them
-//!   with its enclosure. [`Stats::evaluations_saved`] counts what that saved.
+//! - **Hierarchical mode** (`threshold = Some(E)`, paper section 1) starts from blocks
+//!   of `16 x 16` sample cells and evaluates each over its whole area; every cell whose
+//!   *restricted* form (tighter than the block's enclosure) has every channel's error
+//!   below `E` takes it, and the others go on in smaller blocks, down to single sample
+//!   cells (evaluated exactly as in flat mode); a coarse interval block gives every
+//!   cell its own enclosure. `hier.rs` has the split rule;
+//!   [`Stats::evaluations_saved`] counts what it saved.
 //! - Tiles of `16 x 16` sample cells run in parallel (rayon); every value depends
 //!   only on its cell's coordinates and the seed, so 1 and N threads give the same
 //!   bake bit for bit. A progress bar shows on a terminal when asked for.
