@@ -483,11 +483,6 @@ pub(crate) fn combo(
     )
 }
 
-/// `a + t * (b - a)`.
-pub(crate) fn mix(a: &Affine, b: &Affine, t: &Affine) -> Affine {
-    add(a, &mul(t, &sub(b, a)))
-}
-
 impl Affine {
     /// `self * y` with the paper's error estimate `u v` for the quadratic term
     /// (`u`, `v` the radii). Never tighter than the `*` operator, which also
@@ -757,7 +752,7 @@ mod tests {
             );
             let a = affine_approx(&x, ax, z, 0.0, Decoration::Defined);
             validate(&[&x], &a, |v| ax * v[0] + z, &mut rng, 1e-12);
-            let m = mix(&x, &y, &Affine::from_range(0.0, 1.0));
+            let m = super::super::form::mix(&x, &y, &Affine::from_range(0.0, 1.0));
             assert!(m.bounds().lo() <= x.bounds().lo().min(y.bounds().lo()));
         }
     }

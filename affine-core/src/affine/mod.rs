@@ -75,7 +75,7 @@ pub(crate) mod elementary;
 pub(crate) mod form;
 pub(crate) mod nonsmooth;
 mod ops;
-mod scalar_impl;
+pub(crate) mod scalar_impl;
 pub(crate) mod select;
 mod symbols;
 pub(crate) mod terms;

@@ -1,210 +1,204 @@
-//! `impl Scalar for Affine`: the trait methods, each counting one op.
+//! `impl Scalar` for the affine carriers: the trait methods, each counting one op.
 //!
-//! The approximations live in `arith.rs`, `elementary.rs`, `trig.rs`,
-//! `nonsmooth.rs` and `select.rs`; this file only routes and counts
-//! ([`Op::AffineNonlinear`] for every operation that is not affine in its
-//! inputs, [`Op::Affine`] for the affine ones and for a `select` whose mask is
-//! certain).
+//! The approximations live in `arith.rs` (the sparse form's primitives),
+//! `elementary.rs`, `trig.rs`, `nonsmooth.rs` and `select.rs` (generic over
+//! [`Form`](super::form::Form)); this file only routes and counts
+//! ([`Op::AffineNonlinear`](crate::counter::Op) for every operation that is not affine in its
+//! inputs, `Op::Affine` for the affine ones and for a `select` whose mask is
+//! certain), for [`Affine`] and, through [`scalar_via_form`], for [`Raa`](crate::Raa).
 
-use super::arith::{div_scalar, mix, neg, scale, shift, sqr};
-use super::elementary::{exp, inversesqrt, ln, log, pow, powf, recip, sqrt};
-use super::nonsmooth::{
-    abs, ceil, clamp, floor, fract, max, min, modulo, round, sign, smoothstep, step,
-};
-use super::select::{decide, select};
-use super::trig::{acos, asin, atan, atan2, cos, sin, tan};
 use super::Affine;
-use crate::counter::{count, Op};
-use crate::{Interval, Scalar, Truth};
 
-#[inline]
-fn nl() {
-    count(Op::AffineNonlinear);
+/// `impl Scalar` for an affine carrier whose [`Form`](super::form::Form)
+/// primitives are implemented: every method routes to the approximation shared
+/// by both carriers and counts one op. Used for [`Affine`] here and for
+/// [`Raa`](crate::Raa).
+macro_rules! scalar_via_form {
+    ($t:ident) => {
+        impl $crate::Scalar for $t {
+            /// The exact constant: the f64 value of `x`.
+            #[inline]
+            fn cst(x: f32) -> $t {
+                $t::constant(x as f64)
+            }
+            #[inline]
+            fn bounds(&self) -> $crate::Interval {
+                $t::bounds(self)
+            }
+            #[inline]
+            fn center(&self) -> f64 {
+                self.x0
+            }
+            #[inline]
+            fn add_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::Affine);
+                $crate::affine::form::shift(self, c as f64)
+            }
+            #[inline]
+            fn sub_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::Affine);
+                $crate::affine::form::shift(self, -(c as f64))
+            }
+            #[inline]
+            fn rsub_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::Affine);
+                $crate::affine::form::shift(&$crate::affine::form::neg(self), c as f64)
+            }
+            #[inline]
+            fn mul_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::Affine);
+                $crate::affine::form::scale(self, c as f64)
+            }
+            #[inline]
+            fn div_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::Affine);
+                $crate::affine::form::div_scalar(self, c as f64)
+            }
+            #[inline]
+            fn rdiv_f32(&self, c: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::form::scale(&$crate::affine::elementary::recip(self), c as f64)
+            }
+            fn sqr(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::form::sqr(self)
+            }
+            fn recip(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::recip(self)
+            }
+            fn sqrt(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::sqrt(self)
+            }
+            fn inversesqrt(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::inversesqrt(self)
+            }
+            fn exp(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::exp(self)
+            }
+            fn ln(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::ln(self)
+            }
+            fn log(&self, base: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::log(self, base as f64)
+            }
+            fn pow(&self, e: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::pow(self, e)
+            }
+            fn powf(&self, e: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::elementary::powf(self, e as f64)
+            }
+            fn sin(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::sin(self)
+            }
+            fn cos(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::cos(self)
+            }
+            fn tan(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::tan(self)
+            }
+            fn asin(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::asin(self)
+            }
+            fn acos(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::acos(self)
+            }
+            fn atan(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::atan(self)
+            }
+            fn atan2(&self, x: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::atan2(self, x)
+            }
+            fn abs(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::abs(self)
+            }
+            fn sign(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::sign(self)
+            }
+            fn floor(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::floor(self)
+            }
+            fn ceil(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::ceil(self)
+            }
+            fn round(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::round(self)
+            }
+            fn fract(&self) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::fract(self)
+            }
+            fn modulo(&self, m: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::modulo(self, m as f64)
+            }
+            fn min(&self, o: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::min(self, o)
+            }
+            fn max(&self, o: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::max(self, o)
+            }
+            fn clamp(&self, lo: f32, hi: f32) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::clamp(self, lo as f64, hi as f64)
+            }
+            fn step(edge: &$t, x: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::step(edge, x)
+            }
+            fn smoothstep(e0: &$t, e1: &$t, x: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::nonsmooth::smoothstep(e0, e1, x)
+            }
+            fn mix(a: &$t, b: &$t, t: &$t) -> $t {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::form::mix(a, b, t)
+            }
+            fn decide(&self) -> $crate::Truth {
+                $crate::affine::select::decide(self)
+            }
+            fn select(mask: &$t, then: &$t, otherwise: &$t) -> $t {
+                let certain = $crate::affine::select::decide(mask) != $crate::Truth::Unknown;
+                $crate::counter::count(if certain {
+                    $crate::counter::Op::Affine
+                } else {
+                    $crate::counter::Op::AffineNonlinear
+                });
+                $crate::affine::select::select(mask, then, otherwise)
+            }
+        }
+    };
 }
+pub(crate) use scalar_via_form;
 
-#[inline]
-fn lin() {
-    count(Op::Affine);
-}
-
-impl Scalar for Affine {
-    /// [`Affine::constant`] of the exact f64 value of `x`.
-    #[inline]
-    fn cst(x: f32) -> Affine {
-        Affine::constant(x as f64)
-    }
-    #[inline]
-    fn bounds(&self) -> Interval {
-        Affine::bounds(self)
-    }
-    #[inline]
-    fn center(&self) -> f64 {
-        self.x0
-    }
-    #[inline]
-    fn add_f32(&self, c: f32) -> Affine {
-        lin();
-        shift(self, c as f64)
-    }
-    #[inline]
-    fn sub_f32(&self, c: f32) -> Affine {
-        lin();
-        shift(self, -(c as f64))
-    }
-    #[inline]
-    fn rsub_f32(&self, c: f32) -> Affine {
-        lin();
-        shift(&neg(self), c as f64)
-    }
-    #[inline]
-    fn mul_f32(&self, c: f32) -> Affine {
-        lin();
-        scale(self, c as f64)
-    }
-    #[inline]
-    fn div_f32(&self, c: f32) -> Affine {
-        lin();
-        div_scalar(self, c as f64)
-    }
-    #[inline]
-    fn rdiv_f32(&self, c: f32) -> Affine {
-        nl();
-        scale(&recip(self), c as f64)
-    }
-    fn sqr(&self) -> Affine {
-        nl();
-        sqr(self)
-    }
-    fn recip(&self) -> Affine {
-        nl();
-        recip(self)
-    }
-    fn sqrt(&self) -> Affine {
-        nl();
-        sqrt(self)
-    }
-    fn inversesqrt(&self) -> Affine {
-        nl();
-        inversesqrt(self)
-    }
-    fn exp(&self) -> Affine {
-        nl();
-        exp(self)
-    }
-    fn ln(&self) -> Affine {
-        nl();
-        ln(self)
-    }
-    fn log(&self, base: f32) -> Affine {
-        nl();
-        log(self, base as f64)
-    }
-    fn pow(&self, e: &Affine) -> Affine {
-        nl();
-        pow(self, e)
-    }
-    fn powf(&self, e: f32) -> Affine {
-        nl();
-        powf(self, e as f64)
-    }
-    fn sin(&self) -> Affine {
-        nl();
-        sin(self)
-    }
-    fn cos(&self) -> Affine {
-        nl();
-        cos(self)
-    }
-    fn tan(&self) -> Affine {
-        nl();
-        tan(self)
-    }
-    fn asin(&self) -> Affine {
-        nl();
-        asin(self)
-    }
-    fn acos(&self) -> Affine {
-        nl();
-        acos(self)
-    }
-    fn atan(&self) -> Affine {
-        nl();
-        atan(self)
-    }
-    fn atan2(&self, x: &Affine) -> Affine {
-        nl();
-        atan2(self, x)
-    }
-    fn abs(&self) -> Affine {
-        nl();
-        abs(self)
-    }
-    fn sign(&self) -> Affine {
-        nl();
-        sign(self)
-    }
-    fn floor(&self) -> Affine {
-        nl();
-        floor(self)
-    }
-    fn ceil(&self) -> Affine {
-        nl();
-        ceil(self)
-    }
-    fn round(&self) -> Affine {
-        nl();
-        round(self)
-    }
-    fn fract(&self) -> Affine {
-        nl();
-        fract(self)
-    }
-    fn modulo(&self, m: f32) -> Affine {
-        nl();
-        modulo(self, m as f64)
-    }
-    fn min(&self, o: &Affine) -> Affine {
-        nl();
-        min(self, o)
-    }
-    fn max(&self, o: &Affine) -> Affine {
-        nl();
-        max(self, o)
-    }
-    fn clamp(&self, lo: f32, hi: f32) -> Affine {
-        nl();
-        clamp(self, lo as f64, hi as f64)
-    }
-    fn step(edge: &Affine, x: &Affine) -> Affine {
-        nl();
-        step(edge, x)
-    }
-    fn smoothstep(e0: &Affine, e1: &Affine, x: &Affine) -> Affine {
-        nl();
-        smoothstep(e0, e1, x)
-    }
-    fn mix(a: &Affine, b: &Affine, t: &Affine) -> Affine {
-        nl();
-        mix(a, b, t)
-    }
-    fn decide(&self) -> Truth {
-        decide(self)
-    }
-    fn select(mask: &Affine, then: &Affine, otherwise: &Affine) -> Affine {
-        let r = select(mask, then, otherwise);
-        count(if decide(mask) == Truth::Unknown {
-            Op::AffineNonlinear
-        } else {
-            Op::Affine
-        });
-        r
-    }
-}
+scalar_via_form!(Affine);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::affine::testkit::*;
+    use crate::Scalar;
 
     #[test]
     fn trait_methods_route_correctly() {
