@@ -2,23 +2,11 @@
 //! every classic shader, the cascade never looser than its first stage and as
 //! tight as `affine` wherever its second stage ran, and hierarchical mode on both.
 
-use affine_shaders::bake::{bake, Bake, BakeOptions, Method, CASCADE_THRESHOLD};
-use affine_shaders::shaders_stdlib::shaders::{find, registry};
-use affine_shaders::Scene;
+use affine_shaders::bake::{BakeOptions, Method, CASCADE_THRESHOLD};
+use affine_shaders::shaders_stdlib::shaders::registry;
 
-fn run(name: &str, o: &BakeOptions) -> Bake {
-    let shader = (find(name).expect("registry").make)();
-    bake(&Scene::default(), shader.as_ref(), o)
-}
-
-fn opts(size: u32, method: Method) -> BakeOptions {
-    BakeOptions {
-        size,
-        method,
-        check_samples: 4,
-        ..BakeOptions::default()
-    }
-}
+mod bake_support;
+use bake_support::{opts, run};
 
 #[test]
 fn the_cascade_is_the_default() {

@@ -1,23 +1,12 @@
 //! Bakes of every classic shader at small sizes: soundness, determinism across
 //! thread counts, the mean bound, and hierarchical mode against flat mode.
 
-use affine_shaders::bake::{bake, Bake, BakeOptions, Method, Texel};
+use affine_shaders::bake::{bake, BakeOptions, Method, Texel};
 use affine_shaders::shaders_stdlib::shaders::{find, registry};
 use affine_shaders::Scene;
 
-fn run(name: &str, o: &BakeOptions) -> Bake {
-    let shader = (find(name).expect("registry").make)();
-    bake(&Scene::default(), shader.as_ref(), o)
-}
-
-fn opts(size: u32, method: Method) -> BakeOptions {
-    BakeOptions {
-        size,
-        method,
-        check_samples: 4,
-        ..BakeOptions::default()
-    }
-}
+mod bake_support;
+use bake_support::{opts, run};
 
 fn bits(t: &Texel) -> Vec<u64> {
     [t.mean, t.lo, t.hi, t.mean_lo, t.mean_hi]

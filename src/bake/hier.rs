@@ -109,11 +109,7 @@ fn restricted(
                         (0.0, Interval::entire(), Interval::entire())
                     }
                 };
-                t.mean[c] = est;
-                t.lo[c] = range.lo();
-                t.hi[c] = range.hi();
-                t.mean_lo[c] = mean.lo();
-                t.mean_hi[c] = mean.hi();
+                t.set(c, est, range, mean);
             }
             out.texels.push(t);
             out.lin.push(lin);

@@ -37,6 +37,15 @@ impl Texel {
         }
     }
 
+    /// Channel `c` from a restriction's `(estimate, enclosure, mean bound)`.
+    pub(crate) fn set(&mut self, c: usize, est: f64, range: Interval, mean: Interval) {
+        self.mean[c] = est;
+        self.lo[c] = range.lo();
+        self.hi[c] = range.hi();
+        self.mean_lo[c] = mean.lo();
+        self.mean_hi[c] = mean.hi();
+    }
+
     /// The error per channel: the enclosure width `hi - lo` (infinite if unbounded).
     pub fn error(&self) -> [f64; 3] {
         [0, 1, 2].map(|c| self.hi[c] - self.lo[c])
@@ -296,11 +305,7 @@ pub fn raa_texel(
         } else {
             Linear::of_raa(x).restrict(su, sv, a, b, x.bounds())
         };
-        t.mean[c] = est;
-        t.lo[c] = range.lo();
-        t.hi[c] = range.hi();
-        t.mean_lo[c] = mean.lo();
-        t.mean_hi[c] = mean.hi();
+        t.set(c, est, range, mean);
     }
     t
 }
@@ -316,11 +321,7 @@ pub fn affine_texel(
     let mut t = Texel::exact([0.0; 3]);
     for (c, x) in ci.into_iter().enumerate() {
         let (est, range, mean) = restrict(x, su, sv, a, b);
-        t.mean[c] = est;
-        t.lo[c] = range.lo();
-        t.hi[c] = range.hi();
-        t.mean_lo[c] = mean.lo();
-        t.mean_hi[c] = mean.hi();
+        t.set(c, est, range, mean);
     }
     t
 }

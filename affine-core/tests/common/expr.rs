@@ -192,19 +192,8 @@ pub fn affine_assignments(
         // the f64 arithmetic above rounds too: allow its own error
         let terms: f64 = r.terms().iter().map(|t| t.1.abs()).sum();
         let tol = 1e-9 * (value.abs() + terms + r.center().abs()) + 1e-300;
-        if (want - value).abs() > slack + tol {
-            let q = e.eval(&Interval::point(px), &Interval::point(py)).bounds();
-            let (lo, hi) = (value - slack - tol, value + slack + tol);
-            // (an exact point enclosure decorated OutsideDomain: the exact
-            // computation left a domain there, see `Case::confirm`)
-            let in_domain = q.decoration() == Decoration::Defined;
-            if in_domain && (q.hi() < lo || hi < q.lo()) {
-                return Err(format!(
-                    "Affine symbols: {e:?} on x={x:?} y={y:?} at e=({ex}, {ey}): f64 {want:e} vs {value:e} +- {slack:e}, exact point enclosure {q:?}"
-                ));
-            }
-            oracle_misses += 1;
-        }
+        let what = || format!("Affine symbols: {e:?} on x={x:?} y={y:?} at e=({ex}, {ey})");
+        oracle_misses += confirm_miss(e, (px, py), want, value, slack, tol, what)?;
     }
     Ok(oracle_misses)
 }
@@ -244,19 +233,40 @@ pub fn raa_assignments(
         let slack = r.err();
         let size = r.coeff_u().abs() + r.coeff_v().abs() + r.err();
         let tol = 1e-9 * (value.abs() + size + r.center().abs()) + 1e-300;
-        if (want - value).abs() > slack + tol {
-            let q = e.eval(&Interval::point(px), &Interval::point(py)).bounds();
-            let (lo, hi) = (value - slack - tol, value + slack + tol);
-            let in_domain = q.decoration() == Decoration::Defined;
-            if in_domain && (q.hi() < lo || hi < q.lo()) {
-                return Err(format!(
-                    "Raa slots: {e:?} on x={x:?} y={y:?} at e=({eu}, {ev}): f64 {want:e} vs {value:e} +- {slack:e}, exact point enclosure {q:?}"
-                ));
-            }
-            oracle_misses += 1;
-        }
+        let what = || format!("Raa slots: {e:?} on x={x:?} y={y:?} at e=({eu}, {ev})");
+        oracle_misses += confirm_miss(e, (px, py), want, value, slack, tol, what)?;
     }
     Ok(oracle_misses)
+}
+
+/// A symbol-assignment check at the point `(px, py)`: `Ok(0)` when the f64 value
+/// `want` is within `slack + tol` of the form's `value` there; otherwise `Ok(1)` (an
+/// oracle miss) unless the rigorous point enclosure of the tree confirms it, then
+/// `Err` naming `what`. (An exact point enclosure decorated OutsideDomain: the
+/// exact computation left a domain there, see `Case::confirm`.)
+fn confirm_miss(
+    e: &Expr,
+    (px, py): (f64, f64),
+    want: f64,
+    value: f64,
+    slack: f64,
+    tol: f64,
+    what: impl Fn() -> String,
+) -> Result<usize, String> {
+    let missed = (want - value).abs() > slack + tol;
+    if !missed {
+        return Ok(0);
+    }
+    let q = e.eval(&Interval::point(px), &Interval::point(py)).bounds();
+    let (lo, hi) = (value - slack - tol, value + slack + tol);
+    let in_domain = q.decoration() == Decoration::Defined;
+    if in_domain && (q.hi() < lo || hi < q.lo()) {
+        return Err(format!(
+            "{}: f64 {want:e} vs {value:e} +- {slack:e}, exact point enclosure {q:?}",
+            what()
+        ));
+    }
+    Ok(1)
 }
 
 /// The value of the only symbol of the input `a = x0 + c e` at which `a = p`

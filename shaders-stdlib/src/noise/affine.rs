@@ -599,15 +599,10 @@ pub fn snoise_cell_join<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -
     join(&forms, &input_symbols(p), bx.dec)
 }
 
-/// Sum of the magnitudes of the coefficients of symbols not among the inputs'.
+/// Sum of the magnitudes of the coefficients of symbols not among the inputs'
+/// ([`AffineCarrier::uncorrelated_radius`]).
 pub fn uncorrelated_radius<const D: usize>(y: &Affine, inputs: &[Affine; D]) -> f64 {
-    let mut r = 0.0;
-    for &(s, c) in y.terms() {
-        if !inputs.iter().any(|x| x.terms().iter().any(|t| t.0 == s)) {
-            r = add_up(r, c.abs());
-        }
-    }
-    r
+    AffineCarrier::uncorrelated_radius(y, inputs)
 }
 
 /// Affine snoise by the chosen method.
