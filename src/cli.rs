@@ -1,4 +1,4 @@
-//! The command line (DESIGN.md section 8).
+//! The command line (README.md, *Baking*).
 //!
 //! ```text
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table

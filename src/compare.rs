@@ -1,4 +1,4 @@
-//! The compare harness (issue 6): run time against error, method by method.
+//! The compare harness: run time against error, method by method.
 //!
 //! [`compare`] bakes one shader on [`Scene::default`] at `size x size` texels with
 //! every method the issue lists (see [`variants`]): one `f32` point sample, Monte

@@ -10,7 +10,7 @@ use crate::surface::{SceneSurface, Sphere};
 
 /// What a shader is shaded on: a surface (with its eye and colour) and the lights.
 ///
-/// [`Scene::default`] is the figures' scene (SHADERS.md, "The figures' scene"):
+/// [`Scene::default`] is the figures' scene (docs/LANGUAGE.md, *The figures' scene*):
 /// - the unit [`Sphere`] at the origin with `s = u` around the `y` axis (`u = 1/2`
 ///   faces the eye) and `t = v` from the south pole (`t = 0`) to the north pole;
 /// - the eye at [`Sphere::FIGURE_EYE`] `(0, 1, 3.873)`, 4 units from the centre on the

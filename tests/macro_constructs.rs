@@ -1,4 +1,4 @@
-//! Integration test of `shader!` (issue 3): one shader using every construct of the
+//! Integration test of `shader!`: one shader using every construct of the
 //! language gives on `f32` exactly what the same shader written by hand in plain Rust
 //! gives, and on `Interval` and `Affine` its enclosures contain the `f64` point values
 //! at 64 sampled points in each of 200 random regions.

@@ -3,7 +3,7 @@
 //!
 //! This file is the entry point only; the pipeline (parse -> check -> analyze ->
 //! lower -> expand) works on `proc_macro2` and is unit-tested without the compiler.
-//! The language is described in `DESIGN.md` section 4 and the pipeline in
+//! The language is described in `docs/LANGUAGE.md` and the pipeline in
 //! `ARCHITECTURE.md` at the repository root.
 #![deny(missing_docs)]
 

@@ -131,7 +131,7 @@ impl Problem {
                     None => "call a built-in (sin, mix, normalize, diffuse, ...) or define a helper `fn` in the same `shader!`".into(),
                 },
             ),
-            BadCall(m) => (m.clone(), "check the built-in's arguments in DESIGN.md section 4".into()),
+            BadCall(m) => (m.clone(), "see the signatures in docs/LANGUAGE.md, section Built-ins".into()),
             TypeMismatch(m) => (m.clone(), "convert explicitly: `color(x)`, `point(x)`, or use a component such as `.x` or `.r`".into()),
             AssignType { name, want, have } => (
                 format!("cannot assign a {have} to `{name}`, which is a {want}"),

@@ -1,4 +1,4 @@
-//! Which merge of an uncertain branch is tighter on the screen shader (issue 3):
+//! Which merge of an uncertain branch is tighter on the screen shader:
 //! the paper's blend `mask*then + (1-mask)*else`, or the join (the hull for intervals,
 //! `Affine::join` for affine forms, which keeps the shared symbols). The shader's
 //! output uses `Scalar::select`; this test recomputes its one varying `if` both ways,
@@ -13,7 +13,7 @@ use common::*;
 use shaders_stdlib::{shade, shader, Affine, Interval, Lights, Plane, Scalar, Shaded};
 
 shader! {
-    /// The screen shader of DESIGN.md section 1.
+    /// The screen shader in BMRT's variant (docs/LANGUAGE.md, *The classic shaders*).
     pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
                        roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0),
                        density: f32 = 0.25, frequency: f32 = 20.0) {

@@ -1,4 +1,5 @@
-//! The screen shader of DESIGN.md section 1, end to end: f32 equals the same shader
+//! The screen shader in BMRT's variant (docs/LANGUAGE.md, *The classic shaders*), end
+//! to end: f32 equals the same shader
 //! written by hand, and interval / affine shading enclose f64 point samples.
 
 mod common;

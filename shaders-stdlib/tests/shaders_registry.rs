@@ -1,6 +1,7 @@
 //! The registry lists every classic shader; `find` works; each shader gives finite
-//! colours on points, and the figure shaders follow their SHADERS.md algorithms
-//! (wood and blue marble transcribed in plain Rust over the noise module).
+//! colours on points, and the figure shaders follow their algorithms (docs/LANGUAGE.md,
+//! *The classic shaders*; wood and blue marble transcribed in plain Rust over the noise
+//! module).
 
 use shaders_stdlib::noise::Noise;
 use shaders_stdlib::shaders::bluemarble::Bluemarble;
@@ -127,7 +128,7 @@ fn bluemarble_matches_its_transcription() {
         for j in 0..30 {
             let (s, t) = ((i as f32 + 0.3) / 30.0, (j as f32 + 0.6) / 30.0);
             let got = shade(&sh, &plane, s, t, du, du, &lights);
-            // SHADERS.md: PP = P * txtscale (shader space = world here); the plane's
+            // The algorithm: PP = P * txtscale (shader space = world here); the plane's
             // area(P) is |dPdu x dPdv| = 1, so pixelsize = sqrt(du dv).
             let pp = Vec3::new(s, t, 0.0).mul_f32(sh.txtscale);
             let pixelsize = (1.0 * du * du).sqrt().max(sh.minpixel);

@@ -1,6 +1,6 @@
-//! The classic shaders on `f32` against plain-Rust transcriptions of their
-//! SHADERS.md algorithms (lighting written out by hand, independent of the
-//! runtime's), at sample points of the reference plane.
+//! The classic shaders on `f32` against plain-Rust transcriptions of their algorithms
+//! (docs/LANGUAGE.md, *The classic shaders*; lighting written out by hand, independent
+//! of the runtime's), at sample points of the reference plane.
 
 use shaders_stdlib::shaders::metal::Metal;
 use shaders_stdlib::shaders::{checker::Checker, matte::Matte, plastic::Plastic, screen::Screen};

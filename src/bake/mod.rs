@@ -258,7 +258,7 @@ pub const MAX_SIZE: u32 = 4096;
 /// Sample cells per tile side (and the hierarchical root cell).
 pub const TILE: u32 = 16;
 
-/// The statistics of a bake (`SHADER_stats.json`; DESIGN.md section 8).
+/// The statistics of a bake (`SHADER_stats.json`; README.md, *Baking*).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Stats {
     /// The shader's name.

@@ -928,7 +928,11 @@ impl Checker<'_> {
                 None
             }
             _ => {
-                self.unsupported(span, "this Rust expression", "see DESIGN.md section 4 for the statements and expressions a shader body may use");
+                self.unsupported(
+                    span,
+                    "this Rust expression",
+                    "see docs/LANGUAGE.md, section Statements and expressions",
+                );
                 None
             }
         }

@@ -28,10 +28,11 @@ bump_surface!([
     /// The paper's sine-wave bump: `Pd = P + amplitude * sin(2 pi frequency s) * normalize(N)`,
     /// `Nf = faceforward(normalize(calculatenormal(Pd)), I)`, then plastic lighting.
     ///
-    /// Defaults (SHADERS.md leaves them open): `amplitude 0.02` and `frequency 10`
-    /// (ten waves around the sphere, a slope of `2 pi 10 0.02 = 1.26` per unit of `s`:
-    /// visible ridges without folding), and plastic's `Ka 1, Kd 0.5, Ks 0.5,
-    /// roughness 0.1`. Divided differences (`Deriv`), the paper's carrier.
+    /// Defaults (the paper gives none; docs/LANGUAGE.md, *The classic shaders*):
+    /// `amplitude 0.02` and `frequency 10` (ten waves around the sphere, a slope of
+    /// `2 pi 10 0.02 = 1.26` per unit of `s`: visible ridges without folding), and
+    /// plastic's `Ka 1, Kd 0.5, Ks 0.5, roughness 0.1`. Divided differences (`Deriv`),
+    /// the paper's carrier.
 ] bump);
 
 bump_surface!([

@@ -33,8 +33,8 @@ eroded_surface!([
     /// six octaves (`size = 4, 8, ..., 128`; a uniform loop), cubed and scaled by `Km`;
     /// the normal is `calculatenormal(P - magnitude * normalize(N))` (derivatives of a
     /// noise-valued expression); opacity `smoothstep(0.0001, 0.003, magnitude)`;
-    /// ambient plus specular. Defaults are the Companion's (SHADERS.md). Divided
-    /// differences (`Deriv`), the paper's carrier.
+    /// ambient plus specular. Defaults are the Companion's (docs/LANGUAGE.md,
+    /// *The classic shaders*). Divided differences (`Deriv`), the paper's carrier.
 ] eroded);
 
 eroded_surface!([

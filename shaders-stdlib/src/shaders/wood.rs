@@ -7,7 +7,7 @@ shader! {
     /// of a point), ring distance `r = sqrt(PP.y^2 + PP.z^2) * ringscale`, perturbed by
     /// `abs(noise(r))`, folded to `[0, 1)`, shaped by two smoothsteps into the mix of
     /// the light and dark wood; plastic-like lighting with a highlight that follows
-    /// the rings. Defaults are the Companion's (SHADERS.md).
+    /// the rings. Defaults are the Companion's (docs/LANGUAGE.md, *The classic shaders*).
     pub surface wood(ringscale: f32 = 10.0, lightwood: Color = color(0.3, 0.12, 0.03),
                      darkwood: Color = color(0.05, 0.01, 0.005), Ka: f32 = 0.2, Kd: f32 = 0.4,
                      Ks: f32 = 0.6, roughness: f32 = 0.1) {
