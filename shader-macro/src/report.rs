@@ -310,6 +310,180 @@ mod tests {
         assert!(e.contains("\nhint: use `if`"), "{e}");
     }
 
+    /// The variant's name; exhaustive, so a new variant must be named here (and then
+    /// given a case in [`ui_cases`]).
+    fn variant(p: &Problem) -> &'static str {
+        use Problem::*;
+        match p {
+            Unsupported { .. } => "Unsupported",
+            UnknownName { .. } => "UnknownName",
+            HelperScope(_) => "HelperScope",
+            UnknownFunction { .. } => "UnknownFunction",
+            BadCall(_) => "BadCall",
+            TypeMismatch(_) => "TypeMismatch",
+            AssignType { .. } => "AssignType",
+            ReadOnlyGlobal(_) => "ReadOnlyGlobal",
+            ReadOnlyParam(_) => "ReadOnlyParam",
+            Immutable(_) => "Immutable",
+            VaryingIntoUniform(_) => "VaryingIntoUniform",
+            VaryingEquality => "VaryingEquality",
+            VaryingForBounds => "VaryingForBounds",
+            VaryingArgument { .. } => "VaryingArgument",
+            UniformDerivative(_) => "UniformDerivative",
+            NestedDerivative(_) => "NestedDerivative",
+            MissingDefault(_) => "MissingDefault",
+            BadParamType(_) => "BadParamType",
+            DuplicateParam(_) => "DuplicateParam",
+            BadDefault => "BadDefault",
+            NestedSurface => "NestedSurface",
+            Recursion(_) => "Recursion",
+            LetWithoutValue(_) => "LetWithoutValue",
+            UselessStatement => "UselessStatement",
+            BadAttribute => "BadAttribute",
+            MissingResult(_) => "MissingResult",
+            NotACondition(_) => "NotACondition",
+            BadForRange => "BadForRange",
+            BadField { .. } => "BadField",
+            BadItem => "BadItem",
+        }
+    }
+
+    /// One trybuild case per entry of the catalogue (a path under the repository
+    /// root, without `.rs`), with the problem exactly as that case reports it.
+    fn ui_cases() -> Vec<(Problem, &'static str)> {
+        use Problem::*;
+        let s = String::from;
+        vec![
+            (
+                Unsupported {
+                    what: "`match`",
+                    instead: "use `if` / `else if` / `else`",
+                },
+                "tests/ui/syntax/match",
+            ),
+            (
+                UnknownName {
+                    name: s("dPdw"),
+                    suggestion: Some(s("dPdu")),
+                },
+                "tests/ui/names/unknown_global",
+            ),
+            (HelperScope(s("k")), "tests/ui/names/helper_sees_no_locals"),
+            (
+                UnknownFunction {
+                    name: s("normalise"),
+                    suggestion: Some(s("normalize")),
+                },
+                "tests/ui/names/unknown_function",
+            ),
+            (
+                BadCall(s("`mix` takes 3 arguments, found 2")),
+                "tests/ui/types/wrong_arity",
+            ),
+            (
+                TypeMismatch(s("cannot combine a colour and a point")),
+                "tests/ui/types/colour_plus_point",
+            ),
+            (
+                AssignType {
+                    name: s("x"),
+                    want: "float",
+                    have: "colour",
+                },
+                "tests/ui/types/colour_to_float",
+            ),
+            (ReadOnlyGlobal(s("s")), "tests/ui/assign/read_only_global"),
+            (ReadOnlyParam(s("Kd")), "tests/ui/assign/read_only_param"),
+            (Immutable(s("x")), "tests/ui/assign/immutable_let"),
+            (
+                VaryingIntoUniform(s("k")),
+                "tests/ui/assign/varying_into_uniform",
+            ),
+            (VaryingEquality, "tests/ui/uniformity/varying_equality"),
+            (VaryingForBounds, "tests/ui/uniformity/varying_for_bounds"),
+            (
+                VaryingArgument {
+                    func: "specular",
+                    index: 3,
+                },
+                "tests/ui/uniformity/varying_roughness",
+            ),
+            (
+                UniformDerivative("Du"),
+                "tests/ui/derivatives/uniform_derivative",
+            ),
+            (
+                NestedDerivative("Du"),
+                "tests/ui/derivatives/nested_derivative",
+            ),
+            (MissingDefault(s("Kd")), "tests/ui/params/missing_default"),
+            (BadParamType(s("f64")), "tests/ui/params/bad_type"),
+            (DuplicateParam(s("Kd")), "tests/ui/params/duplicate"),
+            (BadDefault, "tests/ui/params/non_constant_default"),
+            (NestedSurface, "tests/ui/items/nested_surface"),
+            (Recursion(s("fib")), "tests/ui/items/recursion"),
+            (LetWithoutValue(s("x")), "tests/ui/items/let_without_value"),
+            (UselessStatement, "tests/ui/items/useless_statement"),
+            (BadAttribute, "tests/ui/items/bad_attribute"),
+            (
+                MissingResult(s("half")),
+                "tests/ui/items/helper_without_result",
+            ),
+            (NotACondition("float"), "tests/ui/types/not_a_condition"),
+            (BadForRange, "tests/ui/syntax/for_without_range"),
+            (
+                BadField {
+                    field: s("x"),
+                    ty: "colour",
+                },
+                "tests/ui/types/bad_field",
+            ),
+            (BadItem, "tests/ui/items/not_a_surface"),
+        ]
+    }
+
+    /// Every variant of [`Problem`] (read from this file's source) has a trybuild
+    /// case whose expected output shows its message and hint. Reads the cases of the
+    /// facade (`tests/ui/` at the repository root), so it runs in the workspace.
+    #[test]
+    fn every_problem_has_a_ui_case() {
+        let src = include_str!("report.rs");
+        let start = src.find("pub enum Problem {").expect("the enum");
+        let body = &src[start..];
+        let body = &body[..body.find("\n}\n").expect("the end of the enum")];
+        let variants: Vec<&str> = body
+            .lines()
+            .filter_map(|l| l.strip_prefix("    "))
+            .filter(|l| l.starts_with(|c: char| c.is_ascii_uppercase()))
+            .map(|l| {
+                l.split(|c: char| !c.is_ascii_alphanumeric())
+                    .next()
+                    .unwrap()
+            })
+            .collect();
+        assert!(variants.len() >= 30, "{variants:?}");
+        let cases = ui_cases();
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+        for v in &variants {
+            assert!(
+                cases.iter().any(|(p, _)| variant(p) == *v),
+                "`Problem::{v}` has no trybuild case: add one under tests/ui/ and to ui_cases"
+            );
+        }
+        for (p, case) in &cases {
+            let (msg, hint) = p.render();
+            let path = format!("{root}/{case}.stderr");
+            let stderr = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+            let want = format!("error: {msg}\n       hint: {hint}\n");
+            assert!(
+                stderr.contains(&want),
+                "{path} does not show `{}`:\n{want}",
+                variant(p)
+            );
+            assert!(std::path::Path::new(&format!("{root}/{case}.rs")).is_file());
+        }
+    }
+
     #[test]
     fn errors_combine() {
         let mut e = Errors::new();

@@ -1,0 +1,10 @@
+use affine_shaders::prelude::*;
+
+shader! {
+    surface bad() {
+        let x = s?;
+        Ci = color(x, x, x);
+    }
+}
+
+fn main() {}
