@@ -1,9 +1,11 @@
 //! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
 
+use std::borrow::Cow;
+
 use affine_core::{affine::Affine, Interval, Raa, Slot};
 use shaders_stdlib::{
     add_lights, shade, DerivKind, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader,
-    Surface,
+    Spaces, Surface,
 };
 
 use crate::surface::{SceneSurface, Sphere};
@@ -256,6 +258,7 @@ impl Scene {
     /// [`Sphere::with_derivs`] (the shifted points by rotation, sharing the noise
     /// symbols of the point itself); otherwise from [`shade_input`], as the
     /// runtime's `shade` does.
+    #[inline(always)]
     pub fn input<S: DynEval>(
         &self,
         u: &S,
@@ -279,7 +282,11 @@ impl Scene {
                     deriv: Some(deriv),
                     grad: None,
                     lights: &self.lights,
-                    spaces: sphere.spaces(),
+                    spaces: if needs.spaces {
+                        Cow::Owned(sphere.spaces())
+                    } else {
+                        Cow::Borrowed(&Spaces::IDENTITY)
+                    },
                 };
                 add_lights(&mut input.globals, &self.lights);
                 if let Some(d) = input.deriv.as_mut() {

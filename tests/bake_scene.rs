@@ -170,6 +170,7 @@ fn rotated_derivative_copies_hold_the_shifted_points() {
         read: all,
         deriv: all,
         kind: affine_shaders::shaders_stdlib::DerivKind::Deriv,
+        spaces: false,
     };
     for (u0, v0) in [(0.1, 0.2), (0.5, 0.5), (0.9, 0.97)] {
         let u = Affine::from_range(u0, u0 + 1.0 / 64.0);

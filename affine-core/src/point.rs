@@ -296,8 +296,10 @@ macro_rules! impl_floor_mod {
                 if !m.is_finite() || m == 0.0 {
                     return $t::NAN;
                 }
-                // Exact; NaN for infinite or NaN x; has the sign of x.
-                let r = x % m;
+                // Exact; NaN for infinite or NaN x; has the sign of x. For the
+                // common `m = 1`, `x - trunc(x)` is the same exact value (the
+                // fraction bits of x) without a call to fmod.
+                let r = if m == 1.0 { x - x.trunc() } else { x % m };
                 if r == 0.0 {
                     // Normalize -0 to +0 (the formula's `x - m*floor(x/m)` gives +0).
                     return 0.0;
@@ -353,6 +355,25 @@ mod tests {
                 );
                 assert!((0.0..m64).contains(&got));
             }
+        }
+    }
+
+    #[test]
+    fn modulo_by_one_uses_the_exact_remainder() {
+        // The `m = 1` path rests on `x - trunc(x) == x % 1` exactly (bit for bit but
+        // for the sign of a zero, which `floor_mod` normalizes): checked over every
+        // binade from subnormals to integers, both signs, on both types.
+        let mut x = f32::from_bits(1);
+        while x.is_finite() {
+            for y in [x, -x, x * 1.37, -x * 0.71, x.next_up(), -x.next_down()] {
+                assert_eq!(y - y.trunc(), y % 1.0, "{y}");
+                let y = y as f64 * (1.0 + 1e-12);
+                assert_eq!(y - y.trunc(), y % 1.0, "{y}");
+            }
+            x *= 1.9;
+        }
+        for y in [f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            assert!((y - y.trunc()).is_nan() && Scalar::modulo(&y, 1.0).is_nan());
         }
     }
 

@@ -144,6 +144,7 @@ pub fn surface(a: &Analyzed, rt: &TokenStream) -> TokenStream {
         DerivKind::Deriv => quote!(#rt::DerivKind::Deriv),
         DerivKind::Grad => quote!(#rt::DerivKind::Grad),
     };
+    let spaces = a.needs.spaces;
     quote! {
         #def
 
@@ -156,7 +157,9 @@ pub fn surface(a: &Analyzed, rt: &TokenStream) -> TokenStream {
 
         impl #rt::Shader for #name {
             const NAME: &'static str = #surface;
-            const NEEDS: #rt::Needs = #rt::Needs { read: #read, deriv: #deriv, kind: #kind };
+            const NEEDS: #rt::Needs = #rt::Needs {
+                read: #read, deriv: #deriv, kind: #kind, spaces: #spaces,
+            };
 
             #[allow(non_snake_case, unused_mut, unused_variables, unused_parens, unused_assignments, unreachable_code, clippy::all, clippy::pedantic, clippy::nursery)]
             fn shade<S: #rt::Real>(&self, __input: &#rt::ShadeInput<'_, S>) -> #rt::Shaded<S> {
@@ -197,6 +200,7 @@ pub fn stub(sh: &Shader, rt: &TokenStream) -> TokenStream {
             const NAME: &'static str = #surface;
             const NEEDS: #rt::Needs = #rt::Needs {
                 read: #rt::GlobalSet::EMPTY, deriv: #rt::GlobalSet::EMPTY, kind: #rt::DerivKind::Deriv,
+                spaces: false,
             };
             fn shade<S: #rt::Real>(&self, _: &#rt::ShadeInput<'_, S>) -> #rt::Shaded<S> {
                 ::core::unreachable!("the shader failed to compile")

@@ -33,6 +33,7 @@ impl SceneSurface {
 }
 
 impl Surface for SceneSurface {
+    #[inline]
     fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
         match self {
             SceneSurface::Sphere(s) => s.globals(u, v, du, dv, needs),

@@ -75,6 +75,7 @@ struct Trig<T> {
 }
 
 impl<T: Real> Trig<T> {
+    #[inline]
     fn new(u: &T, v: &T) -> Trig<T> {
         use std::f32::consts::PI;
         // theta = 2 PI (u - 1/2), phi = PI (v - 1/2): affine in the inputs, exact up to
@@ -95,6 +96,7 @@ impl<T: Real> Trig<T> {
 }
 
 /// The geometry at one point from `(a, b, c, d, sp, cp)`: `(N, dPdu, dPdv)`.
+#[inline]
 fn frame<T: Real>(r: f32, a: &T, b: &T, c: &T, d: &T, sp: &T, cp: &T) -> [Vec3<T>; 3] {
     use std::f32::consts::PI;
     let n = Vec3::new(a.clone(), sp.clone(), b.clone());
@@ -109,6 +111,7 @@ fn frame<T: Real>(r: f32, a: &T, b: &T, c: &T, d: &T, sp: &T, cp: &T) -> [Vec3<T
 
 impl Sphere {
     /// Fills the geometric globals of `needs` from the normal and tangents.
+    #[inline]
     fn fill<T: Real>(&self, g: &mut Globals<T>, [n, dpdu, dpdv]: [Vec3<T>; 3], needs: GlobalSet) {
         let p = if self.radius == 1.0 {
             n.clone()
@@ -126,6 +129,7 @@ impl Sphere {
     }
 
     /// The globals that do not depend on the geometry.
+    #[inline]
     fn base<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32) -> Globals<T> {
         let mut g = Globals::zero();
         g.s = u.clone();
@@ -206,6 +210,7 @@ impl Sphere {
 }
 
 impl Surface for Sphere {
+    #[inline]
     fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
         let mut g = self.base(u, v, du, dv);
         // P is needed for P itself, for I = P - E, for the normals (N = P / radius),

@@ -4,7 +4,8 @@
 //! Helpers are inlined before this runs, so globals read through helpers count.
 //! Built-ins add their implicit reads: the lighting functions read `P`, the
 //! two-argument `faceforward` reads `Ng`, and the derivative operators read the
-//! steps `du`, `dv`.
+//! steps `du`, `dv`. The transform family reads the scene's coordinate systems,
+//! which a surface then has to supply (`spaces`).
 
 use std::collections::BTreeSet;
 
@@ -18,6 +19,8 @@ pub struct NeedSets {
     pub read: BTreeSet<Global>,
     /// The globals needed as derivative carriers.
     pub deriv: BTreeSet<Global>,
+    /// Whether a built-in maps between coordinate systems (`transform` and its kin).
+    pub spaces: bool,
 }
 
 /// Compute both sets.
@@ -33,6 +36,7 @@ pub fn analyze(sh: &Shader, cone: &Cone) -> NeedSets {
                 }
             }
             ExprKind::Call(b, args) => {
+                n.spaces |= b.is_transform();
                 for g in b.implicit_reads(args.len()) {
                     n.read.insert(*g);
                     if in_cone && !matches!(g, Global::Du | Global::Dv) {
@@ -98,6 +102,23 @@ mod tests {
         });
         let read: Vec<_> = a.needs.read.iter().copied().collect();
         assert_eq!(read, vec![Global::P, Global::N, Global::I]);
+    }
+
+    #[test]
+    fn only_the_transform_family_reads_the_spaces() {
+        let plain = analyzed(quote::quote! { surface a() { Ci = diffuse(normalize(N)); } });
+        assert!(!plain.needs.spaces);
+        for call in [
+            quote::quote!(transform("shader", P)),
+            quote::quote!(vtransform("object", "camera", N)),
+            quote::quote!(ntransform("camera", N)),
+        ] {
+            let a = analyzed(quote::quote! {
+                fn f(n: Normal) -> Vector { #call + n }
+                surface a() { let q = f(N); Ci = color(q.x, q.y, q.z); }
+            });
+            assert!(a.needs.spaces, "{call}");
+        }
     }
 
     #[test]

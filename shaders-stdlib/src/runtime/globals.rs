@@ -87,6 +87,7 @@ pub enum DerivKind {
 /// assert_eq!(needs.deriv, GlobalSet::S); // only `s` comes as a divided-difference triple
 /// assert_eq!(needs.kind, DerivKind::Deriv);
 /// assert_eq!(needs.read.names(), ["s", "du"]);
+/// assert!(!needs.spaces); // no `transform`: the surface's spaces are not computed
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub struct Needs {
@@ -97,6 +98,10 @@ pub struct Needs {
     pub deriv: GlobalSet,
     /// Which derivative carrier `deriv` is wanted as.
     pub kind: DerivKind,
+    /// Whether the shader maps between coordinate systems (`transform` and its
+    /// kin): only then does the input carry the surface's [`Spaces`](crate::Spaces)
+    /// (otherwise every space is world space, and nothing reads them).
+    pub spaces: bool,
 }
 
 /// RenderMan's implicit shader inputs at one shading point, or over one region.
@@ -144,6 +149,7 @@ pub struct Globals<S> {
 
 impl<S: Real> Globals<S> {
     /// Every global zero (`Cs`, `Os` white).
+    #[inline]
     pub fn zero() -> Self {
         let z = || S::cst(0.0);
         let v = || Vec3::new(z(), z(), z());

@@ -1,6 +1,8 @@
 //! The [`Shader`] trait the macro implements, its object-safe companion
 //! [`DynShader`], and the values passed in and out.
 
+use std::borrow::Cow;
+
 use affine_core::{affine::Affine, Color, Deriv, Grad, Interval, Raa};
 
 use super::{Globals, Lights, Needs, Real, Spaces};
@@ -27,8 +29,9 @@ pub struct ShadeInput<'a, S> {
     /// The lights.
     pub lights: &'a Lights,
     /// The coordinate systems `transform` and its kin map to (identity by default:
-    /// see [`Spaces`]).
-    pub spaces: Spaces,
+    /// see [`Spaces`]). Borrowed where they are the identity, so that a point
+    /// sample of a shader without transforms does not copy them.
+    pub spaces: Cow<'a, Spaces>,
 }
 
 impl<'a, S> ShadeInput<'a, S> {
@@ -39,13 +42,13 @@ impl<'a, S> ShadeInput<'a, S> {
             deriv: None,
             grad: None,
             lights,
-            spaces: Spaces::IDENTITY,
+            spaces: Cow::Borrowed(&Spaces::IDENTITY),
         }
     }
 
     /// The same input with these coordinate systems.
     pub fn with_spaces(mut self, spaces: Spaces) -> Self {
-        self.spaces = spaces;
+        self.spaces = Cow::Owned(spaces);
         self
     }
 }

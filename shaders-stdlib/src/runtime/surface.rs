@@ -1,5 +1,7 @@
 //! What a surface supplies, the reference [`Plane`], and the [`shade`] driver.
 
+use std::borrow::Cow;
+
 use affine_core::{Color, Deriv, Grad, Vec3};
 
 use super::{
@@ -99,6 +101,7 @@ impl Surface for Plane {
 /// Fills `L` and `Cl` of `g` from the first non-ambient light (the globals a
 /// shader reads outside `illuminance`), in place: a `Globals<Affine>` is several
 /// kilobytes, so the inputs are built where they stay rather than moved.
+#[inline]
 pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
     if let Some(l) = lights.first_direct() {
         if let Some(d) = l.direction_from(&g.p) {
@@ -111,6 +114,7 @@ pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
 /// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
 /// parameter steps `du`, `dv`: computes the globals the shader needs, their
 /// derivative copies if it needs any, and runs it.
+#[inline]
 pub fn shade<Sh, Su, S>(
     shader: &Sh,
     surface: &Su,
@@ -130,9 +134,11 @@ where
 
 /// The input a shader with these `needs` reads on `surface` at `(u, v)`: the
 /// globals, their derivative copies when `needs.deriv` is not empty (as
-/// `Deriv` or `Grad` by `needs.kind`), the lights and the surface's spaces. What
+/// `Deriv` or `Grad` by `needs.kind`), the lights and, when `needs.spaces`, the
+/// surface's spaces (identity otherwise). What
 /// [`shade`] passes; for a [`DynShader`](super::DynShader) from a registry, call
 /// `shade_input(sh.needs(), ...)` and then `sh.shade_interval(&input)` or its kin.
+#[inline(always)]
 pub fn shade_input<'a, Su, S>(
     needs: Needs,
     surface: &Su,
@@ -146,33 +152,51 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
-    let mut input = ShadeInput {
-        globals: surface.globals(&u, &v, du, dv, needs.read),
-        deriv: None,
-        grad: None,
-        lights,
-        spaces: surface.spaces(),
+    // Built as one struct literal per case (rather than filled in and returned), so
+    // that where this is inlined the input is made in place: a point sample would
+    // otherwise copy it, kilobytes for the derivative copies, several times.
+    let mut globals = surface.globals(&u, &v, du, dv, needs.read);
+    add_lights(&mut globals, lights);
+    let spaces = if needs.spaces {
+        Cow::Owned(surface.spaces())
+    } else {
+        Cow::Borrowed(&Spaces::IDENTITY)
     };
-    add_lights(&mut input.globals, lights);
-    if !needs.deriv.is_empty() {
-        match needs.kind {
-            DerivKind::Deriv => {
-                let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
-                let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-                let g = input
-                    .deriv
-                    .insert(surface.globals(&ud, &vd, du, dv, needs.deriv));
-                add_lights(g, lights);
+    if needs.deriv.is_empty() {
+        return ShadeInput {
+            globals,
+            deriv: None,
+            grad: None,
+            lights,
+            spaces,
+        };
+    }
+    match needs.kind {
+        DerivKind::Deriv => {
+            let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
+            let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
+            let mut g = surface.globals(&ud, &vd, du, dv, needs.deriv);
+            add_lights(&mut g, lights);
+            ShadeInput {
+                globals,
+                deriv: Some(g),
+                grad: None,
+                lights,
+                spaces,
             }
-            DerivKind::Grad => {
-                let ug = Grad::variable_u(u.clone());
-                let vg = Grad::variable_v(v.clone());
-                let g = input
-                    .grad
-                    .insert(surface.globals(&ug, &vg, du, dv, needs.deriv));
-                add_lights(g, lights);
+        }
+        DerivKind::Grad => {
+            let ug = Grad::variable_u(u.clone());
+            let vg = Grad::variable_v(v.clone());
+            let mut g = surface.globals(&ug, &vg, du, dv, needs.deriv);
+            add_lights(&mut g, lights);
+            ShadeInput {
+                globals,
+                deriv: None,
+                grad: Some(g),
+                lights,
+                spaces,
             }
         }
     }
-    input
 }
