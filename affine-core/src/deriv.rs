@@ -233,6 +233,12 @@ impl<S: Scalar> Scalar for Deriv<S> {
 
     with_f32!(add_f32, sub_f32, rsub_f32, mul_f32, div_f32, rdiv_f32, log, powf, modulo);
 
+    #[inline]
+    fn powi(&self, n: u32) -> Self {
+        count(Op::Deriv);
+        self.map(|x| x.powi(n))
+    }
+
     unary!(
         sqr,
         recip,
@@ -380,6 +386,7 @@ mod tests {
         check_unary("ln", |x| x.ln(), f64::ln, &pos);
         check_unary("log", |x| x.log(2.0), |x| x.ln() / 2f64.ln(), &pos);
         check_unary("powf", |x| x.powf(2.5), |x| x.powf(2.5), &pos);
+        check_unary("powi", |x| x.powi(3), |x| x * x * x, &any);
         check_unary("sin", |x| x.sin(), f64::sin, &any);
         check_unary("cos", |x| x.cos(), f64::cos, &any);
         check_unary("tan", |x| x.tan(), f64::tan, &unit);

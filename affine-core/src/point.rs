@@ -90,6 +90,15 @@ macro_rules! impl_point {
             fn sqr(&self) -> Self {
                 *self * *self
             }
+            /// `x * x * ... * x`, multiplied left to right as the source wrote it,
+            /// up to 8 factors; `powf` beyond (fewer roundings than the products).
+            #[inline]
+            fn powi(&self, n: u32) -> Self {
+                if n > 8 {
+                    return $t::powf(*self, n as $t);
+                }
+                (1..n.max(1)).fold(if n == 0 { 1.0 } else { *self }, |p, _| p * *self)
+            }
             #[inline]
             fn recip(&self) -> Self {
                 1.0 / *self

@@ -121,6 +121,12 @@ pub trait Scalar:
     fn pow(&self, e: &Self) -> Self;
     /// `self ^ e` for a uniform exponent; integer exponents accept negative bases.
     fn powf(&self, e: f32) -> Self;
+    /// `self ^ n` for a small power (what the shading language's `x * x * x`
+    /// becomes): one approximation of the power on range types ([`Scalar::powf`]),
+    /// the products themselves on points.
+    fn powi(&self, n: u32) -> Self {
+        self.powf(n as f32)
+    }
     /// Sine (radians).
     fn sin(&self) -> Self;
     /// Cosine (radians).

@@ -418,3 +418,30 @@ fn new_builtin_misuse_is_reported() {
         );
     }
 }
+
+#[test]
+fn products_of_one_value_become_powers() {
+    let b = shade_body(quote! {
+        surface a(k: f32 = 2.0) {
+            let x = s * 3.0;
+            let sq = x * x;
+            let cube = x * (x * x);
+            let four = (s * 3.0) * x * x * (s * 3.0);
+            let mixed = x * x * t;
+            let uni = k * k * k;
+            Ci = color(sq + cube, four + mixed, uni * s);
+        }
+    });
+    println!("{b}");
+    // sq and the `x * x` inside mixed: two squares (one temp each, the second CSE'd).
+    assert_eq!(count(&b, "rt::Scalar>::sqr(&"), 1, "{b}");
+    assert_eq!(count(&b, "rt::Scalar>::powi(&x, 3u32)"), 1, "{b}");
+    // `s * 3.0` and `x` are the same value by key only through the variable, so
+    // four is x^2 * (s*3)^2 grouped as written: no power of one key.
+    assert_eq!(count(&b, "powi("), 1, "{b}");
+    // The uniform product stays plain f32 arithmetic.
+    assert!(
+        b.contains("self.k * self.k") || b.contains("(self.k * self.k)"),
+        "{b}"
+    );
+}

@@ -1,6 +1,7 @@
 //! Op-counter proofs (affine-core's `op-counter` feature, enabled for these tests):
 //! uniform subexpressions cost no range operations, derivative-free shaders no
-//! derivative operations, and `Du(f)` lifts only `f`'s cone.
+//! derivative operations, `Du(f)` lifts only `f`'s cone, and a product of one
+//! value with itself is one power.
 
 mod common;
 
@@ -31,6 +32,26 @@ shader! {
         let f = s * s;
         let extra = sin(t * 3.0) * cos(t * 5.0) + exp(t) * sqrt(t + 1.0);
         Ci = color(Du(f), extra, extra * extra);
+    }
+
+    /// A cube and a square written as products of one value.
+    surface powers_by_products() {
+        let x = s * 3.0 - t;
+        Ci = color(x * x * x, x * x, 0.0);
+    }
+
+    /// The same powers through `pow`.
+    surface powers_by_pow() {
+        let x = s * 3.0 - t;
+        Ci = color(pow(x, 3.0), pow(x, 2.0), 0.0);
+    }
+
+    /// The same cube as products of two different values (what the macro did
+    /// before it knew powers).
+    surface cube_by_distinct_products() {
+        let x = s * 3.0 - t;
+        let y = s * 3.0 - t;
+        Ci = color(x * y * x, y * x, 0.0);
     }
 
     /// `Du(f)` alone.
@@ -88,4 +109,29 @@ fn du_lifts_only_its_cone() {
     eprintln!(
         "Du(s*s) on Deriv<Affine>: {alone:?}; with an extra varying computation: {with_extra:?}"
     );
+}
+
+#[test]
+fn products_of_one_value_are_one_power() {
+    let lights = Lights::default();
+    // Straddling 0, where a product of unrelated factors loses the most.
+    let r = Region {
+        u: [0.3, 0.36],
+        v: [0.85, 0.95],
+    };
+    let (by_products, c) = measure(|| affine(&PowersByProducts, r, &lights));
+    let (by_pow, p) = measure(|| affine(&PowersByPow, r, &lights));
+    let (distinct, d) = measure(|| affine(&CubeByDistinctProducts, r, &lights));
+    // One nonlinear op per power: the cube and the square, as `pow` gives them.
+    assert_eq!(c.affine_nonlinear, p.affine_nonlinear, "{c:?} vs {p:?}");
+    assert_eq!(d.affine_nonlinear, c.affine_nonlinear + 1, "{d:?} vs {c:?}");
+    let (wc, wp, wd) = (
+        widths(&by_products.ci),
+        widths(&by_pow.ci),
+        widths(&distinct.ci),
+    );
+    assert_eq!(wc, wp);
+    assert!(wc[0] < wd[0] && wc[1] < wd[1], "{wc:?} vs {wd:?}");
+    // And sound: dense points of the region lie inside, on every carrier.
+    check_enclosures(&PowersByProducts, 23, 40, 200, 0.2);
 }

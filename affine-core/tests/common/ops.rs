@@ -38,6 +38,8 @@ pub enum Un {
     Log(f32),
     /// `x^e` for a uniform exponent.
     Powf(f32),
+    /// `x^n` for a small power (the shading language's `x * x * x`).
+    Powi(u32),
     /// `sin(x)`.
     Sin,
     /// `cos(x)`.
@@ -128,6 +130,9 @@ pub const UNARY: &[Un] = &[
     Un::Powf(10.0),
     Un::Powf(2.5),
     Un::Powf(0.0),
+    Un::Powi(3),
+    Un::Powi(4),
+    Un::Powi(7),
     Un::Sin,
     Un::Cos,
     Un::Tan,
@@ -182,6 +187,7 @@ impl Un {
             Un::Ln => x.ln(),
             Un::Log(b) => x.log(b),
             Un::Powf(e) => x.powf(e),
+            Un::Powi(n) => x.powi(n),
             Un::Sin => x.sin(),
             Un::Cos => x.cos(),
             Un::Tan => x.tan(),

@@ -347,6 +347,29 @@ impl<'a> Emitter<'a> {
         }
     }
 
+    /// `(x, n)` when `e` is a varying float product of `n` (2 to 8) copies of one
+    /// expression `x`, grouped any way (`x * x`, `x * (x * x)`, ...).
+    fn power<'e>(&self, e: &'e Expr, level: Level) -> Option<(&'e Expr, u32)> {
+        fn factors<'e>(e: &'e Expr, out: &mut Vec<&'e Expr>) {
+            match &e.kind {
+                ExprKind::Binary(BinOp::Mul, a, b) if e.ty == Ty::Float => {
+                    factors(a, out);
+                    factors(b, out);
+                }
+                _ => out.push(e),
+            }
+        }
+        if e.ty != Ty::Float || level == Level::U {
+            return None;
+        }
+        let mut fs = Vec::new();
+        factors(e, &mut fs);
+        let base = key(fs[0]);
+        let same = fs[1..].iter().all(|f| key(f) == base);
+        (fs.len() >= 2 && fs.len() <= 8 && same && self.node_level(fs[0]) != Level::U)
+            .then(|| (fs[0], fs.len() as u32))
+    }
+
     /// A global at a level (`__g.s` or, in the cone, `__gd.s`).
     pub fn global(&self, g: Global, level: Level) -> TokenStream {
         let f = Ident::new(g.field(), Span::call_site());
@@ -361,6 +384,16 @@ impl<'a> Emitter<'a> {
         let rt = self.rt.clone();
         let t = self.scalar(level);
         let sp = e.span.start;
+        if let Some((base, n)) = self.power(e, level) {
+            // `x * x` and `x * x * x ...`: one approximation of the power instead of
+            // a chain of products of (to the range types) unrelated factors.
+            let x = self.expr_at(base, level).tokens;
+            return if n == 2 {
+                quote_spanned!(sp=> <#t as #rt::Scalar>::sqr(&#x))
+            } else {
+                quote_spanned!(sp=> <#t as #rt::Scalar>::powi(&#x, #n))
+            };
+        }
         let sym = match op {
             BinOp::Add => quote!(+),
             BinOp::Sub => quote!(-),
