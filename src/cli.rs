@@ -3,10 +3,11 @@
 //! ```text
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
 //! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine|raa|cascade]
-//!                            [--threshold E] [--rate R] [--check K] [--threads T] [--out DIR]
+//!                            [--threshold E] [--rate R] [--refine R] [--check K] [--threads T]
+//!                            [--out DIR]
 //! affine-shaders compare SHADER|all [--size N] [--report FILE]
 //! affine-shaders list
-//! affine-shaders figures [--size N] [--out DIR]
+//! affine-shaders figures [--size N] [--refine R] [--out DIR]
 //! ```
 //!
 //! Bad input (an unknown shader, a size of 0 or above the maximum, a bad method or
@@ -21,7 +22,8 @@ use shaders_stdlib::shaders::{find, registry, Entry};
 
 use crate::bake::{bake, BakeOptions, Method, MAX_SIZE};
 use crate::figures::{
-    bake_figure, figure_floor, section_plot, table, Row, FIGURES, FLOOR_CELLS, FLOOR_GRID,
+    bake_figure, figure_floor, refine_figure, section_plot, table, Row, FIGURES, FLOOR_CELLS,
+    FLOOR_GRID,
 };
 use crate::output::{check_writable, write_all};
 use crate::Scene;
@@ -52,6 +54,9 @@ enum Command {
         /// Sample cells per texel side (2 = twice the rate).
         #[arg(long, default_value = "1", allow_negative_numbers = true)]
         rate: String,
+        /// Sub-texel refinement: split a cell that misses the threshold (0.01 in flat mode) into 2 x 2 parts, again while they miss it, down to R x R (1 = none; 2, 4 or 8).
+        #[arg(long, default_value = "1", allow_negative_numbers = true)]
+        refine: String,
         /// Random f64 point samples per sample cell for the soundness check.
         #[arg(long, default_value = "4", allow_negative_numbers = true)]
         check: String,
@@ -81,6 +86,9 @@ enum Command {
         /// Texels per side.
         #[arg(long, default_value = "512", allow_negative_numbers = true)]
         size: String,
+        /// Also bake every figure with sub-texel refinement down to R x R (2, 4 or 8) and add its columns to the table.
+        #[arg(long, default_value = "1", allow_negative_numbers = true)]
+        refine: String,
         /// The output folder.
         #[arg(long, default_value = "out")]
         out: PathBuf,
@@ -186,8 +194,8 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
         },
     };
     match cli.command {
-        None => figures("512", Path::new("out")),
-        Some(Command::Figures { size, out }) => figures(&size, &out),
+        None => figures("512", Path::new("out"), "1"),
+        Some(Command::Figures { size, out, refine }) => figures(&size, &out, &refine),
         Some(Command::List) => {
             for e in registry() {
                 let fig = e.figure.map_or(String::new(), |f| format!(" (figure {f})"));
@@ -201,6 +209,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             method,
             threshold,
             rate,
+            refine,
             check,
             threads,
             out,
@@ -210,6 +219,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             let method: Method = method.parse().map_err(bad)?;
             let threshold = threshold.as_deref().map(parse_threshold).transpose()?;
             let rate = parse_count("rate", &rate, 1, 8)?;
+            let refine = parse_count("refine", &refine, 1, 8)?;
             let check_samples = parse_count("check", &check, 0, 4096)?;
             let threads = threads
                 .as_deref()
@@ -220,6 +230,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
                 method,
                 threshold,
                 rate,
+                refine,
                 check_samples,
                 threads,
                 progress: true,
@@ -233,12 +244,17 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             let files = write_all(&scene, &b, &out).map_err(io_failure)?;
             let s = &b.stats;
             println!(
-                "{} {} {}x{} ({}): within_5 {:.4}, within_1 {:.4}, sound {}, {} evaluations (flat {}), {:.2} s",
+                "{} {} {}x{} ({}{}): within_5 {:.4}, within_1 {:.4}, sound {}, {} evaluations (flat {}), {:.2} s",
                 s.shader,
                 s.method,
                 s.size,
                 s.size,
                 s.mode,
+                if s.refine > 1 {
+                    format!(", refined to {}x{}: {} sub-cell evaluations", s.refine, s.refine, s.refine_evaluations)
+                } else {
+                    String::new()
+                },
                 s.within_5,
                 s.within_1,
                 s.sound.map_or("-".to_string(), |x| format!("{x:.6}")),
@@ -300,8 +316,16 @@ fn clap_line(rendered: &str, kind: ErrorKind) -> String {
 }
 
 /// No arguments / `figures`: every figure into `out`, then the table.
-fn figures(size: &str, out: &Path) -> Result<(), Failure> {
+fn figures(size: &str, out: &Path, refine: &str) -> Result<(), Failure> {
     let size = parse_size(size)?;
+    let refine = parse_count("refine", refine, 1, 8)?;
+    BakeOptions {
+        size,
+        refine,
+        ..BakeOptions::default()
+    }
+    .validate()
+    .map_err(bad)?;
     for fig in FIGURES {
         shader_entry(fig.shader)?;
     }
@@ -320,10 +344,15 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
             println!("wrote {}", f.display());
         }
         let floor = figure_floor(&scene, &fig, &flat).map_err(io_failure)?;
+        let refined = (refine > 1)
+            .then(|| refine_figure(&scene, &fig, size, refine, true))
+            .transpose()
+            .map_err(io_failure)?;
         rows.push(Row {
             fig,
             flat,
             hier,
+            refined,
             floor,
         });
     }
@@ -337,13 +366,19 @@ fn figures(size: &str, out: &Path) -> Result<(), Failure> {
         "The default method (cascade: raa, then affine where it can still pass), flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
          Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
          no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
-         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).\n\
+         Ours / floor = our fractions below 5 % and 1 % over the floor's, on the floor's cells.\n\
+         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).{refined_note}\n\
          Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
          Total {:.1} s.\n",
         out.join("bluemarble_section.png").display(),
         start.elapsed().as_secs_f64(),
         g = FLOOR_GRID,
         c = FLOOR_CELLS,
+        refined_note = if refine > 1 {
+            format!("\nRefined = the same bakes with sub-texel refinement: a texel above 0.01 split into 2x2 parts with its own du, dv, again while they miss it, down to {refine}x{refine} (evaluations include the sub-cells'; BakeOptions::refine).")
+        } else {
+            String::new()
+        },
     );
     println!("\n{t}\n{note}");
     crate::output::write_atomic(&out.join("table.md"), format!("{t}\n{note}").as_bytes())

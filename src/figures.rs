@@ -126,6 +126,28 @@ pub fn bake_figure(
     Ok((flat, hier, files))
 }
 
+/// Bakes `fig` at `size` with sub-texel refinement down to `refine x refine`
+/// sub-cells per texel (the default method otherwise; nothing written, no
+/// soundness check: the refined cells are checked by the test suites).
+pub fn refine_figure(
+    scene: &Scene,
+    fig: &Figure,
+    size: u32,
+    refine: u32,
+    progress: bool,
+) -> std::io::Result<Bake> {
+    let entry = find(fig.shader).ok_or_else(|| {
+        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
+    })?;
+    let shader = (entry.make)();
+    let o = BakeOptions {
+        refine,
+        check_samples: 0,
+        ..figure_options(fig, size, progress)
+    };
+    Ok(bake(scene, shader.as_ref(), &o))
+}
+
 /// The main of the per-figure examples (`examples/fig*.rs`): bakes `FIGURES[index]`
 /// at the size given as the first command-line argument (default 512) into `out/`,
 /// prints the files, its within_5 / within_1 beside the paper's, and the
@@ -363,6 +385,8 @@ pub struct Row {
     pub flat: Bake,
     /// The hierarchical bake at the figures' threshold, if made.
     pub hier: Option<Bake>,
+    /// The bake with sub-texel refinement, if made ([`refine_figure`]).
+    pub refined: Option<Bake>,
     /// The sampled floor of the flat bake.
     pub floor: Floor,
 }
@@ -370,13 +394,21 @@ pub struct Row {
 /// The stats table of the figures beside the paper's numbers and the sampled
 /// floor (the best any sound method can reach, estimated on sampled cells).
 pub fn table(rows: &[Row]) -> String {
+    let refined = rows.iter().any(|r| r.refined.is_some());
     let mut s = String::new();
-    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | floor < 5 % | floor < 1 % | sound | s/texel (us) | hier. evaluations (saved) |\n";
-    s += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | floor < 5 % | floor < 1 % | ours / floor | sound | s/texel (us) | hier. evaluations (saved) |";
+    s += if refined {
+        " refined < 5 % | refined < 1 % | refined evaluations | refined s/texel (us) |\n"
+    } else {
+        "\n"
+    };
+    s += "|---|---|---|---|---|---|---|---|---|---|---|---|";
+    s += if refined { "---|---|---|---|\n" } else { "\n" };
     for Row {
         fig,
         flat,
         hier,
+        refined: refined_bake,
         floor,
     } in rows
     {
@@ -391,8 +423,16 @@ pub fn table(rows: &[Row]) -> String {
                 100.0 * saved
             )
         });
+        // Ours against the floor on the floor's own cells (both fractions there).
+        let ratio = |ours: f64, floor: f64| {
+            if floor > 0.0 {
+                format!("{:.2}", ours / floor)
+            } else {
+                "-".to_string()
+            }
+        };
         s += &format!(
-            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {:.1} % | {:.1} % | {} | {:.1} | {} |\n",
+            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {:.1} % | {:.1} % | {} / {} | {} | {:.1} | {} |",
             fig.number,
             fig.remark,
             100.0 * st.within_5,
@@ -401,10 +441,28 @@ pub fn table(rows: &[Row]) -> String {
             100.0 * fig.paper.1,
             100.0 * floor.floor_5,
             100.0 * floor.floor_1,
+            ratio(floor.ours_5, floor.floor_5),
+            ratio(floor.ours_1, floor.floor_1),
             sound,
             st.micros_per_cell,
             h
         );
+        if refined {
+            s += &refined_bake
+                .as_ref()
+                .map_or(" - | - | - | - |".to_string(), |r| {
+                    let rs = &r.stats;
+                    format!(
+                        " {:.1} % | {:.1} % | {} ({} sub-cells) | {:.1} |",
+                        100.0 * rs.within_5,
+                        100.0 * rs.within_1,
+                        rs.evaluations,
+                        rs.refine_evaluations,
+                        rs.micros_per_cell
+                    )
+                });
+        }
+        s += "\n";
     }
     s
 }

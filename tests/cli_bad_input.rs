@@ -88,6 +88,29 @@ fn bad_methods() {
 }
 
 #[test]
+fn bad_refinements() {
+    for r in ["0", "3", "16", "-2", "two"] {
+        bad(
+            "refine",
+            &["bake", "screen", "--size", "8", "--refine", r, "--out", "o"],
+            &["refine"],
+        );
+    }
+    bad(
+        "refinemc",
+        &[
+            "bake", "screen", "--size", "8", "--method", "mc:4", "--refine", "2", "--out", "o",
+        ],
+        &["refine needs a guaranteed method"],
+    );
+    bad(
+        "refinefigures",
+        &["figures", "--size", "8", "--refine", "5", "--out", "o"],
+        &["refine 5 is out of range", "2, 4 or 8"],
+    );
+}
+
+#[test]
 fn bad_thresholds() {
     for t in ["-1", "0", "abc", "inf", "NaN"] {
         bad(

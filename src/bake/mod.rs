@@ -32,6 +32,7 @@ mod check;
 pub mod estimate;
 pub mod floor;
 mod hier;
+mod refine;
 pub mod rng;
 mod texel;
 
@@ -194,10 +195,17 @@ pub struct BakeOptions {
     pub progress: bool,
     /// The seed of every random sample (Monte Carlo and the check).
     pub seed: u64,
+    /// Sub-texel refinement: the most sub-cells per cell side (1: none; 2, 4 or
+    /// 8, guaranteed methods only). A cell whose enclosure misses the limit (the
+    /// threshold, else [`CASCADE_THRESHOLD`]) is re-evaluated as `2 x 2` parts with
+    /// its own derivative step, those that miss again likewise, down to this many
+    /// per side (see `refine.rs` for the rule).
+    pub refine: u32,
 }
 
 impl Default for BakeOptions {
-    /// 64 x 64, cascade, flat, rate 1, 4 check samples per texel, seed 1.
+    /// 64 x 64, cascade, flat, rate 1, 4 check samples per texel, seed 1, no
+    /// refinement.
     fn default() -> BakeOptions {
         BakeOptions {
             size: 64,
@@ -208,6 +216,7 @@ impl Default for BakeOptions {
             threads: None,
             progress: false,
             seed: 1,
+            refine: 1,
         }
     }
 }
@@ -219,6 +228,18 @@ impl BakeOptions {
             return Err(format!(
                 "size {} is out of range: use 1 to {MAX_SIZE}",
                 self.size
+            ));
+        }
+        if ![1, 2, 4, 8].contains(&self.refine) {
+            return Err(format!(
+                "refine {} is out of range: use 1 (none), 2, 4 or 8",
+                self.refine
+            ));
+        }
+        if self.refine > 1 && !self.method.guaranteed() {
+            return Err(format!(
+                "refine needs a guaranteed method (interval, affine, raa, cascade), not {}",
+                self.method
             ));
         }
         if !(1..=8).contains(&self.rate) {
@@ -271,6 +292,8 @@ pub struct Stats {
     pub size: u32,
     /// Sample cells per texel side.
     pub rate: u32,
+    /// The most sub-cells per cell side of the refinement (1: none).
+    pub refine: u32,
     /// The hierarchical threshold, if any.
     pub threshold: Option<f64>,
     /// Fraction of colour values (sample cells x channels) with error `< 0.05`.
@@ -295,6 +318,8 @@ pub struct Stats {
     /// Of those, the cascade's second-stage evaluations on the sparse affine
     /// form (0 for the other methods).
     pub fallback_evaluations: u64,
+    /// Of those, the evaluations of sub-cells (refinement; 0 without it).
+    pub refine_evaluations: u64,
     /// Shader evaluations flat mode would do (cells x evaluations per cell).
     pub flat_evaluations: u64,
     /// `f32` point samples taken for the texel values where the mean bound is wide
@@ -370,6 +395,10 @@ pub(crate) struct Ctx<'a> {
     /// Whether a cascade skips its first stage: shaders whose derivatives are
     /// divided differences (see [`Method::Cascade`]).
     pub cascade_sparse_only: bool,
+    /// Sub-cells per side a cell may be refined into (1: none).
+    pub refine: u32,
+    /// The enclosure width a refined cell aims under.
+    pub refine_limit: f64,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -401,8 +430,11 @@ impl Ctx<'_> {
 
     /// The interval colour over cells `[i0, i1) x [j0, j1)`.
     pub(crate) fn interval(&self, i: [u32; 2], j: [u32; 2]) -> [Interval; 3] {
-        let [a0, a1] = self.span(i[0], i[1]);
-        let [b0, b1] = self.span(j[0], j[1]);
+        self.interval_at(self.span(i[0], i[1]), self.span(j[0], j[1]))
+    }
+
+    /// The interval colour over the region `[a0, a1] x [b0, b1]`.
+    fn interval_at(&self, [a0, a1]: [f64; 2], [b0, b1]: [f64; 2]) -> [Interval; 3] {
         let u = Interval::new(a0, a1);
         let v = Interval::new(b0, b1);
         let r = self.scene.shade_dyn(self.shader, &u, &v, self.du, self.du);
@@ -415,8 +447,15 @@ impl Ctx<'_> {
         i: [u32; 2],
         j: [u32; 2],
     ) -> ([Affine; 3], InputSymbol, InputSymbol) {
-        let [a0, a1] = self.span(i[0], i[1]);
-        let [b0, b1] = self.span(j[0], j[1]);
+        self.affine_at(self.span(i[0], i[1]), self.span(j[0], j[1]))
+    }
+
+    /// The affine colour over the region `[a0, a1] x [b0, b1]` and its input symbols.
+    fn affine_at(
+        &self,
+        [a0, a1]: [f64; 2],
+        [b0, b1]: [f64; 2],
+    ) -> ([Affine; 3], InputSymbol, InputSymbol) {
         let u = Affine::from_range(a0, a1);
         let v = Affine::from_range(b0, b1);
         let (su, sv) = (InputSymbol::of(&u), InputSymbol::of(&v));
@@ -427,8 +466,15 @@ impl Ctx<'_> {
 
     /// The fixed-size colour over cells `[i0, i1) x [j0, j1)` and its inputs.
     pub(crate) fn raa(&self, i: [u32; 2], j: [u32; 2]) -> ([Raa; 3], InputSymbol, InputSymbol) {
-        let [a0, a1] = self.span(i[0], i[1]);
-        let [b0, b1] = self.span(j[0], j[1]);
+        self.raa_at(self.span(i[0], i[1]), self.span(j[0], j[1]))
+    }
+
+    /// The fixed-size colour over the region `[a0, a1] x [b0, b1]` and its inputs.
+    fn raa_at(
+        &self,
+        [a0, a1]: [f64; 2],
+        [b0, b1]: [f64; 2],
+    ) -> ([Raa; 3], InputSymbol, InputSymbol) {
         let u = Raa::from_range_u(a0, a1);
         let v = Raa::from_range_v(b0, b1);
         let (su, sv) = (InputSymbol::of_raa(&u), InputSymbol::of_raa(&v));
@@ -437,42 +483,60 @@ impl Ctx<'_> {
         ([c.r, c.g, c.b], su, sv)
     }
 
-    /// Cell `(i, j)` on the sparse affine form.
-    fn affine_cell(&self, i: u32, j: u32) -> Texel {
-        let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
-        let (ci, su, sv) = self.affine([i, i + 1], [j, j + 1]);
+    /// The region `a x b` on the sparse affine form.
+    fn affine_region(&self, a: [f64; 2], b: [f64; 2]) -> Texel {
+        let (ci, su, sv) = self.affine_at(a, b);
         affine_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
     }
 
-    /// Cell `(i, j)` on the fixed-size form.
-    fn raa_cell(&self, i: u32, j: u32) -> Texel {
-        let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
-        let (ci, su, sv) = self.raa([i, i + 1], [j, j + 1]);
+    /// The region `a x b` on the fixed-size form.
+    fn raa_region(&self, a: [f64; 2], b: [f64; 2]) -> Texel {
+        let (ci, su, sv) = self.raa_at(a, b);
         raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
     }
 
-    /// Cell `(i, j)` on the flat method, with the evaluations it took.
-    pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, Evals) {
-        let sparse = Evals {
-            total: 1,
-            fallback: 1,
-        };
-        if self.method == Method::Cascade && self.cascade_sparse_only {
-            return (self.affine_cell(i, j), sparse);
-        }
-        if self.method == Method::Cascade {
-            let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
-            let (ci, su, sv) = self.raa([i, i + 1], [j, j + 1]);
-            let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
-            let worth =
-                (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
-            if !worth {
-                return (fast, Evals::cell(self.method, false));
+    /// The region `a x b` (a cell or a part of one, with the bake's derivative
+    /// step) on a guaranteed method, with the evaluations it took.
+    pub(crate) fn region_counted(&self, a: [f64; 2], b: [f64; 2]) -> (Texel, Evals) {
+        match self.method {
+            Method::Cascade if self.cascade_sparse_only => (
+                self.affine_region(a, b),
+                Evals {
+                    total: 1,
+                    fallback: 1,
+                    refine: 0,
+                },
+            ),
+            Method::Cascade => {
+                let (ci, su, sv) = self.raa_at(a, b);
+                let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
+                let worth =
+                    (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
+                if !worth {
+                    return (fast, Evals::cell(self.method, false));
+                }
+                let both = Evals::cell(self.method, true);
+                (Texel::tighter(&fast, &self.affine_region(a, b)), both)
             }
-            let both = Evals::cell(self.method, true);
-            return (Texel::tighter(&fast, &self.affine_cell(i, j)), both);
+            Method::Affine => (self.affine_region(a, b), Evals::cell(self.method, false)),
+            Method::Raa => (self.raa_region(a, b), Evals::cell(self.method, false)),
+            Method::Interval => (
+                interval_texel(self.interval_at(a, b)),
+                Evals::cell(self.method, false),
+            ),
+            Method::Point | Method::MonteCarlo(_) => unreachable!("not a guaranteed method"),
         }
-        (self.cell(i, j), Evals::cell(self.method, false))
+    }
+
+    /// Cell `(i, j)` on the flat method, with the evaluations it took (and, when
+    /// the bake refines, those of its sub-cells: see [`refine`]).
+    pub(crate) fn cell_counted(&self, i: u32, j: u32) -> (Texel, Evals) {
+        if !self.method.guaranteed() {
+            return (self.cell(i, j), Evals::cell(self.method, false));
+        }
+        let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
+        let (t, e) = self.region_counted(a, b);
+        refine::refined(self, a, b, t, e)
     }
 
     /// Cell `(i, j)` on the flat method.
@@ -500,10 +564,9 @@ impl Ctx<'_> {
                 t.mean_hi = t.hi;
                 t
             }
-            Method::Interval => interval_texel(self.interval([i, i + 1], [j, j + 1])),
-            Method::Affine => self.affine_cell(i, j),
-            Method::Raa => self.raa_cell(i, j),
-            Method::Cascade => self.cell_counted(i, j).0,
+            Method::Interval | Method::Affine | Method::Raa | Method::Cascade => {
+                self.cell_counted(i, j).0
+            }
         }
     }
 }
@@ -609,6 +672,8 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
             let needs = shader.needs();
             needs.kind == shaders_stdlib::DerivKind::Deriv && !needs.deriv.is_empty()
         },
+        refine: options.refine,
+        refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
     };
     let tiles = tiles(m);
     let bar = progress_bar(options.progress, tiles.len(), shader.name());
@@ -671,12 +736,15 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
 pub(crate) struct Evals {
     pub total: u64,
     pub fallback: u64,
+    /// Those of sub-cells (refinement).
+    pub refine: u64,
 }
 
 impl Evals {
     pub(crate) fn add(&mut self, o: Evals) {
         self.total += o.total;
         self.fallback += o.fallback;
+        self.refine += o.refine;
     }
 
     /// One cell's evaluations on `method` (with its second stage, if it ran).
@@ -684,6 +752,7 @@ impl Evals {
         Evals {
             total: method.evaluations_per_cell() + second as u64,
             fallback: second as u64,
+            refine: 0,
         }
     }
 }
@@ -741,6 +810,7 @@ fn stats_of(
         .to_string(),
         size: o.size,
         rate: o.rate,
+        refine: o.refine,
         threshold: o.threshold,
         within_5: w5 as f64 / values,
         within_1: w1 as f64 / values,
@@ -752,6 +822,7 @@ fn stats_of(
         unbounded,
         evaluations: evaluations.total,
         fallback_evaluations: evaluations.fallback,
+        refine_evaluations: evaluations.refine,
         estimate_samples: 0,
         flat_evaluations,
         evaluations_saved: flat_evaluations as i64 - evaluations.total as i64,
