@@ -263,6 +263,11 @@ impl<S: Scalar> Scalar for Deriv<S> {
     binary!(pow, atan2, min, max);
 
     #[inline]
+    fn known_within(&self, lo: f32, hi: f32) -> Self {
+        self.map(|x| x.known_within(lo, hi))
+    }
+
+    #[inline]
     fn clamp(&self, lo: f32, hi: f32) -> Self {
         count(Op::Deriv);
         Deriv {

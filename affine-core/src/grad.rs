@@ -507,6 +507,17 @@ impl<S: Scalar> Scalar for Grad<S> {
     }
     /// `f'` where `lo <= f <= hi`, zero outside: two nested selects on
     /// `step(lo, f)` and `step(f, hi)`.
+    /// The value shrinks to `[lo, hi]`; the partials stay (the knowledge is
+    /// about the value, not about how it changes).
+    #[inline]
+    fn known_within(&self, lo: f32, hi: f32) -> Self {
+        Grad {
+            f: self.f.known_within(lo, hi),
+            du: self.du.clone(),
+            dv: self.dv.clone(),
+        }
+    }
+
     #[inline]
     fn clamp(&self, lo: f32, hi: f32) -> Self {
         count(Op::Grad);

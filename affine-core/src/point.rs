@@ -90,6 +90,11 @@ macro_rules! impl_point {
             fn sqr(&self) -> Self {
                 *self * *self
             }
+            /// Points stay as computed.
+            #[inline]
+            fn known_within(&self, _lo: f32, _hi: f32) -> Self {
+                *self
+            }
             /// `x * x * ... * x`, multiplied left to right as the source wrote it,
             /// up to 8 factors; `powf` beyond (fewer roundings than the products).
             #[inline]

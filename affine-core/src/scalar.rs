@@ -161,6 +161,14 @@ pub trait Scalar:
     fn max(&self, o: &Self) -> Self;
     /// `min(max(self, lo), hi)` for uniform limits.
     fn clamp(&self, lo: f32, hi: f32) -> Self;
+    /// `self`, known by the caller to stand for real values in `[lo, hi]` (a
+    /// unit vector's component, say): range types drop what lies outside (the
+    /// enclosure of the real values meets `[lo, hi]`, so `clamp` is the identity
+    /// on them), points stay as computed (a rounding just past the limit, or the
+    /// NaN of an undefined point, is theirs to keep).
+    fn known_within(&self, lo: f32, hi: f32) -> Self {
+        self.clamp(lo, hi)
+    }
     /// `1` where `x >= edge`, else `0` (RenderMan argument order). The mask of comparisons.
     fn step(edge: &Self, x: &Self) -> Self;
     /// The clamped Hermite step from `e0` to `e1`.

@@ -155,11 +155,19 @@ impl<S: Scalar> Vec3<S> {
     }
 
     /// `self * inversesqrt(length_squared)`: one inverse square root, then
-    /// three products. The zero vector gives NaN components on points (and
-    /// unbounded ones over a range that holds it).
+    /// three products, each component kept within `[-1, 1]` (where a unit vector's
+    /// components lie: [`Scalar::known_within`]). The zero vector gives NaN
+    /// components on points; over a range that holds it (or comes so near that
+    /// the length's enclosure reaches 0) the components are `[-1, 1]`, decorated
+    /// as outside the domain, rather than unbounded.
     #[inline]
     pub fn normalize(&self) -> Self {
-        self.scale(&self.length_squared().inversesqrt())
+        let n = self.scale(&self.length_squared().inversesqrt());
+        Vec3 {
+            x: n.x.known_within(-1.0, 1.0),
+            y: n.y.known_within(-1.0, 1.0),
+            z: n.z.known_within(-1.0, 1.0),
+        }
     }
 
     /// RenderMan's two-argument `faceforward(N, I)` with `self` as `N` and
