@@ -352,7 +352,7 @@ pub enum ExprKind {
     /// `.x .y .z` / `.r .g .b`: the component index.
     Field(Box<Expr>, u8),
     /// A built-in call.
-    Call(crate::analyze::builtins::Builtin, Vec<Expr>),
+    Call(crate::builtin::Builtin, Vec<Expr>),
     /// A conversion to `ty` (integer to float, float to colour or point).
     Convert(Box<Expr>),
 }

@@ -9,6 +9,7 @@
 
 mod analyze;
 mod ast;
+mod builtin;
 mod expand;
 mod lower;
 mod parse;

@@ -1,46 +1,11 @@
-//! The catalogue of built-in functions: names, signatures and the globals they read implicitly.
+//! The catalogue of built-in functions: signatures and the globals they read implicitly
+//! (the names, the [`Builtin`] enum, are in `builtin.rs`).
 //!
 //! Signatures follow RenderMan: floats promote to colours and points where a colour or a
 //! point is expected, integers promote to floats. `mix` works on every value type.
 
 use crate::ast::{Global, Ty};
-
-macro_rules! builtins {
-    ($($variant:ident => $name:literal,)*) => {
-        /// A built-in function of the shading language.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        #[allow(missing_docs)]
-        pub enum Builtin { $($variant,)* }
-
-        impl Builtin {
-            /// Every built-in.
-            pub const ALL: &'static [Builtin] = &[$(Builtin::$variant,)*];
-            /// The name in shader bodies.
-            pub fn name(self) -> &'static str {
-                match self { $(Builtin::$variant => $name,)* }
-            }
-        }
-    };
-}
-
-builtins! {
-    Abs => "abs", Sign => "sign", Floor => "floor", Ceil => "ceil", Round => "round",
-    Fract => "fract", Sqrt => "sqrt", Inversesqrt => "inversesqrt", Exp => "exp", Log => "log",
-    Sin => "sin", Cos => "cos", Tan => "tan", Asin => "asin", Acos => "acos", Atan => "atan",
-    Radians => "radians", Degrees => "degrees",
-    Min => "min", Max => "max", Pow => "pow", Modulo => "modulo", Step => "step",
-    Clamp => "clamp", Smoothstep => "smoothstep", Mix => "mix",
-    Dot => "dot", Cross => "cross", Length => "length", Distance => "distance",
-    Normalize => "normalize", Faceforward => "faceforward", Reflect => "reflect", Refract => "refract",
-    Color => "color", Point => "point", Vector => "vector", Normal => "normal",
-    Ambient => "ambient", Diffuse => "diffuse", Specular => "specular", Phong => "phong",
-    Du => "Du", Dv => "Dv", Deriv => "Deriv", Calculatenormal => "calculatenormal", Area => "area",
-    Filterstep => "filterstep", Spline => "spline",
-    Transform => "transform", Vtransform => "vtransform", Ntransform => "ntransform",
-    Fresnel => "fresnel", Xcomp => "xcomp", Ycomp => "ycomp", Zcomp => "zcomp",
-    Noise => "noise", Vnoise => "vnoise", Cnoise => "cnoise", Snoise => "snoise",
-    Cellnoise => "cellnoise", Pnoise => "pnoise", Turbulence => "turbulence", Fbm => "fbm",
-}
+pub use crate::builtin::Builtin;
 
 /// The spline bases by their RenderMan names, with the knots each segment
 /// advances by (the runtime's `builtins::spline::Basis`).
