@@ -389,7 +389,8 @@ mod tests {
         check_unary("inversesqrt", |x| x.inversesqrt(), |x| 1.0 / x.sqrt(), &pos);
         check_unary("exp", |x| x.exp(), f64::exp, &any);
         check_unary("ln", |x| x.ln(), f64::ln, &pos);
-        check_unary("log", |x| x.log(2.0), |x| x.ln() / 2f64.ln(), &pos);
+        check_unary("log", |x| x.log(2.0), f64::log2, &pos);
+        check_unary("log3", |x| x.log(3.0), |x| x.ln() / 3f64.ln(), &pos);
         check_unary("powf", |x| x.powf(2.5), |x| x.powf(2.5), &pos);
         check_unary("powi", |x| x.powi(3), |x| x * x * x, &any);
         check_unary("sin", |x| x.sin(), f64::sin, &any);

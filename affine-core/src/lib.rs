@@ -19,6 +19,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod correct;
 pub mod counter;
 pub mod round;
 mod scalar;

@@ -125,9 +125,17 @@ macro_rules! impl_point {
                 $t::ln(*self)
             }
             /// `ln(x) / ln(base)`.
+            /// `log2` and `log10` for bases 2 and 10 (one libm call, within
+            /// an ulp), `ln(x) / ln(base)` for the others.
             #[inline]
             fn log(&self, base: f32) -> Self {
-                $t::ln(*self) / $t::ln(base as $t)
+                if base == 2.0 {
+                    $t::log2(*self)
+                } else if base == 10.0 {
+                    $t::log10(*self)
+                } else {
+                    $t::ln(*self) / $t::ln(base as $t)
+                }
             }
             #[inline]
             fn pow(&self, e: &Self) -> Self {

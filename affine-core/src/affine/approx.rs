@@ -15,7 +15,7 @@
 //!   *sliver* around it is bounded by the mean value theorem with a bound on
 //!   `|f'|`).
 //! - On a convex piece `[l, h]`, `g` is convex: its maximum is at `l` or `h`
-//!   (evaluated with libm widened outward), and its minimum is at least the
+//!   (evaluated with correctly rounded values stepped outward), and its minimum is at least the
 //!   tangent bound `g(c) + min over t in [l, h] of g'(c) (t - c)` at any point
 //!   `c` (a convex function lies above its tangents). Taking `c` at the point
 //!   where `f'(c) = alpha` (`g'(c) ~ 0`, found in closed form per function)
@@ -100,14 +100,16 @@ pub(crate) trait Curve {
     }
 }
 
-/// The enclosure of a libm result: widened by [`crate::round::LIBM_ULPS`] on
-/// each side (a NaN gives the whole line, which makes any use of it fail safe).
+/// The enclosure of the exact value of a correctly rounded result of
+/// [`crate::correct`]: one float outward on each side
+/// ([`crate::round::CR_ULPS`]); a NaN gives the whole line, which makes any
+/// use of it fail safe.
 #[inline]
 pub(crate) fn widen(v: f64) -> (f64, f64) {
     if v.is_nan() {
         (f64::NEG_INFINITY, f64::INFINITY)
     } else {
-        (crate::round::libm_down(v), crate::round::libm_up(v))
+        (crate::round::cr_down(v), crate::round::cr_up(v))
     }
 }
 

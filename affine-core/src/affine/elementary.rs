@@ -3,7 +3,8 @@
 //! min-range), with their domains handled set-wise.
 //!
 //! Each curve gives rigorous point enclosures of `f` and `f'` (correctly
-//! rounded operations bracketed exactly, libm results widened) and the closed
+//! rounded operations bracketed exactly, the correctly rounded transcendental
+//! values of [`crate::correct`] stepped one float outward) and the closed
 //! form of the tangent point `f'(x*) = alpha`, the third point of maximal error
 //! of the Chebyshev line.
 
@@ -11,8 +12,9 @@ use super::approx::{approximate, split, widen, Curve, Piece, Shape};
 use super::eft::{div_lh, mul_lh, sqrt_lh};
 use super::form::Form;
 use super::form::{mul, sqr};
+use crate::correct;
 use crate::interval::Decoration;
-use crate::round::libm_up;
+use crate::round::cr_up;
 
 /// `1/x`: convex for `x > 0`, concave for `x < 0`; `f' = -1/x^2`, so the
 /// tangent point of slope `alpha < 0` is `|x*| = sqrt(-1/alpha)` (for the
@@ -82,7 +84,7 @@ impl Curve for Exp {
         if x == 0.0 {
             return (1.0, 1.0);
         }
-        let (l, h) = widen(x.exp());
+        let (l, h) = widen(correct::exp(x));
         (l.max(0.0), h)
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
@@ -123,7 +125,7 @@ impl Curve for Log {
         if x == 1.0 {
             return (0.0, 0.0);
         }
-        self.times_k(widen(x.ln()))
+        self.times_k(widen(correct::ln(x)))
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
         self.times_k(div_lh(1.0, x))
@@ -140,6 +142,9 @@ struct Pow {
     p: f64,
     /// `x^p >= 0` wherever this curve is used (an even integer, or `x >= 0`).
     nonneg: bool,
+    /// `n` when the values must also hold `x^n` computed as the point types'
+    /// `n - 1` products ([`crate::round::widen_for_products`]), else 0.
+    products: u32,
 }
 
 impl Curve for Pow {
@@ -150,7 +155,10 @@ impl Curve for Pow {
         if x == 1.0 {
             return (1.0, 1.0);
         }
-        let (l, h) = widen(x.powf(self.p));
+        let (mut l, mut h) = widen(correct::pow(x, self.p));
+        if self.products > 0 {
+            (l, h) = crate::round::widen_for_products(l, h, self.products);
+        }
         (if self.nonneg { l.max(0.0) } else { l }, h)
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
@@ -160,7 +168,7 @@ impl Curve for Pow {
         } else if x == 0.0 && q > 0.0 {
             (0.0, 0.0)
         } else {
-            widen(x.powf(q))
+            widen(correct::pow(x, q))
         };
         let (a, b) = (mul_lh(self.p, v.0), mul_lh(self.p, v.1));
         (a.0.min(b.0), a.1.max(b.1))
@@ -280,7 +288,7 @@ pub(crate) fn log<F: Form>(x: &F, base: f64) -> F {
     if !(base > 0.0 && base.is_finite() && base != 1.0) {
         return F::entire_with(Decoration::OutsideDomain);
     }
-    let (l, h) = widen(base.ln());
+    let (l, h) = widen(correct::ln(base));
     if l <= 0.0 && h >= 0.0 {
         return F::entire_with(Decoration::OutsideDomain);
     }
@@ -293,6 +301,18 @@ pub(crate) fn log<F: Form>(x: &F, base: f64) -> F {
 /// other exponents use the part of the range at or above 0 (above 0 for
 /// `p < 0`). `p = 0` gives 1 everywhere.
 pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
+    powf_holding(x, p, 0)
+}
+
+/// `x^n` for the shading language's small powers (`Scalar::powi`): the
+/// approximation of [`powf`], whose enclosures also hold the point types'
+/// `n - 1` products for `3 <= n <= 8`.
+pub(crate) fn powi<F: Form>(x: &F, n: u32) -> F {
+    powf_holding(x, n as f64, if (3..=8).contains(&n) { n } else { 0 })
+}
+
+/// [`powf`], with [`Pow::products`] set to `products`.
+fn powf_holding<F: Form>(x: &F, p: f64, products: u32) -> F {
     if p.is_nan() || p.is_infinite() {
         return F::entire_with(Decoration::OutsideDomain);
     }
@@ -328,7 +348,11 @@ pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
     let (a, b) = x.lo_hi();
     if integer {
         let even = (p / 2.0).fract() == 0.0;
-        let curve = Pow { p, nonneg: even };
+        let curve = Pow {
+            p,
+            nonneg: even,
+            products,
+        };
         if p > 0.0 {
             if even && a < 0.0 && b > 0.0 {
                 // Convex, not monotone: the range is [0, max of the ends].
@@ -382,7 +406,12 @@ pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
     } else {
         Shape::Convex
     };
-    one_piece(x, &Pow { p, nonneg: true }, a, b, shape, dec)
+    let curve = Pow {
+        p,
+        nonneg: true,
+        products,
+    };
+    one_piece(x, &curve, a, b, shape, dec)
 }
 
 /// `x^e` for a varying exponent: `exp(e ln x)` where `x > 0`; where the base
@@ -430,9 +459,9 @@ pub(crate) fn pow<F: Form>(x: &F, e: &F) -> F {
     // x in [0, b], e in [el, eh] > 0: x^e is increasing in x, and in e it
     // increases for x > 1 and decreases for x < 1: the max is at b.
     let top = if b >= 1.0 {
-        libm_up(b.powf(eh))
+        cr_up(correct::pow(b, eh))
     } else {
-        libm_up(b.powf(el))
+        cr_up(correct::pow(b, el))
     };
     F::from_bounds(0.0, top, dec)
 }

@@ -33,8 +33,9 @@
 //! recovered exactly by TwoSum for sums) is accumulated, rounded up, into the
 //! coefficient of the operation's new noise symbol together with the
 //! approximation error. [`Affine::bounds`] rounds outward. Every point value
-//! of a transcendental function comes from libm and is widened by
-//! [`round::LIBM_ULPS`](crate::round::LIBM_ULPS). So `bounds()` encloses the
+//! of a transcendental function is correctly rounded ([`crate::correct`])
+//! and stepped one float outward
+//! ([`round::CR_ULPS`](crate::round::CR_ULPS)). So `bounds()` encloses the
 //! exact real result, not just the algebra.
 //!
 //! # Approximations (the files of this module)

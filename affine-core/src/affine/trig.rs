@@ -19,6 +19,7 @@ use super::eft::{add_hi, add_lo, div_lh, mul_lh, sqrt_lh, sub_hi, sub_lo};
 use super::elementary::recip;
 use super::form::Form;
 use super::form::{mul, neg, shift_interval};
+use crate::correct;
 use crate::interval::Decoration;
 use crate::round::{add_down, add_up, div_down, div_up, mul_down, mul_up};
 
@@ -87,7 +88,11 @@ impl Curve for Sinusoid {
                 (0.0, 0.0)
             };
         }
-        let v = if self.is_cos() { x.cos() } else { x.sin() };
+        let v = if self.is_cos() {
+            correct::cos(x)
+        } else {
+            correct::sin(x)
+        };
         let (l, h) = widen(v);
         (l.max(-1.0), h.min(1.0))
     }
@@ -199,7 +204,7 @@ impl Curve for Tan {
         if x == 0.0 {
             return (0.0, 0.0);
         }
-        widen(x.tan())
+        widen(correct::tan(x))
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
         let (l, h) = self.eval(x);
@@ -262,9 +267,9 @@ impl Curve for ArcSin {
             if x == 0.0 {
                 return (0.0, 0.0);
             }
-            widen(x.asin())
+            widen(correct::asin(x))
         } else {
-            let (l, h) = widen(x.acos());
+            let (l, h) = widen(correct::acos(x));
             (l.max(0.0), h)
         }
     }
@@ -356,7 +361,7 @@ impl Curve for Atan {
         if x == 0.0 {
             return (0.0, 0.0);
         }
-        let (l, h) = widen(x.atan());
+        let (l, h) = widen(correct::atan(x));
         (l.max(-HALF_PI_HI), h.min(HALF_PI_HI))
     }
     fn deriv(&self, x: f64) -> (f64, f64) {

@@ -3,10 +3,11 @@
 //!
 //! Each function is monotone on the pieces of its domain, so each bound is
 //! the function at one endpoint: `sqrt` is rounded to nearest and stepped
-//! once, libm results (`exp ln pow`) are widened by `LIBM_ULPS` on each side.
-//! A few points where IEEE 754 and libm are exact stay exact (`exp(0) = 1`,
-//! `ln(1) = 0`, `0^e`, `1^e`, `x^0`), so that e.g. `ln([1, 2])` starts at 0
-//! and a later `sqrt` sees no negative input.
+//! once, and so are the correctly rounded values of [`crate::correct`]
+//! (`exp ln log2 log10 pow`), so each bound is at most one float beyond the
+//! tight one. A few points where IEEE 754 and C's libm are exact stay exact
+//! (`exp(0) = 1`, `ln(1) = 0`, `0^e`, `1^e`, `x^0`), so that e.g.
+//! `ln([1, 2])` starts at 0 and a later `sqrt` sees no negative input.
 //!
 //! Domains follow IEEE 1788 (set-based): the part of the input outside the
 //! domain is dropped and the result decorated
@@ -17,8 +18,9 @@ use super::arith::{div, div_by_zero};
 use super::bound::{hi_of, lo_of, quot_hi, quot_lo, ENTIRE_OD};
 use super::set::hull;
 use super::{Decoration, Interval};
+use crate::correct;
 use crate::counter::{count, Op};
-use crate::round::{libm_down, libm_up};
+use crate::round::{cr_down, cr_up};
 
 const INF: f64 = f64::INFINITY;
 const OD: Decoration = Decoration::OutsideDomain;
@@ -83,7 +85,7 @@ fn exp_lo(v: f64) -> f64 {
         1.0
     } else {
         // exp > 0: an underflow to 0 keeps the bound 0.
-        libm_down(v.exp()).max(0.0)
+        cr_down(correct::exp(v)).max(0.0)
     }
 }
 
@@ -92,7 +94,7 @@ fn exp_hi(v: f64) -> f64 {
     if v == 0.0 {
         1.0
     } else {
-        libm_up(v.exp())
+        cr_up(correct::exp(v))
     }
 }
 
@@ -102,21 +104,38 @@ pub(super) fn exp(x: Interval) -> Interval {
     Interval::raw(exp_lo(x.lo), exp_hi(x.hi), x.dec)
 }
 
+/// A lower bound of `f(v)` for a correctly rounded logarithm `f` (exact at 1).
 #[inline]
-pub(super) fn ln_lo(v: f64) -> f64 {
+fn log_lo(f: fn(f64) -> f64, v: f64) -> f64 {
     if v == 1.0 {
         0.0
     } else {
-        libm_down(v.ln())
+        cr_down(f(v))
     }
 }
 
+/// An upper bound of `f(v)` for a correctly rounded logarithm `f` (exact at 1).
 #[inline]
-pub(super) fn ln_hi(v: f64) -> f64 {
+fn log_hi(f: fn(f64) -> f64, v: f64) -> f64 {
     if v == 1.0 {
         0.0
     } else {
-        libm_up(v.ln())
+        cr_up(f(v))
+    }
+}
+
+/// An increasing logarithm `f` on `(0, inf)`: `[f(a), f(b)]`; a range
+/// reaching 0 or below gives `[-inf, f(b)]`, decorated.
+#[inline]
+fn log_increasing(x: Interval, f: fn(f64) -> f64) -> Interval {
+    if x.hi <= 0.0 {
+        return ENTIRE_OD;
+    }
+    let hi = log_hi(f, x.hi);
+    if x.lo <= 0.0 {
+        Interval::raw(f64::NEG_INFINITY, hi, OD)
+    } else {
+        Interval::raw(log_lo(f, x.lo), hi, x.dec)
     }
 }
 
@@ -124,44 +143,45 @@ pub(super) fn ln_hi(v: f64) -> f64 {
 /// below gives `[-inf, ln b]`, decorated.
 #[inline]
 pub(super) fn ln(x: Interval) -> Interval {
-    if x.hi <= 0.0 {
-        return ENTIRE_OD;
-    }
-    let hi = ln_hi(x.hi);
-    if x.lo <= 0.0 {
-        Interval::raw(f64::NEG_INFINITY, hi, OD)
-    } else {
-        Interval::raw(ln_lo(x.lo), hi, x.dec)
-    }
+    log_increasing(x, correct::ln)
 }
 
-/// `log_base(x) = ln(x) / ln(base)`. A base that is not a positive finite
-/// number other than 1 has no logarithm: the entire line, decorated.
+/// `log_base(x)`: bases 2 and 10 through their own correctly rounded
+/// functions (one float from the tight bounds, and `log2(2^k) = k` within
+/// one float), any other base as `ln(x) / ln(base)`. A base that is not a
+/// positive finite number other than 1 has no logarithm: the entire line,
+/// decorated.
 pub(super) fn log(x: Interval, base: f64) -> Interval {
     if !(base > 0.0 && base.is_finite()) || base == 1.0 {
         return ENTIRE_OD;
     }
+    if base == 2.0 {
+        return log_increasing(x, correct::log2);
+    } else if base == 10.0 {
+        return log_increasing(x, correct::log10);
+    }
     // |ln(base)| >= 5.9e-8 for a base != 1 in f32 or f64 near 1 (>= 1.1e-16),
-    // far more than the two-ulp widening: the enclosure of ln(base) has one sign.
-    let lb = Interval::raw(ln_lo(base), ln_hi(base), Decoration::Defined);
+    // far more than the one-float widening: the enclosure of ln(base) has one sign.
+    let f = correct::ln;
+    let lb = Interval::raw(log_lo(f, base), log_hi(f, base), Decoration::Defined);
     div(ln(x), lb)
 }
 
-/// Bounds of the exact `b^e` from libm's `pow`, for `b >= 0`, or `b < 0`
-/// with an integer `e`.
+/// Bounds of the exact `b^e` from the correctly rounded `pow`, for `b >= 0`,
+/// or `b < 0` with an integer `e`.
 ///
 /// Exact cases (C99 Annex F): `x^0 = 1`, `1^y = 1`, `x^1 = x`, and a base
 /// of 0 or infinity gives exactly 0, 1 or infinity, which are also the
 /// limits the interval bounds need (`0^-1 = inf`, `inf^-1 = 0`). Otherwise
-/// the result is widened by `LIBM_ULPS`; its sign is exact (positive for
+/// the result is stepped one float outward; its sign is exact (positive for
 /// `b > 0`, `(-1)^e` for `b < 0`), so it never crosses zero.
 #[inline]
 fn pow_bounds(b: f64, e: f64) -> (f64, f64) {
-    let r = b.powf(e);
+    let r = correct::pow(b, e);
     if e == 0.0 || e == 1.0 || b == 1.0 || b == 0.0 || b.is_infinite() {
         return (r, r);
     }
-    let (lo, hi) = (libm_down(r), libm_up(r));
+    let (lo, hi) = (cr_down(r), cr_up(r));
     if r.is_sign_positive() {
         (lo.max(0.0), hi)
     } else {
@@ -264,7 +284,8 @@ fn powr(x: Interval, e: f64) -> Interval {
 /// so the extremes over the box are at its four corners; at `x = 0` the
 /// corners take the limits `0^y` for `y > 0`, `+inf` for `y < 0` and
 /// `0^0 = 1` (the limit of `x^0`), which is IEEE 1788's `0 * inf = 0` in the
-/// product `y ln x`. libm's `pow` gives all of these exactly.
+/// product `y ln x`. C's `pow` (and [`correct::pow`]) gives all of these
+/// exactly.
 ///
 /// Negative bases are outside IEEE 1788's domain (decorated), but C's `pow`,
 /// which the point types use, still gives `x^n` for integer `n`: the
@@ -446,8 +467,10 @@ impl Interval {
         ln(self)
     }
 
-    /// Logarithm to a uniform `base` (`ln x / ln base`). A base that is not a
-    /// positive finite number other than 1 gives the entire line, decorated.
+    /// Logarithm to a uniform `base`: `log2` and `log10` for bases 2 and 10
+    /// (correctly rounded, one float from the tight bounds), `ln x / ln base`
+    /// otherwise. A base that is not a positive finite number other than 1
+    /// gives the entire line, decorated.
     ///
     /// ```
     /// use affine_core::{Decoration, Interval};

@@ -9,15 +9,19 @@
 //!
 //! # Rounding
 //! Endpoints are computed in round-to-nearest and stepped one float outward
-//! (no rounding-mode switches); libm results (`exp ln pow sin cos tan asin
-//! acos atan atan2`) are widened by [`LIBM_ULPS`](crate::round::LIBM_ULPS).
+//! (no rounding-mode switches); so are the correctly rounded values of the
+//! transcendental functions (`exp ln log2 log10 pow sin cos tan asin acos
+//! atan atan2`, from [`crate::correct`]), so every endpoint of a monotone
+//! function's result is at most one float beyond the tight one.
 //! Results known to be exact stay exact: a sum that rounds to zero, a
 //! product with a zero factor, `exp(0) = 1`, `ln(1) = 0`, `sin(0) = 0`, ...
 //! So `[0, 1] * [0, 1]` is `[0, 1 + ulp]`, and a later `sqrt` sees no negative
 //! part. An enclosure also holds the value the point types compute, where
 //! that differs from the exact one by rounding: single operations get this
-//! from the outward step, [`Interval::mix`] widens by a bound on its
-//! formula's three roundings.
+//! from the outward step (for the transcendental ones wherever the platform
+//! libm the points call is faithful, as glibc is), [`Interval::mix`] widens
+//! by a bound on its formula's three roundings, `Scalar::powi` by one on the
+//! points' products ([`round::widen_for_products`](crate::round::widen_for_products)).
 //!
 //! # Domains and decorations
 //! IEEE 1788's set-based rule: the enclosure covers the function over the

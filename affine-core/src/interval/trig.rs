@@ -7,7 +7,8 @@
 //! widened over both bounds and every rounding, so the test can answer "maybe"
 //! for a point that is not there (the result is then wider, still sound) but
 //! never "no" for one that is. Without a critical point the bounds are the
-//! libm values at the endpoints widened by `LIBM_ULPS`; with one, the extremum
+//! correctly rounded values ([`crate::correct`]) at the endpoints stepped one
+//! float outward; with one, the extremum
 //! (`+-1`) itself. The enclosure of `x/pi` is about `6e-16 |x/pi|` wide, so
 //! the test gets coarse from `|x| ~ 1e14` (a range within ~0.1 of a critical
 //! point counts as holding it) and for huge arguments (beyond ~2^53 pi)
@@ -15,8 +16,9 @@
 
 use super::bound::{ENTIRE_OD, HALF_PI_HI, PI_HI, PI_LO};
 use super::{Decoration, Interval};
+use crate::correct;
 use crate::counter::{count, Op};
-use crate::round::{down, libm_down, libm_up, up};
+use crate::round::{cr_down, cr_up, down, up};
 
 /// Bounds of `v / pi` for a finite `v`, over `pi` in `[PI_LO, PI_HI]`.
 #[inline]
@@ -56,8 +58,8 @@ fn sin_bounds(v: f64) -> (f64, f64) {
     if v == 0.0 {
         (0.0, 0.0)
     } else {
-        let s = v.sin();
-        (libm_down(s).max(-1.0), libm_up(s).min(1.0))
+        let s = correct::sin(v);
+        (cr_down(s).max(-1.0), cr_up(s).min(1.0))
     }
 }
 
@@ -67,8 +69,8 @@ fn cos_bounds(v: f64) -> (f64, f64) {
     if v == 0.0 {
         (1.0, 1.0)
     } else {
-        let c = v.cos();
-        (libm_down(c).max(-1.0), libm_up(c).min(1.0))
+        let c = correct::cos(v);
+        (cr_down(c).max(-1.0), cr_up(c).min(1.0))
     }
 }
 
@@ -119,12 +121,12 @@ pub(super) fn tan(x: Interval) -> Interval {
     let lo = if x.lo == 0.0 {
         0.0
     } else {
-        libm_down(x.lo.tan())
+        cr_down(correct::tan(x.lo))
     };
     let hi = if x.hi == 0.0 {
         0.0
     } else {
-        libm_up(x.hi.tan())
+        cr_up(correct::tan(x.hi))
     };
     Interval::raw(lo, hi, x.dec)
 }
@@ -151,12 +153,12 @@ pub(super) fn asin(x: Interval) -> Interval {
     let lo = if a == 0.0 {
         0.0
     } else {
-        libm_down(a.asin()).max(-HALF_PI_HI)
+        cr_down(correct::asin(a)).max(-HALF_PI_HI)
     };
     let hi = if b == 0.0 {
         0.0
     } else {
-        libm_up(b.asin()).min(HALF_PI_HI)
+        cr_up(correct::asin(b)).min(HALF_PI_HI)
     };
     Interval::raw(lo, hi, dec)
 }
@@ -170,12 +172,12 @@ pub(super) fn acos(x: Interval) -> Interval {
     let lo = if b == 1.0 {
         0.0
     } else {
-        libm_down(b.acos()).max(0.0)
+        cr_down(correct::acos(b)).max(0.0)
     };
     let hi = if a == 1.0 {
         0.0
     } else {
-        libm_up(a.acos()).min(PI_HI)
+        cr_up(correct::acos(a)).min(PI_HI)
     };
     Interval::raw(lo, hi, dec)
 }
@@ -186,12 +188,12 @@ pub(super) fn atan(x: Interval) -> Interval {
     let lo = if x.lo == 0.0 {
         0.0
     } else {
-        libm_down(x.lo.atan()).max(-HALF_PI_HI)
+        cr_down(correct::atan(x.lo)).max(-HALF_PI_HI)
     };
     let hi = if x.hi == 0.0 {
         0.0
     } else {
-        libm_up(x.hi.atan()).min(HALF_PI_HI)
+        cr_up(correct::atan(x.hi)).min(HALF_PI_HI)
     };
     Interval::raw(lo, hi, x.dec)
 }
@@ -230,9 +232,9 @@ pub(super) fn atan2(y: Interval, x: Interval) -> Interval {
             lo = lo.min(0.0);
             hi = hi.max(0.0);
         } else {
-            let r = cy.atan2(cx);
-            lo = lo.min(libm_down(r).max(-PI_HI));
-            hi = hi.max(libm_up(r).min(PI_HI));
+            let r = correct::atan2(cy, cx);
+            lo = lo.min(cr_down(r).max(-PI_HI));
+            hi = hi.max(cr_up(r).min(PI_HI));
         }
     }
     Interval::raw(lo, hi, dec)
