@@ -10,9 +10,16 @@
 //! correctly rounded values ([`crate::correct`]) at the endpoints stepped one
 //! float outward; with one, the extremum
 //! (`+-1`) itself. The enclosure of `x/pi` is about `6e-16 |x/pi|` wide, so
-//! the test gets coarse from `|x| ~ 1e14` (a range within ~0.1 of a critical
-//! point counts as holding it) and for huge arguments (beyond ~2^53 pi)
-//! always says "maybe": the result is then `[-1, 1]`.
+//! this coarse test says "maybe" for an endpoint within that of a critical
+//! point; for endpoints up to [`EXACT_LIMIT`] in magnitude a "maybe" is then
+//! settled by comparing each endpoint with the candidate points `m pi`
+//! through a triple-double pi ([`cmp_with_pi_multiple`], about 2^-100
+//! relative), so that e.g. `tan` of the float nearest `pi/2` (below it) is
+//! the finite value it is and not the entire line. Beyond that limit the
+//! coarse test stands: from `|x| ~ 1e14` a range within ~0.1 of a critical
+//! point counts as holding it, and for huge arguments (beyond ~2^53 pi) it
+//! always says "maybe": the result is then `[-1, 1]`. A point input needs no
+//! test at all: its result is the value there, at any magnitude.
 
 use super::bound::{ENTIRE_OD, HALF_PI_HI, PI_HI, PI_LO};
 use super::{Decoration, Interval};
@@ -39,6 +46,93 @@ fn may_hold(lo: f64, hi: f64, off: f64, period: f64) -> bool {
     let kmin = down(down(lo - off) / period).ceil();
     let kmax = up(up(hi - off) / period).floor();
     kmin <= kmax
+}
+
+/// How far from 0 the exact critical-point test ([`cmp_with_pi_multiple`])
+/// is used: the candidates `m` then stay below 2^30, where its error bound
+/// holds with a wide margin.
+const EXACT_LIMIT: f64 = 1e9;
+
+/// pi as a sum of three floats: `pi = PI_0 + PI_1 + PI_2 + d`, `|d| < 2^-162`
+/// (`PI_0` is [`PI_LO`]; each term is the float nearest to what is left).
+const PI_0: f64 = PI_LO;
+const PI_1: f64 = f64::from_bits(0x3CA1_A626_3314_5C07); // 0x1.1a62633145c07p-53
+const PI_2: f64 = -f64::from_bits(0x392F_1976_B7ED_8FBC); // -0x1.f1976b7ed8fbcp-109
+
+/// `a * b = p + e` exactly (no overflow or underflow in the uses here).
+#[inline]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// The sign of `v - m pi` for a finite `v` and a multiple `m` of 1/2 with
+/// `|m| <= 2^30`, or `None` when the two are too close to tell apart
+/// (`m pi` is irrational for `m != 0`, so it never equals `v`).
+///
+/// `m pi = h0 + l0 + h1 + l1 + m PI_2 + m d`, with `m PI_0 = h0 + l0` and
+/// `m PI_1 = h1 + l1` exact (TwoProd); `v - h0 = s + e` exactly (TwoSum).
+/// So `v - m pi = s + (e - l0 - h1 - l1 - h2) - (m PI_2 - h2) - m d`, with
+/// `h2 = fl(m PI_2)`. The five small terms are summed in four roundings
+/// (error below `2^-50` of their magnitudes' sum), `m PI_2` is off by at most
+/// `2^-53 |h2|` and `|m d| < 2^-132`. The sign of `fl(s + t)` is that of
+/// `s + t` (a sum rounds to zero only when it is zero), which is that of
+/// `v - m pi` once `|fl(s + t)|` exceeds twice the error bound.
+fn cmp_with_pi_multiple(v: f64, m: f64) -> Option<core::cmp::Ordering> {
+    use core::cmp::Ordering;
+    debug_assert!(v.is_finite() && m.abs() <= (1u64 << 30) as f64 && (2.0 * m).fract() == 0.0);
+    if m == 0.0 {
+        return v.partial_cmp(&0.0);
+    }
+    let (h0, l0) = two_prod(m, PI_0);
+    let (h1, l1) = two_prod(m, PI_1);
+    let h2 = m * PI_2;
+    let (s, e) = crate::round::two_sum(v, -h0);
+    let t = (((e - l0) - h1) - l1) - h2;
+    let small = e.abs() + l0.abs() + h1.abs() + l1.abs() + h2.abs();
+    let err = small * (1.0 / (1u64 << 50) as f64)
+        + h2.abs() * (1.0 / (1u64 << 53) as f64)
+        + 1.0 / (1u64 << 60) as f64 / (1u64 << 60) as f64 / 4096.0; // 2^-132 >= |m d|
+    let d = s + t;
+    if d > 2.0 * err {
+        Some(Ordering::Greater)
+    } else if d < -2.0 * err {
+        Some(Ordering::Less)
+    } else {
+        None
+    }
+}
+
+/// Whether `[lo, hi]` (finite) holds a point `(off + period k) pi` for an
+/// integer `k`, decided exactly: `Some(false)` only when none is in it,
+/// `None` when an endpoint is too close to a candidate to tell or too far out.
+fn holds_exactly(lo: f64, hi: f64, off: f64, period: f64) -> Option<bool> {
+    use core::cmp::Ordering;
+    if !(lo.abs() <= EXACT_LIMIT && hi.abs() <= EXACT_LIMIT) {
+        return None;
+    }
+    // Every candidate with lo <= m pi <= hi has k in this range (the
+    // quotients are accurate to far better than the margin of 1).
+    let k0 = ((lo / PI_LO - off) / period).floor() - 1.0;
+    let k1 = ((hi / PI_LO - off) / period).ceil() + 1.0;
+    let mut k = k0;
+    while k <= k1 {
+        let m = off + period * k;
+        let below_lo = cmp_with_pi_multiple(lo, m)? == Ordering::Greater; // lo > m pi
+        let above_hi = cmp_with_pi_multiple(hi, m)? == Ordering::Less; // hi < m pi
+        if !below_lo && !above_hi {
+            return Some(true);
+        }
+        k += 1.0;
+    }
+    Some(false)
+}
+
+/// [`may_hold`] on `x`'s enclosure in units of pi (`al`, `bh`), with a
+/// "maybe" settled by [`holds_exactly`] where it can.
+#[inline]
+fn holds(x: Interval, al: f64, bh: f64, off: f64, period: f64) -> bool {
+    may_hold(al, bh, off, period) && holds_exactly(x.lo, x.hi, off, period) != Some(false)
 }
 
 /// The `[a/pi, b/pi]` enclosure of `x`, or `None` when `x` is unbounded or
@@ -78,11 +172,16 @@ fn cos_bounds(v: f64) -> (f64, f64) {
 /// maxima at `max_off + 2k` and minima at `max_off + 1 + 2k` (units of pi).
 #[inline]
 fn periodic(x: Interval, max_off: f64, f: fn(f64) -> (f64, f64)) -> Interval {
+    if x.lo == x.hi && x.lo.is_finite() {
+        // A point: its value, whatever its magnitude (no extremum to find).
+        let (lo, hi) = f(x.lo);
+        return Interval::raw(lo, hi, x.dec);
+    }
     let Some((al, bh)) = in_pi_units(x) else {
         return Interval::raw(-1.0, 1.0, x.dec);
     };
-    let has_max = may_hold(al, bh, max_off, 2.0);
-    let has_min = may_hold(al, bh, max_off + 1.0, 2.0);
+    let has_max = holds(x, al, bh, max_off, 2.0);
+    let has_min = holds(x, al, bh, max_off + 1.0, 2.0);
     if has_max && has_min {
         return Interval::raw(-1.0, 1.0, x.dec);
     }
@@ -110,13 +209,18 @@ pub(super) fn cos(x: Interval) -> Interval {
 /// decorated: the pole is outside the domain.
 #[inline]
 pub(super) fn tan(x: Interval) -> Interval {
-    let ok = x.lo.is_finite() && x.hi.is_finite() && x.hi - x.lo < PI_LO;
+    // Any width works below (the pole tests count candidates); a range
+    // more than pi wide always holds a pole.
+    let ok = x.lo.is_finite() && x.hi.is_finite() && x.hi - x.lo < PI_HI;
     if !ok {
         return ENTIRE_OD;
     }
-    let (al, bh) = (div_pi(x.lo).0, div_pi(x.hi).1);
-    if may_hold(al, bh, 0.5, 1.0) {
-        return ENTIRE_OD;
+    // No float is a pole, so a point needs no pole test.
+    if x.lo != x.hi {
+        let (al, bh) = (div_pi(x.lo).0, div_pi(x.hi).1);
+        if holds(x, al, bh, 0.5, 1.0) {
+            return ENTIRE_OD;
+        }
     }
     let lo = if x.lo == 0.0 {
         0.0
@@ -200,16 +304,20 @@ pub(super) fn atan(x: Interval) -> Interval {
 
 /// `atan2(y, x)`, the angle of `(x, y)` in `(-pi, pi]`.
 ///
-/// Away from the origin and from the branch cut (the half-line `y = 0,
-/// x < 0`, where the angle jumps from `pi` to `-pi`), the angle is continuous
-/// on the box and the box is convex and misses the origin, so it sees an arc
-/// shorter than pi whose ends are at corners (as limits when a coordinate is
-/// infinite, which libm's `atan2(y, +-inf)` and `atan2(+-inf, x)` give): the
-/// hull of the corner angles. A box that touches the cut gives `[-pi, pi]`
-/// (both sides of the jump; `-0.0` points give `-pi` in IEEE 754). The
-/// origin is outside the domain: a box holding it gives `[-pi, pi]`,
-/// decorated (which also holds the `0`, `pi` or `-pi` libm returns there),
-/// and a box that is only the origin gives the entire line.
+/// The angle is continuous on the plane minus the origin and the branch cut
+/// (the half-line `y < 0` side of `y = 0, x < 0`): with `atan2(0, x < 0) =
+/// pi` for either zero, as the point types compute it, it is continuous on
+/// the closed upper half-plane minus the origin too. A box that misses the
+/// origin and does not cross the cut is convex and sees an arc shorter than
+/// pi whose ends are at corners (as limits when a coordinate is infinite,
+/// which `atan2(y, +-inf)` and `atan2(+-inf, x)` give): the hull of the corner
+/// angles (`pi` itself, between `PI_LO` and `PI_HI`, at a corner on the
+/// negative x-axis). A box whose `y` range holds values below 0 and 0 itself
+/// with `x < 0` touches both sides of the jump: `[-pi, pi]`. The origin is
+/// outside the domain: a box holding it gives `[-pi, pi]`, decorated (which
+/// also holds the `0` and `pi` the point types return there, and the `-pi`
+/// of IEEE 754's `atan2(-0, -0)`), and a box that is only the origin gives the
+/// entire line.
 pub(super) fn atan2(y: Interval, x: Interval) -> Interval {
     let dec = y.dec.combine(x.dec);
     let y0 = y.lo <= 0.0 && 0.0 <= y.hi;
@@ -220,17 +328,20 @@ pub(super) fn atan2(y: Interval, x: Interval) -> Interval {
             return ENTIRE_OD;
         }
         return full.with_decoration(Decoration::OutsideDomain);
-    } else if y0 && x.hi < 0.0 {
+    } else if y0 && x.hi < 0.0 && y.lo < 0.0 {
         return full;
     }
-    // Here no corner has y = 0 with x <= 0, so the sign of a zero y never
-    // selects -pi, and no corner is the origin.
+    // Here no corner is the origin, and a corner with y = 0 has x > 0
+    // (angle 0) or, when y starts at 0, x < 0 (angle pi, from either zero).
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     for (cy, cx) in [(y.lo, x.lo), (y.lo, x.hi), (y.hi, x.lo), (y.hi, x.hi)] {
-        if cy == 0.0 {
+        if cy == 0.0 && cx > 0.0 {
             lo = lo.min(0.0);
             hi = hi.max(0.0);
+        } else if cy == 0.0 {
+            lo = lo.min(PI_LO);
+            hi = hi.max(PI_HI);
         } else {
             let r = correct::atan2(cy, cx);
             lo = lo.min(cr_down(r).max(-PI_HI));
@@ -336,8 +447,10 @@ impl Interval {
     }
 
     /// `atan2(self, x)`: the angle of the point `(x, self)`, in `[-pi, pi]`.
-    /// A box touching the branch cut (`self = 0`, `x < 0`) gives `[-pi, pi]`;
-    /// so does one holding the origin, decorated `OutsideDomain`.
+    /// A box crossing the branch cut (`self` holding 0 and values below it,
+    /// `x < 0`) gives `[-pi, pi]`; one whose `self` starts at 0 ends at `pi`
+    /// (`atan2(+-0, x < 0) = pi`, as on the point types); one holding the
+    /// origin gives `[-pi, pi]`, decorated `OutsideDomain`.
     ///
     /// ```
     /// use affine_core::{Decoration, Interval};
@@ -347,6 +460,8 @@ impl Interval {
     /// assert!(q1.contains(1f64.atan2(1.0)) && q1.hi() < FRAC_PI_2);
     /// let cut = Interval::new(-1.0, 1.0).atan2(Interval::new(-2.0, -1.0));
     /// assert!(cut.contains(PI) && cut.contains(-PI));
+    /// let up = Interval::new(0.0, 1.0).atan2(Interval::new(-2.0, -1.0));
+    /// assert!(up.contains(PI) && up.lo() > 2.0);
     /// let o = Interval::new(-1.0, 1.0).atan2(Interval::new(0.0, 1.0));
     /// assert_eq!(o.decoration(), Decoration::OutsideDomain);
     /// assert!(o.contains(FRAC_PI_2) && o.contains(-FRAC_PI_2) && o.contains(PI));
@@ -420,12 +535,13 @@ mod tests {
     fn atan2_contains_every_sample() {
         let r = spicy();
         // The origin has no angle (libm returns 0 or +-pi there): a NaN
-        // reference, which the result must flag.
+        // reference, which the result must flag. Elsewhere the point types'
+        // angle, in (-pi, pi]: -0 is +0.
         let p = |y: f64, x: f64| {
             if y == 0.0 && x == 0.0 {
                 f64::NAN
             } else {
-                y.atan2(x)
+                (y + 0.0).atan2(x)
             }
         };
         check_binary("atan2", &r, &r, 10, Interval::atan2, p);
@@ -462,12 +578,69 @@ mod tests {
         assert!((q.hi() - 3.5f64.cos()).abs() < 1e-15);
         // Wide or far ranges.
         assert_eq!(iv(0.0, 6.3).sin(), iv(-1.0, 1.0));
-        assert_eq!(iv(1e300, 1e300).sin(), iv(-1.0, 1.0));
+        // A point is its value at any magnitude; a huge range is [-1, 1].
+        let h = iv(1e300, 1e300).sin();
+        assert!(h.contains(1e300f64.sin()) && h.width() < 1e-15, "{h:?}");
+        assert_eq!(iv(1e300, 1e300f64.next_up()).sin(), iv(-1.0, 1.0));
         assert_eq!(Interval::entire().cos(), iv(-1.0, 1.0));
         // 1e12 is still resolved: a point gives a tight enclosure.
         let f = iv(1e12, 1e12).sin();
         assert!(f.width() < 1e-15 && f.contains(1e12f64.sin()), "{f:?}");
         assert_eq!(iv(0.0, 1.0).sin().decoration(), Decoration::Defined);
+    }
+
+    #[test]
+    fn pi_in_three_floats() {
+        // The floats nearest pi - PI_0 and pi - PI_0 - PI_1 (computed at 400 bits).
+        assert_eq!(PI_1, 1.2246467991473532e-16);
+        assert_eq!(PI_2, -2.9947698097183397e-33);
+        assert!(PI_1.abs() < PI_0 * f64::EPSILON && PI_2.abs() < PI_1 * f64::EPSILON);
+    }
+
+    #[test]
+    fn exact_comparison_with_multiples_of_pi() {
+        use core::cmp::Ordering::{Greater, Less};
+        // The floats around pi/2 and pi lie on known sides of them.
+        assert_eq!(cmp_with_pi_multiple(FRAC_PI_2, 0.5), Some(Less));
+        assert_eq!(
+            cmp_with_pi_multiple(FRAC_PI_2.next_up(), 0.5),
+            Some(Greater)
+        );
+        assert_eq!(cmp_with_pi_multiple(PI, 1.0), Some(Less));
+        assert_eq!(cmp_with_pi_multiple(PI.next_up(), 1.0), Some(Greater));
+        assert_eq!(cmp_with_pi_multiple(-PI, -1.0), Some(Greater));
+        // Far from the multiple: the plain comparison.
+        assert_eq!(cmp_with_pi_multiple(1.0, 0.5), Some(Less));
+        assert_eq!(cmp_with_pi_multiple(1e9, -3.5), Some(Greater));
+        assert_eq!(
+            cmp_with_pi_multiple(0.0, 0.0),
+            Some(core::cmp::Ordering::Equal)
+        );
+        // Large multiples: 7e8 pi and the floats around it.
+        let m = 7e8;
+        let c = m * PI; // within an ulp of m pi
+        for v in [
+            c.next_down().next_down(),
+            c.next_down(),
+            c,
+            c.next_up(),
+            c.next_up().next_up(),
+        ] {
+            let side = cmp_with_pi_multiple(v, m).expect("decided");
+            // pi = PI + PI_1 + ..., so m pi = m PI + m PI_1 + ...: compare v - m PI with m PI_1.
+            let (h, l) = two_prod(m, PI_0);
+            let (s, e) = crate::round::two_sum(v, -h);
+            let gap = (s + (e - l)) - m * PI_1;
+            assert_eq!(side, if gap > 0.0 { Greater } else { Less }, "{v:e}");
+        }
+        // The exact test on ranges: poles of tan at pi/2 + k pi.
+        assert_eq!(holds_exactly(0.0, FRAC_PI_2, 0.5, 1.0), Some(false));
+        assert_eq!(
+            holds_exactly(0.0, FRAC_PI_2.next_up(), 0.5, 1.0),
+            Some(true)
+        );
+        assert_eq!(holds_exactly(-FRAC_PI_2, FRAC_PI_2, 0.5, 1.0), Some(false));
+        assert_eq!(holds_exactly(2e9, 2e9 + 1.0, 0.5, 1.0), None);
     }
 
     #[test]
@@ -478,9 +651,12 @@ mod tests {
         assert!(
             t.is_bounded() && t.contains(1.0f64.tan()) && t.decoration() == Decoration::Defined
         );
-        // The f64 nearest pi/2 is below it: its tangent is finite, but the
-        // test cannot tell it from the pole: conservative, entire.
-        assert!(iv(FRAC_PI_2, FRAC_PI_2).tan().is_entire());
+        // The f64 nearest pi/2 is below it: its tangent is finite, and the
+        // exact pole test says so (1.633e16, as IEEE 1788's test vectors).
+        let t = iv(FRAC_PI_2, FRAC_PI_2).tan();
+        assert!(t.is_bounded() && t.contains(1.633123935319537e16) && t.lo() > 1.6e16);
+        assert!(iv(0.0, FRAC_PI_2.next_up()).tan().is_entire());
+        assert!(iv(-FRAC_PI_2, FRAC_PI_2).tan().is_bounded());
         assert!(iv(2.0, 4.0).tan().is_bounded());
         assert!(iv(0.0, 4.0).tan().is_entire());
     }
@@ -522,7 +698,12 @@ mod tests {
         // Across the negative x-axis (the cut): [-pi, pi].
         let r = q(iv(-1.0, 1.0), iv(-2.0, -1.0));
         assert!(r.contains(PI) && r.contains(-PI) && r.decoration() == Decoration::Defined);
-        let r = q(iv(0.0, 1.0), iv(-2.0, -1.0));
+        let r = q(iv(0.0, 1.0), iv(-2.0, -1.0)); // from above: up to pi
+        assert!(r.contains(PI) && r.hi() < PI + 1e-15);
+        assert!((r.lo() - 1.0f64.atan2(-1.0)).abs() < 1e-15);
+        let r = q(iv(-0.0, 0.0), iv(-2.0, -1.0)); // on the cut: pi alone
+        assert!(r.contains(PI) && r.width() < 1e-15);
+        let r = q(iv(-1.0, 0.0), iv(-2.0, -1.0)); // both sides of the jump
         assert!(r.contains(PI) && r.contains(-PI));
         // Infinite boxes.
         let r = q(iv(1.0, f64::INFINITY), Interval::entire());
@@ -546,7 +727,7 @@ mod tests {
             for (u, v) in us {
                 let (b, a) = (point_in(y, u), point_in(x, v));
                 if !(a == 0.0 && b == 0.0) {
-                    assert_in(r, b.atan2(a), 0.0, &|| format!("atan2({y:?}, {x:?}) at ({b:e}, {a:e})"));
+                    assert_in(r, (b + 0.0).atan2(a), 0.0, &|| format!("atan2({y:?}, {x:?}) at ({b:e}, {a:e})"));
                 }
             }
         }
