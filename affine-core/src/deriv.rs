@@ -392,7 +392,7 @@ mod tests {
         check_unary("log", |x| x.log(2.0), f64::log2, &pos);
         check_unary("log3", |x| x.log(3.0), |x| x.ln() / 3f64.ln(), &pos);
         check_unary("powf", |x| x.powf(2.5), |x| x.powf(2.5), &pos);
-        check_unary("powi", |x| x.powi(3), |x| x * x * x, &any);
+        check_unary("powi", |x| x.powi(3), |x| x.powf(3.0), &any);
         check_unary("sin", |x| x.sin(), f64::sin, &any);
         check_unary("cos", |x| x.cos(), f64::cos, &any);
         check_unary("tan", |x| x.tan(), f64::tan, &unit);

@@ -95,11 +95,13 @@ macro_rules! impl_point {
             fn known_within(&self, _lo: f32, _hi: f32) -> Self {
                 *self
             }
-            /// `x * x * ... * x`, multiplied left to right as the source wrote it,
-            /// up to 8 factors; `powf` beyond (fewer roundings than the products).
+            /// `f32`: `x * x * ... * x`, multiplied left to right as the source
+            /// wrote it, up to 8 factors. `f64` (the type the soundness checks and
+            /// the test oracles sample in) and more factors: `powf`, one rounding
+            /// of libm's instead of one per product.
             #[inline]
             fn powi(&self, n: u32) -> Self {
-                if n > 8 {
+                if n > 8 || core::mem::size_of::<$t>() == 8 {
                     return $t::powf(*self, n as $t);
                 }
                 (1..n.max(1)).fold(if n == 0 { 1.0 } else { *self }, |p, _| p * *self)

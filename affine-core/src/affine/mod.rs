@@ -78,6 +78,7 @@ pub(crate) mod nonsmooth;
 mod ops;
 pub(crate) mod scalar_impl;
 pub(crate) mod select;
+mod taylor;
 mod symbols;
 pub(crate) mod terms;
 pub(crate) mod trig;

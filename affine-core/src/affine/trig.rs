@@ -127,8 +127,26 @@ fn hits(tl: f64, th: f64, offset: f64) -> bool {
     lo.ceil() <= hi.floor()
 }
 
-/// `sin` (phase 0) or `cos` (phase 1/2) of `x`.
+/// `sin` (phase 0) or `cos` (phase 1/2) of `x`: texel-sized ranges by a
+/// second-order Taylor bound (`taylor.rs`), the others by pieces.
 fn sinusoid<F: Form>(x: &F, phase: f64) -> F {
+    super::taylor::sinusoid(x, phase != 0.0).unwrap_or_else(|| by_pieces(x, phase))
+}
+
+/// `sin(x)` by pieces (the Taylor path's reference in its tests).
+#[cfg(test)]
+pub(crate) fn sin_by_pieces<F: Form>(x: &F) -> F {
+    by_pieces(x, 0.0)
+}
+
+/// `cos(x)` by pieces.
+#[cfg(test)]
+pub(crate) fn cos_by_pieces<F: Form>(x: &F) -> F {
+    by_pieces(x, 0.5)
+}
+
+/// `sin` or `cos` of `x` cut into convex and concave pieces (the module docs).
+fn by_pieces<F: Form>(x: &F, phase: f64) -> F {
     let curve = Sinusoid { phase };
     if x.is_entire() {
         return F::from_bounds(-1.0, 1.0, x.dec());
