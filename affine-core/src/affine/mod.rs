@@ -78,8 +78,8 @@ pub(crate) mod nonsmooth;
 mod ops;
 pub(crate) mod scalar_impl;
 pub(crate) mod select;
-mod taylor;
 mod symbols;
+mod taylor;
 pub(crate) mod terms;
 pub(crate) mod trig;
 

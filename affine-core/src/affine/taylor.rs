@@ -95,7 +95,10 @@ fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<(f64, f64, f64)> {
     if !(r <= SMALL) || !m.is_finite() {
         return None;
     }
-    let (s, c) = (Iv::new(widen(correct::sin(m))), Iv::new(widen(correct::cos(m))));
+    let (s, c) = (
+        Iv::new(widen(correct::sin(m))),
+        Iv::new(widen(correct::cos(m))),
+    );
     let (f, d1) = if cos { (c, s.neg()) } else { (s, c) };
     let alpha = 0.5 * d1.lo + 0.5 * d1.hi;
     // f'' over the range: -(f(m) +- r), within [-1, 1].
@@ -143,11 +146,18 @@ mod tests {
                 };
                 let (wf, ws) = (fast.bounds().width(), slow.bounds().width());
                 worst = worst.max(wf / ws);
-                assert!(wf <= 1.01 * ws + 1e-15, "{m} +- {r} cos={cos}: {wf} vs {ws}");
+                assert!(
+                    wf <= 1.01 * ws + 1e-15,
+                    "{m} +- {r} cos={cos}: {wf} vs {ws}"
+                );
                 let (alpha, zeta, delta) = sinusoid_line(m - r, m + r, cos).unwrap();
                 for j in 0..=32 {
                     let t = m - r + 2.0 * r * j as f64 / 32.0;
-                    let exact = if cos { correct::cos(t) } else { correct::sin(t) };
+                    let exact = if cos {
+                        correct::cos(t)
+                    } else {
+                        correct::sin(t)
+                    };
                     // The exact value is within half an ulp of `exact`; the line's
                     // own evaluation here rounds twice.
                     let err = (exact - (alpha * t + zeta)).abs();
