@@ -1,12 +1,7 @@
 //! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
 
-use std::borrow::Cow;
-
 use affine_core::{affine::Affine, Interval, Raa, Slot};
-use shaders_stdlib::{
-    add_lights, shade, DerivKind, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader,
-    Spaces, Surface,
-};
+use shaders_stdlib::{shade, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader, Surface};
 
 use crate::surface::{SceneSurface, Sphere};
 
@@ -48,32 +43,20 @@ impl Default for Scene {
 /// (the range itself), [`Affine`] (`mid + rad*e` with a fresh symbol `e`) and
 /// [`Raa`] (`mid + rad*eu` in its `u` slot, `ev` for `v`).
 pub trait Region: DynEval {
-    /// The parameter range `[lo, hi]` as a value of this type (`lo <= hi`, finite).
-    fn over(lo: f64, hi: f64) -> Self;
-    /// The range of the region's `u` (`Slot::U`) or `v` parameter: [`Region::over`]
-    /// except for [`Raa`], which keeps the two in their fixed slots.
+    /// The range `[lo, hi]` of the region's `u` (`Slot::U`) or `v` parameter:
+    /// [`Real::enclosing`] except for [`Raa`], which keeps the two in their fixed
+    /// slots.
     fn over_slot(slot: Slot, lo: f64, hi: f64) -> Self {
         let _ = slot;
-        Self::over(lo, hi)
+        Self::enclosing(lo, hi)
     }
 }
 
-impl Region for Interval {
-    fn over(lo: f64, hi: f64) -> Interval {
-        Interval::new(lo, hi)
-    }
-}
+impl Region for Interval {}
 
-impl Region for Affine {
-    fn over(lo: f64, hi: f64) -> Affine {
-        Affine::from_range(lo, hi)
-    }
-}
+impl Region for Affine {}
 
 impl Region for Raa {
-    fn over(lo: f64, hi: f64) -> Raa {
-        Raa::from_range(lo, hi)
-    }
     fn over_slot(slot: Slot, lo: f64, hi: f64) -> Raa {
         Raa::input(slot, lo, hi)
     }
@@ -82,88 +65,38 @@ impl Region for Raa {
 /// The number types a type-erased shader ([`DynShader`]) runs on: `f32`, `f64`,
 /// [`Interval`], [`Affine`] and [`Raa`].
 pub trait DynEval: Real {
-    /// Whether values of this type are ranges (interval, affine) rather than points.
-    const RANGE: bool;
     /// Runs `shader` on `input` in this number type.
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Self>) -> Shaded<Self>;
-    /// A value enclosing the real constant known to lie in `[lo, hi]` (points take
-    /// the midpoint).
-    fn enclose(lo: f64, hi: f64) -> Self;
 }
 
 impl DynEval for f32 {
-    const RANGE: bool = false;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f32>) -> Shaded<f32> {
         shader.shade_f32(input)
-    }
-    fn enclose(lo: f64, hi: f64) -> f32 {
-        (0.5 * (lo + hi)) as f32
     }
 }
 
 impl DynEval for f64 {
-    const RANGE: bool = false;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, f64>) -> Shaded<f64> {
         shader.shade_f64(input)
-    }
-    fn enclose(lo: f64, hi: f64) -> f64 {
-        0.5 * (lo + hi)
     }
 }
 
 impl DynEval for Interval {
-    const RANGE: bool = true;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Interval>) -> Shaded<Interval> {
         shader.shade_interval(input)
-    }
-    fn enclose(lo: f64, hi: f64) -> Interval {
-        Interval::new(lo, hi)
     }
 }
 
 impl DynEval for Affine {
-    const RANGE: bool = true;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Affine>) -> Shaded<Affine> {
         shader.shade_affine(input)
-    }
-    fn enclose(lo: f64, hi: f64) -> Affine {
-        Affine::from_range(lo, hi)
     }
 }
 
 impl DynEval for Raa {
-    const RANGE: bool = true;
     fn run(shader: &dyn DynShader, input: &ShadeInput<'_, Raa>) -> Shaded<Raa> {
         shader.shade_raa(input)
     }
-    fn enclose(lo: f64, hi: f64) -> Raa {
-        Raa::from_range(lo, hi)
-    }
-}
-
-/// `(cos x, sin x)` as enclosures: libm's values widened by `4 eps |y|` plus the
-/// smallest normal (libm's cos and sin are within 1 ulp), clipped to `[-1, 1]`.
-fn cos_sin<S: DynEval>(x: f64) -> [S; 2] {
-    [x.cos(), x.sin()].map(|y| {
-        let e = 4.0 * f64::EPSILON * y.abs() + f64::MIN_POSITIVE;
-        S::enclose((y - e).max(-1.0), (y + e).min(1.0))
-    })
-}
-
-/// The input of a shader with needs `needs` on `surface` at `(u, v)`: the globals it
-/// reads and, when it takes derivatives, their copies as divided-difference triples
-/// (`u = (u, u + du, u)`, `v = (v, v, v + dv)`) or with partials: the runtime's
-/// [`shaders_stdlib::shade_input`], with the needs known only at run time.
-pub fn shade_input<'a, S: Real, Su: Surface + ?Sized>(
-    surface: &Su,
-    u: &S,
-    v: &S,
-    du: f32,
-    dv: f32,
-    needs: Needs,
-    lights: &'a Lights,
-) -> ShadeInput<'a, S> {
-    shaders_stdlib::shade_input(needs, surface, u.clone(), v.clone(), du, dv, lights)
 }
 
 /// `du` for a region `[lo, hi]`: its size, or the point step when it is a point.
@@ -252,12 +185,9 @@ impl Scene {
         S::run(shader, &self.input(u, v, du, dv, shader.needs()))
     }
 
-    /// The input of a shader with needs `needs` at `(u, v)` with steps `du`, `dv`.
-    ///
-    /// On the sphere, over ranges, the divided-difference copies come from
-    /// [`Sphere::with_derivs`] (the shifted points by rotation, sharing the noise
-    /// symbols of the point itself); otherwise from [`shade_input`], as the
-    /// runtime's `shade` does.
+    /// The input of a shader with needs `needs` at `(u, v)` with steps `du`, `dv`:
+    /// the surface's own ([`Surface::input`]; the sphere's shifts its points by
+    /// rotation over ranges).
     #[inline(always)]
     pub fn input<S: DynEval>(
         &self,
@@ -267,34 +197,7 @@ impl Scene {
         dv: f32,
         needs: Needs,
     ) -> ShadeInput<'_, S> {
-        use std::f32::consts::PI;
-        if let SceneSurface::Sphere(sphere) = &self.surface {
-            if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
-                // The angle steps exactly as the surface computes them: du * f32(2 PI)
-                // and dv * f32(PI), products of two f32s, exact in f64.
-                let rot = [
-                    cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
-                    cos_sin::<S>(dv as f64 * PI as f64),
-                ];
-                let (globals, deriv) = sphere.with_derivs(u, v, du, dv, needs, &rot);
-                let mut input = ShadeInput {
-                    globals,
-                    deriv: Some(deriv),
-                    grad: None,
-                    lights: &self.lights,
-                    spaces: if needs.spaces {
-                        Cow::Owned(sphere.spaces())
-                    } else {
-                        Cow::Borrowed(&Spaces::IDENTITY)
-                    },
-                };
-                add_lights(&mut input.globals, &self.lights);
-                if let Some(d) = input.deriv.as_mut() {
-                    add_lights(d, &self.lights);
-                }
-                return input;
-            }
-        }
-        shade_input(&self.surface, u, v, du, dv, needs, &self.lights)
+        self.surface
+            .input(needs, u.clone(), v.clone(), du, dv, &self.lights)
     }
 }

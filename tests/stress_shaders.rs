@@ -113,8 +113,8 @@ fn check<S: DynEval>(
     let (du, dv) = (step(s), step(t));
     let at = format!("{} {method} s {s:?} t {t:?} ({what})", sh.name());
     let shaded = catch_unwind(AssertUnwindSafe(|| {
-        let u = S::enclose(s[0], s[1]);
-        let v = S::enclose(t[0], t[1]);
+        let u = S::enclosing(s[0], s[1]);
+        let v = S::enclosing(t[0], t[1]);
         let r = scene.shade_dyn::<S>(sh, &u, &v, du, dv);
         [r.ci.r.bounds(), r.ci.g.bounds(), r.ci.b.bounds()]
     }));

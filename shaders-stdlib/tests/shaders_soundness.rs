@@ -1,5 +1,5 @@
 //! Every classic shader of the registry on random `(s, t)` regions of the
-//! reference plane and of a unit sphere (the figures' geometry, where `N` varies and
+//! reference plane and of the runtime's unit sphere (the figures' geometry, where `N` varies and
 //! `faceforward` flips), sides from 1e-4 to 0.25, and on texel-sized regions
 //! (1/512): the f64 point samples inside each region lie inside the interval and
 //! the affine enclosures of `Ci` and `Oi`; no NaN bounds, no panics. Prints the
@@ -9,49 +9,8 @@ mod common;
 use common::Rng;
 use shaders_stdlib::shaders::{registry, Entry};
 use shaders_stdlib::{
-    shade_input, Affine, Color, GlobalSet, Globals, Interval, Lights, Plane, Real, Scalar, Shaded,
-    Surface, Vec3,
+    shade_input, Affine, Color, Interval, Lights, Plane, Scalar, Shaded, Sphere, Surface,
 };
-
-/// The unit sphere over the unit square (`theta = 2 pi (u - 1/2)` around `y`,
-/// `phi = pi (v - 1/2)`), eye on `+z`: the figures' parametrization, test-local.
-struct Sphere;
-
-impl Surface for Sphere {
-    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, _: GlobalSet) -> Globals<T> {
-        use std::f32::consts::PI;
-        let mut g = Globals::zero();
-        let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
-        let phi = v.sub_f32(0.5).mul_f32(PI);
-        let (st, ct, sp, cp) = (theta.sin(), theta.cos(), phi.sin(), phi.cos());
-        let n = Vec3::new(cp.clone() * st.clone(), sp.clone(), cp.clone() * ct.clone());
-        let e = Vec3::cst(0.0, 1.0, 3.872_983_3);
-        g.i = n.clone() - e.clone();
-        g.e = e;
-        g.p = n.clone();
-        g.ng = n.clone();
-        g.n = n;
-        g.dpdu = Vec3::new(
-            (cp.clone() * ct.clone()).mul_f32(2.0 * PI),
-            T::cst(0.0),
-            -(cp.clone() * st.clone()).mul_f32(2.0 * PI),
-        );
-        g.dpdv = Vec3::new(
-            -(sp.clone() * st).mul_f32(PI),
-            cp.mul_f32(PI),
-            -(sp * ct).mul_f32(PI),
-        );
-        g.s = u.clone();
-        g.t = v.clone();
-        g.u = u.clone();
-        g.v = v.clone();
-        g.du = T::cst(du);
-        g.dv = T::cst(dv);
-        g.cs = Color::cst(1.0, 1.0, 1.0);
-        g.os = Color::cst(1.0, 1.0, 1.0);
-        g
-    }
-}
 
 /// xorshift64*: deterministic, so failures reproduce.
 const DU: f32 = 1.0 / 512.0;
@@ -173,8 +132,8 @@ macro_rules! sound {
             // Fewer regions in unoptimized builds; CI runs the full counts (--release).
             let k = if cfg!(debug_assertions) { 8 } else { 1 };
             check(e, &Plane::default(), Sides::Random, 200 / k, 16);
-            check(e, &Sphere, Sides::Random, 200 / k, 16);
-            check(e, &Sphere, Sides::Texel, 1000 / k, 64);
+            check(e, &Sphere::default(), Sides::Random, 200 / k, 16);
+            check(e, &Sphere::default(), Sides::Texel, 1000 / k, 64);
         }
     )*};
 }

@@ -1,17 +1,14 @@
 //! Surfaces: the globals as functions of the surface parameters `(u, v)`.
 //!
-//! [`Sphere`] is the figures' surface; [`Plane`] is the runtime's reference square,
-//! re-exported. Both implement the runtime's [`Surface`] trait, generic over the
+//! [`Sphere`] is the figures' surface and [`Plane`] the reference square, both the
+//! runtime's (re-exported here). Both implement the runtime's [`Surface`] trait, generic over the
 //! number type, and compute only the globals a shader's `Needs` lists. Over a region
 //! the caller passes `u = u0 + du*e1`, `v = v0 + dv*e2` with fresh symbols (paper
 //! section 3); see [`crate::Scene::shade_region`].
 
-mod sphere;
+pub use shaders_stdlib::{Plane, Sphere, Surface};
 
-pub use shaders_stdlib::{Plane, Surface};
-pub use sphere::Sphere;
-
-use shaders_stdlib::{GlobalSet, Globals, Real, Spaces};
+use shaders_stdlib::{GlobalSet, Globals, Lights, Needs, Real, ShadeInput, Spaces};
 
 /// The surface a [`crate::Scene`] shades: one of the built-in surfaces.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,6 +42,22 @@ impl Surface for SceneSurface {
         match self {
             SceneSurface::Sphere(s) => s.spaces(),
             SceneSurface::Plane(p) => p.spaces(),
+        }
+    }
+
+    #[inline(always)]
+    fn input<'a, S: Real>(
+        &self,
+        needs: Needs,
+        u: S,
+        v: S,
+        du: f32,
+        dv: f32,
+        lights: &'a Lights,
+    ) -> ShadeInput<'a, S> {
+        match self {
+            SceneSurface::Sphere(s) => s.input(needs, u, v, du, dv, lights),
+            SceneSurface::Plane(p) => p.input(needs, u, v, du, dv, lights),
         }
     }
 }

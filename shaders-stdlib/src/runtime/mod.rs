@@ -7,7 +7,8 @@
 //!   point or region; [`ShadeInput`] bundles them with their derivative copies and the
 //!   [`Lights`].
 //! - [`Surface`]: what a surface supplies (the globals as functions of `(u, v)`), with
-//!   [`Plane`] as the reference surface; [`shade`] drives a shader on a surface.
+//!   [`Plane`] as the reference surface and [`Sphere`] as the figures'; [`shade`]
+//!   drives a shader on a surface.
 //! - [`ambient`], [`diffuse`], [`specular`], [`phong`]: the lighting built-ins.
 
 mod diag;
@@ -15,6 +16,7 @@ mod globals;
 pub mod lang;
 mod lights;
 mod shader;
+mod sphere;
 mod surface;
 
 pub use crate::builtins::transform::{Space, Spaces, Xform};
@@ -22,6 +24,7 @@ pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
+pub use sphere::Sphere;
 pub use surface::{add_lights, shade, shade_input, Plane, Surface};
 
 use affine_core::{affine::Affine, Deriv, Grad, Interval, Raa, Scalar};
@@ -50,6 +53,15 @@ pub trait Real: Scalar + Noise + NoiseGradient {
         self.bounds()
     }
 
+    /// Whether values of this type are ranges: every type but `f32` and `f64`
+    /// (and the derivative carriers over them).
+    const RANGE: bool = true;
+
+    /// A value standing for a real known only to lie in `[lo, hi]` (`lo <= hi`,
+    /// finite): the range itself on range types (`mid + rad e` with a fresh
+    /// symbol on `Affine`, the error term on `Raa`), its midpoint on points.
+    fn enclosing(lo: f64, hi: f64) -> Self;
+
     /// A value that may be anything: NaN on points, the entire line on range
     /// types (`bounds()` of it is entire). Used where a quantity is not carried
     /// (the second derivatives of noise on `Grad<Grad<S>>`).
@@ -69,16 +81,27 @@ pub trait Real: Scalar + Noise + NoiseGradient {
 }
 
 impl Real for f32 {
+    const RANGE: bool = false;
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        (0.5 * (lo + hi)) as f32
+    }
     fn unknown() -> Self {
         f32::NAN
     }
 }
 impl Real for f64 {
+    const RANGE: bool = false;
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        0.5 * (lo + hi)
+    }
     fn unknown() -> Self {
         f64::NAN
     }
 }
 impl Real for Interval {
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        Interval::new(lo, hi)
+    }
     fn unknown() -> Self {
         Interval::entire()
     }
@@ -91,6 +114,9 @@ impl Real for Interval {
     }
 }
 impl Real for Affine {
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        Affine::from_range(lo, hi)
+    }
     fn unknown() -> Self {
         Affine::entire()
     }
@@ -99,6 +125,9 @@ impl Real for Affine {
     }
 }
 impl Real for Raa {
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        Raa::from_range(lo, hi)
+    }
     fn unknown() -> Self {
         Raa::entire()
     }
@@ -107,6 +136,10 @@ impl Real for Raa {
     }
 }
 impl<S: Real> Real for Deriv<S> {
+    const RANGE: bool = S::RANGE;
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        Deriv::constant(S::enclosing(lo, hi))
+    }
     fn extent(&self) -> Interval {
         let (a, b, c) = (self.f.extent(), self.fu.extent(), self.fv.extent());
         Interval::new(
@@ -119,6 +152,10 @@ impl<S: Real> Real for Deriv<S> {
     }
 }
 impl<S: Real> Real for Grad<S> {
+    const RANGE: bool = S::RANGE;
+    fn enclosing(lo: f64, hi: f64) -> Self {
+        Grad::constant(S::enclosing(lo, hi))
+    }
     fn unknown() -> Self {
         Grad::new(S::unknown(), S::unknown(), S::unknown())
     }

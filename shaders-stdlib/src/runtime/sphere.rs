@@ -1,7 +1,13 @@
 //! The unit sphere of the paper's figures.
 
+use std::borrow::Cow;
+
 use affine_core::{Color, Deriv, Vec3};
-use shaders_stdlib::{GlobalSet, Globals, Needs, Real, Spaces, Surface};
+
+use super::{
+    add_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput,
+    Spaces, Surface,
+};
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
 ///
@@ -238,4 +244,52 @@ impl Surface for Sphere {
     fn spaces(&self) -> Spaces {
         Spaces::IDENTITY.look_at(self.eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0])
     }
+
+    /// Over ranges, the divided-difference copies come from
+    /// [`Sphere::with_derivs`] (the shifted points by rotation, sharing the noise
+    /// symbols of the point itself); otherwise, and on points, from
+    /// [`shade_input`].
+    fn input<'a, S: Real>(
+        &self,
+        needs: Needs,
+        u: S,
+        v: S,
+        du: f32,
+        dv: f32,
+        lights: &'a Lights,
+    ) -> ShadeInput<'a, S> {
+        use std::f32::consts::PI;
+        if !(S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty()) {
+            return shade_input(needs, self, u, v, du, dv, lights);
+        }
+        // The angle steps exactly as the surface computes them: du * f32(2 PI)
+        // and dv * f32(PI), products of two f32s, exact in f64.
+        let rot = [
+            cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
+            cos_sin::<S>(dv as f64 * PI as f64),
+        ];
+        let (mut globals, mut deriv) = self.with_derivs(&u, &v, du, dv, needs, &rot);
+        add_lights(&mut globals, lights);
+        add_lights(&mut deriv, lights);
+        ShadeInput {
+            globals,
+            deriv: Some(deriv),
+            grad: None,
+            lights,
+            spaces: if needs.spaces {
+                Cow::Owned(self.spaces())
+            } else {
+                Cow::Borrowed(&Spaces::IDENTITY)
+            },
+        }
+    }
+}
+
+/// `(cos x, sin x)` as enclosures: libm's values widened by `4 eps |y|` plus the
+/// smallest normal (libm's cos and sin are within 1 ulp), clipped to `[-1, 1]`.
+fn cos_sin<S: Real>(x: f64) -> [S; 2] {
+    [x.cos(), x.sin()].map(|y| {
+        let e = 4.0 * f64::EPSILON * y.abs() + f64::MIN_POSITIVE;
+        S::enclosing((y - e).max(-1.0), (y + e).min(1.0))
+    })
 }

@@ -1,4 +1,5 @@
 //! What a surface supplies, the reference [`Plane`], and the [`shade`] driver.
+//! The figures' [`Sphere`](super::Sphere) is in `sphere.rs`.
 
 use std::borrow::Cow;
 
@@ -24,6 +25,24 @@ pub trait Surface {
     /// world space unless the surface says otherwise.
     fn spaces(&self) -> Spaces {
         Spaces::IDENTITY
+    }
+
+    /// The input of a shader with `needs` at `(u, v)` with steps `du`, `dv`:
+    /// [`shade_input`] (the globals from [`Surface::globals`], their derivative
+    /// copies from the same function on the derivative carriers) unless the
+    /// surface has a better way to make them (the sphere shifts its points by
+    /// rotation: [`Sphere`](super::Sphere)). What [`shade`] and the facade's
+    /// scene call.
+    fn input<'a, S: Real>(
+        &self,
+        needs: Needs,
+        u: S,
+        v: S,
+        du: f32,
+        dv: f32,
+        lights: &'a Lights,
+    ) -> ShadeInput<'a, S> {
+        shade_input(needs, self, u, v, du, dv, lights)
     }
 }
 
@@ -113,7 +132,7 @@ pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
 
 /// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
 /// parameter steps `du`, `dv`: computes the globals the shader needs, their
-/// derivative copies if it needs any, and runs it.
+/// derivative copies if it needs any ([`Surface::input`]), and runs it.
 #[inline]
 pub fn shade<Sh, Su, S>(
     shader: &Sh,
@@ -129,7 +148,7 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
-    shader.shade(&shade_input(Sh::NEEDS, surface, u, v, du, dv, lights))
+    shader.shade(&surface.input(Sh::NEEDS, u, v, du, dv, lights))
 }
 
 /// The input a shader with these `needs` reads on `surface` at `(u, v)`: the
