@@ -92,7 +92,7 @@ pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
 fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<(f64, f64, f64)> {
     let m = 0.5 * a + 0.5 * b;
     let r = sub_up(b, m).max(sub_up(m, a));
-    if !(r <= SMALL) || !m.is_finite() {
+    if r > SMALL || r.is_nan() || !m.is_finite() {
         return None;
     }
     let (s, c) = (
