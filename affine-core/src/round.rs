@@ -61,34 +61,6 @@ pub fn libm_up(x: f64) -> f64 {
     x.next_up().next_up()
 }
 
-/// Bounds that also hold `x^n` computed as `n - 1` rounded products (what
-/// the point types' [`Scalar::powi`](crate::Scalar::powi) does for `n <= 8`),
-/// given bounds `[lo, hi]` of the exact `x^n` (`2 <= n <= 8`).
-///
-/// With `p_1 = x` and `p_k = fl(p_{k-1} x) = p_{k-1} x (1 + d_k) + e_k`,
-/// where `|d_k| <= u = 2^-53` and `|e_k| <= 2^-1075` (an underflow, only
-/// possible while `|x| < 1`, where later factors shrink it), the error is
-/// `|p_n - x^n| <= g |x^n| + c` with `g = gamma_{n-1} < n u` and
-/// `c < n 2^-1074` (the values used). As `v - g |v|` and `v + g |v|` increase
-/// with `v`, `p_n` lies in `[lo - g |lo| - c, hi + g |hi| + c]`. Rounding
-/// never changes a sign, so `p_n` keeps the sign of `x^n` (or is 0), which
-/// keeps a bound at 0 where the exact one is.
-#[inline]
-pub fn widen_for_products(lo: f64, hi: f64, n: u32) -> (f64, f64) {
-    debug_assert!((2..=8).contains(&n));
-    let g = n as f64 * UNIT_ROUNDOFF;
-    let c = n as f64 * MIN_SUBNORMAL;
-    let mut l = sub_down(lo, up(up(lo.abs() * g) + c));
-    let mut h = add_up(hi, up(up(hi.abs() * g) + c));
-    if lo >= 0.0 {
-        l = l.max(0.0);
-    }
-    if hi <= 0.0 {
-        h = h.min(0.0);
-    }
-    (l, h)
-}
-
 /// Lower bound of `a + b`.
 #[inline]
 pub fn add_down(a: f64, b: f64) -> f64 {
@@ -195,31 +167,6 @@ mod tests {
         // 1 + 1e-17 rounds to 1, below the exact sum: one step up
         assert_eq!(sub_up_tight(1.0, -1e-17), 1.0f64.next_up());
         assert_eq!(sub_up_tight(f64::MAX, -f64::MAX), f64::INFINITY);
-    }
-
-    #[test]
-    fn products_stay_inside_their_widening() {
-        // x^n as the point types compute it, against the correctly rounded
-        // x^n stepped once (an enclosure of the exact value).
-        let mut x = 0.9876543210123f64;
-        for _ in 0..2000 {
-            for n in 2..=8u32 {
-                let p = (1..n).fold(x, |p, _| p * x);
-                let r = crate::correct::pow(x, n as f64);
-                let (l, h) = widen_for_products(cr_down(r), cr_up(r), n);
-                assert!(l <= p && p <= h, "{x:e}^{n}: {p:e} outside [{l:e}, {h:e}]");
-            }
-            x = x * 1.618033988749895 % 7.0 - 3.5;
-        }
-        // Underflow: the products of a tiny base reach 0 before the exact power does.
-        let x = 1e-60f64;
-        let p = x * x * x * x * x * x;
-        let (l, h) = widen_for_products(0.0, f64::from_bits(1), 6);
-        assert!(p == 0.0 && l == 0.0 && h > 0.0);
-        let (l, h) = widen_for_products(-8.0, -1.0, 3);
-        assert!(l < -8.0 && l > -8.0 * (1.0 + 4.0 * f64::EPSILON));
-        assert!(h > -1.0 && h < -1.0 + 4.0 * f64::EPSILON);
-        assert_eq!(widen_for_products(0.0, 1.0, 4).0, 0.0);
     }
 
     #[test]

@@ -142,9 +142,6 @@ struct Pow {
     p: f64,
     /// `x^p >= 0` wherever this curve is used (an even integer, or `x >= 0`).
     nonneg: bool,
-    /// `n` when the values must also hold `x^n` computed as the point types'
-    /// `n - 1` products ([`crate::round::widen_for_products`]), else 0.
-    products: u32,
 }
 
 impl Curve for Pow {
@@ -155,10 +152,7 @@ impl Curve for Pow {
         if x == 1.0 {
             return (1.0, 1.0);
         }
-        let (mut l, mut h) = widen(correct::pow(x, self.p));
-        if self.products > 0 {
-            (l, h) = crate::round::widen_for_products(l, h, self.products);
-        }
+        let (l, h) = widen(correct::pow(x, self.p));
         (if self.nonneg { l.max(0.0) } else { l }, h)
     }
     fn deriv(&self, x: f64) -> (f64, f64) {
@@ -301,18 +295,6 @@ pub(crate) fn log<F: Form>(x: &F, base: f64) -> F {
 /// other exponents use the part of the range at or above 0 (above 0 for
 /// `p < 0`). `p = 0` gives 1 everywhere.
 pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
-    powf_holding(x, p, 0)
-}
-
-/// `x^n` for the shading language's small powers (`Scalar::powi`): the
-/// approximation of [`powf`], whose enclosures also hold the point types'
-/// `n - 1` products for `3 <= n <= 8`.
-pub(crate) fn powi<F: Form>(x: &F, n: u32) -> F {
-    powf_holding(x, n as f64, if (3..=8).contains(&n) { n } else { 0 })
-}
-
-/// [`powf`], with [`Pow::products`] set to `products`.
-fn powf_holding<F: Form>(x: &F, p: f64, products: u32) -> F {
     if p.is_nan() || p.is_infinite() {
         return F::entire_with(Decoration::OutsideDomain);
     }
@@ -348,11 +330,7 @@ fn powf_holding<F: Form>(x: &F, p: f64, products: u32) -> F {
     let (a, b) = x.lo_hi();
     if integer {
         let even = (p / 2.0).fract() == 0.0;
-        let curve = Pow {
-            p,
-            nonneg: even,
-            products,
-        };
+        let curve = Pow { p, nonneg: even };
         if p > 0.0 {
             if even && a < 0.0 && b > 0.0 {
                 // Convex, not monotone: the range is [0, max of the ends].
@@ -406,12 +384,7 @@ fn powf_holding<F: Form>(x: &F, p: f64, products: u32) -> F {
     } else {
         Shape::Convex
     };
-    let curve = Pow {
-        p,
-        nonneg: true,
-        products,
-    };
-    one_piece(x, &curve, a, b, shape, dec)
+    one_piece(x, &Pow { p, nonneg: true }, a, b, shape, dec)
 }
 
 /// `x^e` for a varying exponent: `exp(e ln x)` where `x > 0`; where the base

@@ -95,10 +95,6 @@ macro_rules! scalar_via_form {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::elementary::powf(self, e as f64)
             }
-            fn powi(&self, n: u32) -> $t {
-                $crate::counter::count($crate::counter::Op::AffineNonlinear);
-                $crate::affine::elementary::powi(self, n)
-            }
             fn sin(&self) -> $t {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::trig::sin(self)

@@ -20,8 +20,7 @@
 //! that differs from the exact one by rounding: single operations get this
 //! from the outward step (for the transcendental ones wherever the platform
 //! libm the points call is faithful, as glibc is), [`Interval::mix`] widens
-//! by a bound on its formula's three roundings, `Scalar::powi` by one on the
-//! points' products ([`round::widen_for_products`](crate::round::widen_for_products)).
+//! by a bound on its formula's three roundings.
 //!
 //! # Domains and decorations
 //! IEEE 1788's set-based rule: the enclosure covers the function over the

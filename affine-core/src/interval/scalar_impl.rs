@@ -102,18 +102,6 @@ impl Scalar for Interval {
     fn powf(&self, e: f32) -> Interval {
         Interval::powf(*self, e)
     }
-    /// [`Interval::powf`], widened to hold the point types' products for
-    /// `3 <= n <= 8` ([`round::widen_for_products`](crate::round::widen_for_products)).
-    #[inline]
-    fn powi(&self, n: u32) -> Interval {
-        let r = Interval::powf(*self, n as f64);
-        if (3..=8).contains(&n) {
-            let (lo, hi) = crate::round::widen_for_products(r.lo(), r.hi(), n);
-            Interval::raw(lo, hi, r.decoration())
-        } else {
-            r
-        }
-    }
     #[inline]
     fn sin(&self) -> Interval {
         Interval::sin(*self)
