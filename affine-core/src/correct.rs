@@ -32,10 +32,11 @@
 //! not a guarantee. Both agreed with a 256-bit mpmath
 //! reference on 100 000 random inputs per function (exp log sin cos tan asin acos
 //! atan atan2 pow), where glibc was off by one ulp on 24 to 213 of them; the
-//! guarantee decided. The cost: the C build adds about 25 s (debug) and 45 s
-//! (release) of one core to a clean build (it compiles the f32 functions too),
-//! and `sin`, `tan` take about twice glibc's time (measured on this project's
-//! 2-core machines).
+//! guarantee decided. The cost: a clean build compiles 83 C files (the f32
+//! functions too), about 17 s of CPU in debug and 30 s in release (25 s and
+//! 46 s of wall time for the crate alone on this project's 2-core machine,
+//! `pxfm`: 5 s and 14 s), and `sin`, `tan` take about twice glibc's time,
+//! `exp`, `log`, `pow` 1.1 to 1.4 times.
 //!
 //! `core-math-sys` passes `-march=native` to the C compiler unless the
 //! environment variable `TARGET_CPU` names another CPU: a build is tuned to
