@@ -63,6 +63,9 @@
 //! acos 11, atan 2, atan2 48, pow 145, pown 29, log2 14, log10 13, exp2 11,
 //! exp10 12.
 
+mod ulps;
+use ulps::steps;
+
 use affine_core::{Decoration, Interval};
 
 // ---------------------------------------------------------------------------
@@ -354,26 +357,6 @@ fn run(op: &str, args: &[Interval], int: Option<i64>) -> Interval {
         "recip" => x.recip(),
         _ => unreachable!("{op}"),
     }
-}
-
-/// The float steps from `a` to `b` (`+0 = -0`; a finite and an infinite end
-/// are infinitely far apart).
-fn steps(a: f64, b: f64) -> u64 {
-    if a == b {
-        return 0;
-    }
-    if a.is_infinite() || b.is_infinite() {
-        return u64::MAX;
-    }
-    let key = |v: f64| {
-        let i = v.to_bits() as i64;
-        if i < 0 {
-            -(i & i64::MAX)
-        } else {
-            i
-        }
-    };
-    key(a).abs_diff(key(b))
 }
 
 /// Whether a case's extra width is one of the documented semantic choices.

@@ -16,6 +16,9 @@
 //! - `Interval`'s function of the point input contains the tight enclosure
 //!   of the exact value and is at most one float wider at each end.
 
+mod ulps;
+use ulps::steps;
+
 use affine_core::{correct, Interval};
 
 /// The generator of `gen.py`.
@@ -133,26 +136,6 @@ const FUNCTIONS: [(
     ("atan2", correct::atan2, |y, x| y.atan2(x)),
     ("pow", correct::pow, |x, y| x.pow(y)),
 ];
-
-/// The float steps from `a` to `b` (`+0 = -0`; an infinite end and a finite one
-/// are infinitely far apart).
-fn steps(a: f64, b: f64) -> u64 {
-    if a == b {
-        return 0;
-    }
-    if a.is_infinite() || b.is_infinite() {
-        return u64::MAX;
-    }
-    let key = |v: f64| {
-        let i = v.to_bits() as i64;
-        if i < 0 {
-            -(i & i64::MAX)
-        } else {
-            i
-        }
-    };
-    key(a).abs_diff(key(b))
-}
 
 #[test]
 fn correctly_rounded_and_within_one_float_against_mpmath() {
