@@ -130,11 +130,8 @@ fn products_of_one_value_are_one_power() {
         widths(&by_pow.ci),
         widths(&distinct.ci),
     );
-    // The same approximation; `powi` also holds the f32 points' own products
-    // (a relative widening of a few units of 2^-53), so equal up to that.
-    for c in 0..2 {
-        assert!((wc[c] - wp[c]).abs() <= 1e-12 * wp[c], "{wc:?} vs {wp:?}");
-    }
+    // The same approximation: `powi` on the range types is `powf`.
+    assert_eq!(wc, wp);
     assert!(wc[0] < wd[0] && wc[1] < wd[1], "{wc:?} vs {wd:?}");
     // And sound: dense points of the region lie inside, on every carrier.
     check_enclosures(&PowersByProducts, 23, 40, 200, 0.2);
