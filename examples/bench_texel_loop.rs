@@ -1,4 +1,4 @@
-//! A texel loop to profile: `N` affine (or interval, or point) texels of one shader
+//! A texel loop to profile: `N` affine (or raa, interval, point) texels of one shader
 //! on `Scene::default()`, texels of 1/512 marching over the sphere, single-threaded.
 //!
 //! ```text
@@ -9,7 +9,7 @@
 //! Instruction counts per texel: run at two `N` and divide the difference.
 
 use affine_shaders::shaders_stdlib::shaders::find;
-use affine_shaders::{Affine, Interval, Scene};
+use affine_shaders::{Affine, Interval, Raa, Scene};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -37,6 +37,12 @@ fn main() {
             "interval" => {
                 let (u, v) = (Interval::new(a0, a0 + h), Interval::new(b0, b0 + h));
                 scene.shade_dyn(sh, &u, &v, h as f32, h as f32).ci.r.width()
+            }
+            "raa" => {
+                let u = Raa::from_range(a0, a0 + h);
+                let v = Raa::from_range(b0, b0 + h);
+                let r = scene.shade_dyn(sh, &u, &v, h as f32, h as f32);
+                r.ci.r.bounds().width()
             }
             _ => {
                 let u = Affine::from_range(a0, a0 + h);

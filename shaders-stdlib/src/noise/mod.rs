@@ -28,7 +28,10 @@
 //! The [`Interval`] and [`Affine`] implementations enclose the noise of every
 //! point of their input's range; see [`range`] for intervals and [`affine`]
 //! for affine forms (including the cross-cell affine noise that keeps the
-//! correlation with the input symbols, with its measured gain).
+//! correlation with the input symbols, with its measured gain), and
+//! [`taylor`] for texel-sized boxes: the second-order expansion about the box
+//! centre with a proved third-derivative remainder, which the fixed-size form
+//! [`Raa`](affine_core::Raa) takes alone on small boxes ([`raa`]).
 //!
 //! # Derivatives
 //! [`Deriv<S>`] applies the noise to each of its three evaluations.
@@ -72,6 +75,7 @@ mod point;
 pub mod raa;
 pub mod range;
 pub mod rig;
+pub mod taylor;
 
 pub use perlin::Lattice;
 

@@ -2,6 +2,12 @@
 //! form's noise ([`super::affine`]), with the uncorrelated part measured by
 //! the error term.
 //!
+//! - on boxes of radius up to [`TAYLOR_ALONE`] (texel-sized inputs), the
+//!   second-order Taylor expansion about the box centre alone
+//!   ([`super::taylor`]): one point evaluation of value, gradient and
+//!   Hessian, measured no wider than the constructions below and several
+//!   times cheaper; up to [`TAYLOR_RADIUS_MAX`](super::taylor::TAYLOR_RADIUS_MAX)
+//!   it is one more candidate;
 //! - inside one lattice cell per axis, and across two: each touched cell's
 //!   polynomial evaluated with affine operations on the unclamped input
 //!   (the same generic formula as the sparse form), the cells' forms merged
@@ -29,6 +35,7 @@ use super::cellnoise::CELL_MAX;
 use super::perlin::{raw_in_cell, Lattice};
 use super::range::{cellnoise_box, raw_grad_box, snoise_box};
 use super::rig::R;
+use super::taylor::{box_radius, snoise_taylor, TAYLOR_ALONE};
 use super::{Noise, NoiseGradient};
 
 fn from_r(r: R, dec: Decoration) -> Raa {
@@ -122,16 +129,28 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     if bx.entire {
         return full(bx.dec);
     }
+    // On small boxes the expansion is the tightest construction (measured,
+    // `noise::taylor`) and the others are skipped.
+    let taylor = snoise_taylor(p, lattice);
+    if box_radius(&bx) <= TAYLOR_ALONE[D - 1] {
+        if let Some(t) = taylor {
+            return t;
+        }
+    }
     // Any sound enclosure is at least half the spread of a few point values
     // wide: a candidate whose error term is below that cannot be beaten on
     // it, and the (costly) other candidates are skipped.
     let floor = spread_lower_bound(&bx, lattice);
+    let keep = |a: Option<Raa>, b: Raa| a.map_or(b, |a| better(a, b));
     let near = box_cells(&bx.lo, &bx.hi).is_some_and(|c| counts(&c).iter().all(|&n| n <= 2));
-    let mut cand = if near {
-        snoise_cell_join(p, lattice)
-    } else {
-        snoise_mean_value(p, lattice)
-    };
+    let mut cand = keep(
+        taylor,
+        if near {
+            snoise_cell_join(p, lattice)
+        } else {
+            snoise_mean_value(p, lattice)
+        },
+    );
     if cand.err() <= floor {
         return cand;
     }

@@ -1,0 +1,362 @@
+//! Noise of a small box by its second-order Taylor expansion about the box
+//! centre: one rigorous point evaluation (value, gradient, Hessian) instead of
+//! the polynomial of every touched cell.
+//!
+//! # The bound
+//! For `x = c + d` in the box (`c` the centre, `|d_k| <= r_k`),
+//!
+//! ```text
+//! n(c + d) = n(c) + g . d + 1/2 d^T H d + R3,      |R3| <= sum_{|a| = 3} C_a r^a / a!
+//! ```
+//!
+//! with `g`, `H` the gradient and Hessian at `c` (computed in outward-rounded
+//! arithmetic, [`raw_hess_in_cell`]) and `C_a` a bound of `|d^a n|` valid
+//! everywhere. The expansion holds across cell borders: with the quintic fade
+//! the noise is C2 (value, gradient and Hessian agree on every face, see
+//! [`perlin`](super::perlin)), and its third derivatives are bounded on every
+//! cell, so the Hessian is Lipschitz along the segment from `c` to `x` and the
+//! integral form of the remainder gives the bound above.
+//!
+//! The linear part keeps the correlation with the inputs (`g_k (x_k - c_k)`
+//! with the input forms themselves); the quadratic and cubic parts, the
+//! point value's rounding and the gradient's enclosure width go into the
+//! carrier's uncorrelated part. The quadratic part is bounded term by term:
+//! `1/2 H_jj d_j^2` lies between 0 and `1/2 H_jj r_j^2` (centre `H_jj r_j^2 / 4`),
+//! `H_jl d_j d_l` (j < l) within `|H_jl| r_j r_l`.
+//!
+//! # The third-derivative constants
+//! In a cell `n = sum_b W_b(t) L_b(t)`, `W_b = prod_k w_bk(t_k)` (`w = fade` or
+//! `1 - fade`), `L_b = g_b . (t - b)` linear, every gradient component in
+//! `[-1, 1]`. Leibniz's rule, with `L_b` linear:
+//!
+//! ```text
+//! d^a (W_b L_b) = (d^a W_b) L_b + sum_m a_m (d^(a - e_m) W_b) g_bm.
+//! ```
+//!
+//! Let `F_j = max |fade^(j)|` on `[0, 1]`: `F_0 = 1`, `F_1 = 15/8`, `F_2 = 10/sqrt(3)`,
+//! `F_3 = 60`, and `#a` the number of axes with `a_k > 0`. The weights of the
+//! other axes sum to 1 over their corners; each axis with `a_k > 0` has two
+//! corners of equal `|w^(a_k)|`. With `|L_b| <= sum_m |t_m - b_m|`,
+//! `sum_(b_m) |t_m - b_m| = 1` on an axis with `a_m > 0`, and `(1 - u) t + u (1 - t) <= 1/2`
+//! on the others (the lemma of [`bound`](super::bound)):
+//!
+//! ```text
+//! sum_b |d^a W_b| |L_b|       <= prod_k F_(a_k) * 2^(#a - 1) * D
+//! sum_b |d^(a-e_m) W_b| |g_bm| <= prod_k F_((a - e_m)_k) * 2^(#(a - e_m))
+//! ```
+//!
+//! and `C_a` is the first plus `sum_m a_m` times the second. In 1-D,
+//! `C_3 = 60 + 3 * 2 * 10/sqrt(3) = 94.6` (the true maximum of `|n'''|` is above 40).
+
+use affine_core::round::{add_up, mul_up, sub_down, sub_up};
+use affine_core::{AffineCarrier, Interval};
+
+use super::affine::{boxed, Boxed};
+use super::bound::INV_BOUND;
+use super::perlin::{raw_hess_in_cell, Lattice};
+use super::rig::R;
+
+/// Bounds of the rounding error of the raw noise's value, gradient entries and
+/// Hessian entries evaluated in `f64` at exact local coordinates `t` in
+/// `[0, 1]` ([`raw_hess_in_cell`] on `f64`). A priori (unit roundoff
+/// `u = 2^-53`): the corner values `g . (t - b)` have `|v| <= 4` and error
+/// `<= 20u`; `fade`, `fade'`, `fade''` are products of at most six rounded
+/// factors of `t`, `1 - t`, `1 - 2t`, error `<= 10u` times their bounds
+/// (`F_j` below); each lerp `a + u (b - a) = (1 - u) a + u b` carries the
+/// larger of its inputs' errors plus `|b - a| <= 8` times the fade's error and
+/// three roundings. Over at most four levels that is `<= 1.1e-12` for the
+/// value, `<= 2e-11` for the gradient (`|g_j| <= 61`) and `<= 1e-9` for the
+/// Hessian (`|H_jl| <= 2100`); the constants leave a factor of ten or more,
+/// and `tests::f64_evaluation_within_its_error_bounds` checks them against the
+/// outward-rounded evaluation.
+pub const VALUE_ERROR: f64 = 1e-10;
+/// See [`VALUE_ERROR`].
+pub const GRADIENT_ERROR: f64 = 1e-9;
+/// See [`VALUE_ERROR`].
+pub const HESSIAN_ERROR: f64 = 1e-8;
+
+/// `x` rounded to the grid of `g = ulp(2 max(|x|, 1))`, a power of two: then
+/// `x - floor(x)` is a multiple of `g` below 1, so the local coordinate is
+/// exact (the expansion point moves by at most `g / 2`, and the box radius is
+/// measured from the moved point).
+fn on_grid(x: f64) -> f64 {
+    let exponent = (2.0 * x.abs().max(1.0)).to_bits() >> 52;
+    let g = f64::from_bits((exponent - 52) << 52);
+    (x / g).round() * g
+}
+
+/// The largest `r_k` of the box of `p` (half its widest side).
+pub(crate) fn box_radius<const D: usize>(bx: &Boxed<D>) -> f64 {
+    (0..D)
+        .map(|k| 0.5 * (bx.hi[k] - bx.lo[k]))
+        .fold(0.0, f64::max)
+}
+
+/// Upper bounds of `max |fade^(j)|` on `[0, 1]`, `j = 0..3`: `1`, `15/8` (at 1/2),
+/// `10/sqrt(3) = 5.77350269...` (at `(3 - sqrt(3))/6`), `60` (at 0 and 1).
+const FADE_DERIVATIVE_MAX: [f64; 4] = [1.0, 1.875, 5.773_502_7, 60.0];
+
+/// The widest box (largest `r_k`, in lattice cells) the expansion is tried on:
+/// past a tenth of a cell the cubic term (`C_3 r^3 / 6`) outgrows what the
+/// cells' polynomials give.
+pub const TAYLOR_RADIUS_MAX: f64 = 0.1;
+
+/// The box radius (largest `r_k`, per dimension `D = 1..4`) up to which the
+/// expansion is taken alone: below it, it is measured no wider than the
+/// cells' polynomials and the mean-value form on inputs with an error term
+/// (what a shader's coordinates carry), within 3 % of them on inputs without
+/// (medians over random boxes, `tests/noise_raa.rs`), at a fraction of their
+/// cost. Median radius ratios, Taylor / the best of the others, inputs with
+/// an error term (without):
+///
+/// | D | r = 0.003 | 0.01 | 0.02 | 0.03 | 0.09 |
+/// |---|---|---|---|---|---|
+/// | 1 | 0.98 (1.00) | 0.95 (1.00) | 0.91 (1.00) | 0.89 (1.00) | 0.99 (1.17) |
+/// | 2 | 0.96 (0.99) | 0.90 (0.99) | 0.85 (1.00) | 0.83 (1.03) | 1.07 (1.51) |
+/// | 3 | 0.94 (0.99) | 0.86 (0.97) | 0.83 (1.03) | 0.86 (1.11) | 1.54 (2.20) |
+/// | 4 | 0.91 (0.96) | 0.83 (0.94) | 0.86 (1.03) | 0.97 (1.20) | 2.09 (2.62) |
+pub const TAYLOR_ALONE: [f64; 4] = [0.02, 0.02, 0.02, 0.01];
+
+/// `prod_k F_(a_k)` and the number of `a_k > 0`.
+const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
+    let mut p = 1.0f64;
+    let mut active = 0;
+    let mut k = 0;
+    while k < D {
+        p *= FADE_DERIVATIVE_MAX[a[k]];
+        active += (a[k] > 0) as u32;
+        k += 1;
+    }
+    (p, active)
+}
+
+/// `C_a`: a bound of `|d^a n|` for the raw noise, everywhere (module docs),
+/// in plain arithmetic (products and sums of a few small positive numbers:
+/// relative error below `2^-48`, which [`CubicTable`] covers).
+const fn third_derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
+    let (p, active) = weight_derivative_bound(a);
+    // prod F * 2^(#a - 1) * D (#a >= 1 since |a| = 3).
+    let mut c = p * (1u64 << (active - 1)) as f64 * D as f64;
+    let mut m = 0;
+    while m < D {
+        if a[m] > 0 {
+            let mut b = *a;
+            b[m] -= 1;
+            let (q, act) = weight_derivative_bound(&b);
+            c += a[m] as f64 * q * (1u64 << act) as f64;
+        }
+        m += 1;
+    }
+    c
+}
+
+/// The terms of the cubic remainder, one per multi-index `|a| = 3` (at most
+/// 20 for `D = 4`): the three axes `i <= j <= l` and `C_a / a!`, raised by
+/// `2^-40` relative to cover the rounding of their computation.
+struct CubicTable<const D: usize> {
+    axes: [[usize; 3]; 20],
+    coef: [f64; 20],
+    len: usize,
+}
+
+impl<const D: usize> CubicTable<D> {
+    const TABLE: CubicTable<D> = Self::build();
+
+    const fn build() -> CubicTable<D> {
+        let mut t = CubicTable {
+            axes: [[0; 3]; 20],
+            coef: [0.0; 20],
+            len: 0,
+        };
+        let mut i = 0;
+        while i < D {
+            let mut j = i;
+            while j < D {
+                let mut l = j;
+                while l < D {
+                    let mut a = [0usize; D];
+                    a[i] += 1;
+                    a[j] += 1;
+                    a[l] += 1;
+                    let mut factorial = 1.0;
+                    let mut k = 0;
+                    while k < D {
+                        factorial *= [1.0, 1.0, 2.0, 6.0][a[k]];
+                        k += 1;
+                    }
+                    t.axes[t.len] = [i, j, l];
+                    t.coef[t.len] =
+                        third_derivative_bound(&a) / factorial * (1.0 + 1.0 / (1u64 << 40) as f64);
+                    t.len += 1;
+                    l += 1;
+                }
+                j += 1;
+            }
+            i += 1;
+        }
+        t
+    }
+}
+
+/// `sum_{|a| = 3} C_a r^a / a!`: the bound of the cubic remainder of the raw
+/// noise over the box of radii `r` about its centre. A sum of at most 20
+/// positive products of four factors, rounded to nearest: relative error
+/// below `2^-46`, covered by the final `2^-40` (plus the smallest normal, for
+/// underflow).
+pub fn cubic_remainder<const D: usize>(r: &[f64; D]) -> f64 {
+    let table = &CubicTable::<D>::TABLE;
+    let mut sum = 0.0f64;
+    for e in 0..table.len {
+        let [i, j, l] = table.axes[e];
+        sum += table.coef[e] * r[i] * r[j] * r[l];
+    }
+    sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE
+}
+
+/// The expansion of `snoise` over the box of `p` (see the module docs), or
+/// `None` when the box is unbounded, wider than [`TAYLOR_RADIUS_MAX`] or too
+/// far out for exact local coordinates.
+pub fn snoise_taylor<F: AffineCarrier, const D: usize>(
+    p: &[F; D],
+    lattice: &Lattice<D>,
+) -> Option<F> {
+    let bx = boxed(p);
+    if bx.entire {
+        return None;
+    }
+    let mut c = [0.0f64; D];
+    let mut r = [0.0f64; D];
+    let mut cell = [0i64; D];
+    let mut t = [0.0f64; D];
+    for k in 0..D {
+        if p[k].center().abs() >= 1.0e12 || p[k].center().is_nan() {
+            return None;
+        }
+        c[k] = on_grid(p[k].center());
+        r[k] = sub_up(bx.hi[k], c[k]).max(sub_up(c[k], bx.lo[k]));
+        if r[k] > TAYLOR_RADIUS_MAX || r[k].is_nan() {
+            return None;
+        }
+        cell[k] = c[k].floor() as i64;
+        t[k] = c[k] - cell[k] as f64;
+        debug_assert_eq!(t[k] + cell[k] as f64, c[k], "inexact local coordinate");
+    }
+    let (n, g, h) = raw_hess_in_cell::<f64, D>(&lattice.cell(&cell), &t);
+    let within = |x: f64, e: f64| R::new(sub_down(x, e), add_up(x, e));
+    // The constant part: n(c), the quadratic term, the cubic remainder and the
+    // gradient's rounding times the box, as one interval.
+    let mut constant = within(n, VALUE_ERROR);
+    for j in 0..D {
+        let half_square = mul_up(0.5, mul_up(r[j], r[j]));
+        constant = constant + within(h[j][j], HESSIAN_ERROR) * R::new(0.0, half_square);
+        for l in j + 1..D {
+            let rr = mul_up(r[j], r[l]);
+            constant = constant + within(h[j][l], HESSIAN_ERROR) * R::new(-rr, rr);
+        }
+        let spread = mul_up(GRADIENT_ERROR, r[j]);
+        constant = constant + R::new(-spread, spread);
+    }
+    let cubic = cubic_remainder(&r);
+    constant = constant + R::new(-cubic, cubic);
+    let mut out = F::from_interval(Interval::new(constant.lo, constant.hi).with_decoration(bx.dec));
+    for k in 0..D {
+        if g[k] != 0.0 {
+            out = out + p[k].shift(-c[k]).affine_approx(g[k], 0.0, 0.0);
+        }
+    }
+    Some(out.affine_approx(INV_BOUND[D - 1], 0.0, 0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The `f64` value, gradient and Hessian lie within their error constants
+    /// of the outward-rounded enclosures, by a factor of 100 at least.
+    #[test]
+    fn f64_evaluation_within_its_error_bounds() {
+        fn check<const D: usize>(lattice: Lattice<D>) {
+            let mut worst = [0.0f64; 3];
+            let off = |x: f64, e: R| (e.lo - x).max(x - e.hi).max(0.0) + e.width();
+            for s in 0..3000u32 {
+                let q: [f64; D] = core::array::from_fn(|k| {
+                    (s as f64 * [0.618_034, 0.414_214, 0.732_051, 0.236_068][k]) % 9.0 - 4.5
+                });
+                let cell = q.map(|v| v.floor() as i64);
+                let t: [f64; D] = core::array::from_fn(|k| q[k] - cell[k] as f64);
+                let w = lattice.cell(&cell);
+                let (n, g, h) = raw_hess_in_cell::<f64, D>(&w, &t);
+                let tr = t.map(R::point);
+                let (nr, gr, hr) = raw_hess_in_cell::<R, D>(&w, &tr);
+                worst[0] = worst[0].max(off(n, nr));
+                for j in 0..D {
+                    worst[1] = worst[1].max(off(g[j], gr[j]));
+                    for l in 0..D {
+                        worst[2] = worst[2].max(off(h[j][l], hr[j][l]));
+                    }
+                }
+            }
+            let bounds = [VALUE_ERROR, GRADIENT_ERROR, HESSIAN_ERROR];
+            for k in 0..3 {
+                assert!(
+                    100.0 * worst[k] <= bounds[k],
+                    "D = {D}, part {k}: {worst:?}"
+                );
+            }
+        }
+        check(Lattice::<1>::PLAIN);
+        check(Lattice::<2>::PLAIN);
+        check(Lattice::<3>::shifted([7, 3, 11]));
+        check(Lattice::<4>::PLAIN);
+    }
+
+    #[test]
+    fn the_one_dimensional_constant_is_the_documented_one() {
+        let c = third_derivative_bound(&[3usize]);
+        assert!((c - (60.0 + 6.0 * 10.0 / 3f64.sqrt())).abs() < 1e-6, "{c}");
+    }
+
+    /// `C_a` bounds the third derivatives of the raw noise: checked against
+    /// central differences of the Hessian at many points of many cells.
+    #[test]
+    fn the_constants_bound_sampled_third_derivatives() {
+        let lattice = Lattice::<3>::PLAIN;
+        let mut worst = 0.0f64;
+        let h = 1e-4;
+        for s in 0..4000u32 {
+            let q = [
+                (s as f64 * 0.618_034) % 7.0,
+                (s as f64 * 0.414_214) % 5.0,
+                (s as f64 * 0.732_051) % 3.0,
+            ];
+            for m in 0..3 {
+                let hess = |x: [f64; 3]| {
+                    let cell = x.map(|v| v.floor() as i64);
+                    let t: [f64; 3] = core::array::from_fn(|k| x[k] - cell[k] as f64);
+                    raw_hess_in_cell::<f64, 3>(&lattice.cell(&cell), &t).2
+                };
+                let (mut a, mut b) = (q, q);
+                a[m] += h;
+                b[m] -= h;
+                let (ha, hb) = (hess(a), hess(b));
+                for j in 0..3 {
+                    for l in 0..3 {
+                        let d3 = ((ha[j][l] - hb[j][l]) / (2.0 * h)).abs();
+                        let mut idx = [0usize; 3];
+                        idx[m] += 1;
+                        idx[j] += 1;
+                        idx[l] += 1;
+                        let bound = third_derivative_bound(&idx);
+                        worst = worst.max(d3 / bound);
+                    }
+                }
+            }
+        }
+        assert!(
+            worst <= 1.0,
+            "a sampled third derivative exceeds its bound: {worst}"
+        );
+        // ... and the bound is not absurdly loose.
+        assert!(worst > 0.1, "{worst}");
+    }
+}
