@@ -39,8 +39,8 @@ fn main() {
                 scene.shade_dyn(sh, &u, &v, h as f32, h as f32).ci.r.width()
             }
             "raa" => {
-                let u = Raa::from_range(a0, a0 + h);
-                let v = Raa::from_range(b0, b0 + h);
+                let u = Raa::from_range_u(a0, a0 + h);
+                let v = Raa::from_range_v(b0, b0 + h);
                 let r = scene.shade_dyn(sh, &u, &v, h as f32, h as f32);
                 r.ci.r.bounds().width()
             }

@@ -12,6 +12,7 @@ use super::approx::{approximate, split, widen, Curve, Piece, Shape};
 use super::eft::{div_lh, mul_lh, sqrt_lh};
 use super::form::Form;
 use super::form::{mul, sqr};
+use super::taylor::{self, Smooth};
 use crate::correct;
 use crate::interval::Decoration;
 use crate::round::cr_up;
@@ -214,6 +215,11 @@ pub(crate) fn recip<F: Form>(x: &F) -> F {
 
 /// `sqrt(x)` over the part of `x` at or above 0.
 pub(crate) fn sqrt<F: Form>(x: &F) -> F {
+    taylor::smooth(x, Smooth::Sqrt).unwrap_or_else(|| sqrt_by_pieces(x))
+}
+
+/// [`sqrt`] by the pieces of `approx.rs` (any range).
+pub(crate) fn sqrt_by_pieces<F: Form>(x: &F) -> F {
     if x.is_entire() {
         return F::entire_with(Decoration::OutsideDomain);
     }
@@ -235,6 +241,11 @@ pub(crate) fn sqrt<F: Form>(x: &F) -> F {
 
 /// `1/sqrt(x)`; entire (decorated) when the range reaches 0.
 pub(crate) fn inversesqrt<F: Form>(x: &F) -> F {
+    taylor::smooth(x, Smooth::InverseSqrt).unwrap_or_else(|| inversesqrt_by_pieces(x))
+}
+
+/// [`inversesqrt`] by the pieces of `approx.rs` (any range).
+pub(crate) fn inversesqrt_by_pieces<F: Form>(x: &F) -> F {
     if x.is_entire() {
         return F::entire_with(Decoration::OutsideDomain);
     }
@@ -247,6 +258,11 @@ pub(crate) fn inversesqrt<F: Form>(x: &F) -> F {
 
 /// `exp(x)`; entire when the result overflows.
 pub(crate) fn exp<F: Form>(x: &F) -> F {
+    taylor::smooth(x, Smooth::Exp).unwrap_or_else(|| exp_by_pieces(x))
+}
+
+/// [`exp`] by the pieces of `approx.rs` (any range).
+pub(crate) fn exp_by_pieces<F: Form>(x: &F) -> F {
     if x.is_entire() {
         return x.clone();
     }
@@ -273,6 +289,11 @@ fn log_k<F: Form>(x: &F, k: (f64, f64)) -> F {
 
 /// `ln(x)`.
 pub(crate) fn ln<F: Form>(x: &F) -> F {
+    taylor::smooth(x, Smooth::Ln).unwrap_or_else(|| ln_by_pieces(x))
+}
+
+/// [`ln`] by the pieces of `approx.rs` (any range).
+pub(crate) fn ln_by_pieces<F: Form>(x: &F) -> F {
     log_k(x, (1.0, 1.0))
 }
 

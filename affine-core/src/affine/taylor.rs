@@ -1,5 +1,5 @@
-//! Texel-sized ranges: `sin` and `cos` by a second-order Taylor bound instead of
-//! the convex/concave pieces of `approx.rs`.
+//! Texel-sized ranges: `sin`, `cos`, `sqrt`, `inversesqrt`, `exp` and `ln` by a
+//! second-order Taylor bound instead of the convex/concave pieces of `approx.rs`.
 //!
 //! With `m` the middle of the range and `r` its radius, for every `x` in it
 //! `f(x) = f(m) + f'(m) (x - m) + f''(xi) (x - m)^2 / 2` with `xi` in the range.
@@ -13,11 +13,25 @@
 //! so the error is `|f''| r^2 / 4` either side: the minimax line's, at a
 //! fraction of the cost (two correctly rounded values and a dozen roundings,
 //! against the pieces' tangent points and extremum tests).
+//!
+//! The other functions are monotone with a second derivative of one sign, and
+//! the range is small *relative to its middle* (`r <= m / 128` with `m` in
+//! `[1e-100, 1e100]`; for `exp`, `r <= 1/128` with `|m| <= 700`, so that no
+//! bound overflows or underflows), so `f''` over it is `f''(m)` times a factor within a few
+//! multiples of `rho = r / m` of 1 (each bound below is the tangent or the
+//! secant of a convex function of `rho` on `[0, 1/128]`):
+//!
+//! | f | f(m), f'(m) | f'' over the range |
+//! |---|---|---|
+//! | `sqrt` | `s = sqrt(m)` (correctly rounded), `1 / 2s` | `-m^(-3/2) / 4 * [1 - 1.5 rho, 1 + 1.6 rho]` |
+//! | `inversesqrt` | `q = 1 / s`, `-q^3 / 2` | `3 q^5 / 4 * [1 - 2.5 rho, 1 + 2.6 rho]` |
+//! | `exp` | `e = exp(m)`, `e` | `e * [1 - r, 1 + 1.01 r]` |
+//! | `ln` | `ln(m)`, `1 / m` | `-m^(-2) * [1 - 2 rho, 1 + 2.1 rho]` |
 
 use super::approx::widen;
 use super::form::Form;
 use crate::correct;
-use crate::round::{add_down, add_up, mul_down, mul_up, sub_down, sub_up};
+use crate::round::{add_down, add_up, div_down, div_up, mul_down, mul_up, sub_down, sub_up};
 
 /// Ranges of at most this radius take the Taylor path: the dropped third-order
 /// slack (`r^3` against the error's `r^2 / 4`) stays below 1 %.
@@ -67,12 +81,148 @@ impl Iv {
             hi: hi.into_iter().fold(f64::NEG_INFINITY, f64::max),
         }
     }
+    /// `self * o` for non-negative intervals.
+    fn mul_pos(self, o: Iv) -> Iv {
+        debug_assert!(self.lo >= 0.0 && o.lo >= 0.0);
+        Iv {
+            lo: mul_down(self.lo, o.lo),
+            hi: mul_up(self.hi, o.hi),
+        }
+    }
     fn neg(self) -> Iv {
         Iv {
             lo: -self.hi,
             hi: -self.lo,
         }
     }
+}
+
+/// `c / b` for a constant `c > 0` and `b > 0`, outward.
+fn div_pos(c: f64, b: Iv) -> Iv {
+    debug_assert!(c > 0.0 && b.lo > 0.0);
+    Iv {
+        lo: div_down(c, b.hi),
+        hi: div_up(c, b.lo),
+    }
+}
+
+/// The middle and radius of `[a, b]` and `rho = r / m`, when the range is
+/// small relative to its middle (`rho <= 1/128`) and `m` lies in
+/// `[1e-100, 1e100]`, where the powers of `m` the bounds use (up to `m^-5/2`)
+/// are normal numbers.
+fn relative_range(a: f64, b: f64) -> Option<(f64, f64, f64)> {
+    let m = 0.5 * a + 0.5 * b;
+    let r = sub_up(b, m).max(sub_up(m, a));
+    let rho = div_up(r, m);
+    ((1e-100..=1e100).contains(&m) && rho <= SMALL).then_some((m, r, rho))
+}
+
+/// The line of a function with value `f`, slope `d1` at the middle `m` and
+/// second derivative within `d2` over the range of radius `r` (module docs).
+fn line(m: f64, r: f64, f: Iv, d1: Iv, d2: Iv) -> Option<(f64, f64, f64)> {
+    // An overflowed derivative (a range near 0 or far out) has no line here.
+    if ![f, d1, d2]
+        .iter()
+        .all(|v| v.lo.is_finite() && v.hi.is_finite())
+    {
+        return None;
+    }
+    let alpha = 0.5 * d1.lo + 0.5 * d1.hi;
+    let half_sq = Iv {
+        lo: 0.0,
+        hi: mul_up(0.5, mul_up(r, r)),
+    };
+    let am = Iv::new((mul_down(alpha, m), mul_up(alpha, m)));
+    // (f'(m) - alpha) (x - m) with |x - m| <= r: symmetric.
+    let slope_gap = d1.sub(Iv::point(alpha));
+    let tilt = mul_up(slope_gap.lo.abs().max(slope_gap.hi.abs()), r);
+    // f'' (x - m)^2 / 2 with (x - m)^2 / 2 in [0, h].
+    let curve = Iv {
+        lo: mul_down(d2.lo, half_sq.hi).min(0.0),
+        hi: mul_up(d2.hi, half_sq.hi).max(0.0),
+    };
+    let g = f
+        .sub(am)
+        .add(Iv {
+            lo: -tilt,
+            hi: tilt,
+        })
+        .add(curve);
+    if !(alpha.is_finite() && g.lo.is_finite() && g.hi.is_finite()) {
+        return None;
+    }
+    let zeta = 0.5 * g.lo + 0.5 * g.hi;
+    let delta = sub_up(g.hi, zeta).max(sub_up(zeta, g.lo));
+    Some((alpha, zeta, delta))
+}
+
+/// `1 +- c rho` as `[1 - lo rho, 1 + hi rho]`, outward.
+fn near_one(rho: f64, lo: f64, hi: f64) -> Iv {
+    Iv {
+        lo: sub_down(1.0, mul_up(lo, rho)),
+        hi: add_up(1.0, mul_up(hi, rho)),
+    }
+}
+
+/// Which smooth function [`smooth`] approximates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Smooth {
+    Sqrt,
+    InverseSqrt,
+    Exp,
+    Ln,
+}
+
+/// `(alpha, zeta, delta)` for `f` over `[a, b]` (module docs), or `None` when
+/// the range is not small enough (or not inside the domain).
+fn smooth_line(a: f64, b: f64, f: Smooth) -> Option<(f64, f64, f64)> {
+    if f == Smooth::Exp {
+        let m = 0.5 * a + 0.5 * b;
+        let r = sub_up(b, m).max(sub_up(m, a));
+        if !(r <= SMALL && (-700.0..=700.0).contains(&m)) {
+            return None;
+        }
+        let e = Iv::new(widen(correct::exp(m)));
+        let d2 = e.mul_pos(Iv {
+            lo: sub_down(1.0, r),
+            hi: add_up(1.0, mul_up(1.01, r)),
+        });
+        return line(m, r, e, e, d2);
+    }
+    let (m, r, rho) = relative_range(a, b)?;
+    let mi = Iv::point(m);
+    let s = Iv::new(widen(m.sqrt()));
+    match f {
+        Smooth::Sqrt => {
+            let d1 = div_pos(0.5, s);
+            let m32 = div_pos(0.25, mi.mul_pos(s));
+            line(m, r, s, d1, m32.mul_pos(near_one(rho, 1.5, 1.6)).neg())
+        }
+        Smooth::InverseSqrt => {
+            let q = div_pos(1.0, s);
+            let q3 = q.mul_pos(q).mul_pos(q);
+            let d1 = q3.mul_pos(Iv::point(0.5)).neg();
+            let d2 = q3.mul_pos(q).mul_pos(q).mul_pos(Iv::point(0.75));
+            line(m, r, q, d1, d2.mul_pos(near_one(rho, 2.5, 2.6)))
+        }
+        Smooth::Ln => {
+            let d1 = div_pos(1.0, mi);
+            let d2 = d1.mul_pos(d1).mul_pos(near_one(rho, 2.0, 2.1)).neg();
+            line(m, r, Iv::new(widen(correct::ln(m))), d1, d2)
+        }
+        Smooth::Exp => unreachable!("handled above"),
+    }
+}
+
+/// `f(x)` by the Taylor line when `x`'s range is small enough (module docs);
+/// `None` otherwise, and for the entire form or a constant.
+pub(crate) fn smooth<F: Form>(x: &F, f: Smooth) -> Option<F> {
+    if x.is_entire() || x.is_point() {
+        return None;
+    }
+    let (a, b) = x.lo_hi();
+    let (alpha, zeta, delta) = smooth_line(a, b, f)?;
+    Some(F::affine_approx(x, alpha, zeta, delta, x.dec()))
 }
 
 /// `sin(x)` (`cos = false`) or `cos(x)` when `x`'s range has radius at most
@@ -108,7 +258,7 @@ fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<(f64, f64, f64)> {
     };
     let half_sq = Iv {
         lo: 0.0,
-        hi: 0.5 * mul_up(r, r),
+        hi: mul_up(0.5, mul_up(r, r)),
     };
     let g = f
         .sub(Iv::point(alpha).mul(Iv::point(m)))
@@ -166,6 +316,94 @@ mod tests {
             }
         }
         eprintln!("Taylor / pieces width, worst: {worst:.5}");
+    }
+
+    /// The smooth functions' lines against the pieces on ranges small relative
+    /// to their middle, from 1e-3 to 1e3 (exp: -30 to 30): never more than 1 %
+    /// wider, and holding the exact values at dense points.
+    #[test]
+    fn smooth_lines_as_tight_as_the_pieces_and_sound() {
+        use super::super::elementary as el;
+        type Case = (Smooth, fn(&Affine) -> Affine, fn(f64) -> f64);
+        let cases: [Case; 4] = [
+            (Smooth::Sqrt, el::sqrt_by_pieces, f64::sqrt),
+            (Smooth::InverseSqrt, el::inversesqrt_by_pieces, |t| {
+                1.0 / t.sqrt()
+            }),
+            (Smooth::Exp, el::exp_by_pieces, correct::exp),
+            (Smooth::Ln, el::ln_by_pieces, correct::ln),
+        ];
+        for (f, pieces, exact) in cases {
+            let mut worst: f64 = 0.0;
+            for k in 0..3000 {
+                let w = (k as f64 * 0.618_033_988_75).fract();
+                let m = if f == Smooth::Exp {
+                    -30.0 + 60.0 * w
+                } else {
+                    10f64.powf(-3.0 + 6.0 * w)
+                };
+                let scale = if f == Smooth::Exp { 1.0 } else { m };
+                let r = SMALL * scale * ((k % 7) as f64 + 0.5) / 7.5;
+                let x = Affine::from_range(m - r, m + r);
+                let fast = smooth(&x, f).expect("a small range");
+                let slow = pieces(&x);
+                let (wf, ws) = (fast.bounds().width(), slow.bounds().width());
+                worst = worst.max(wf / ws);
+                assert!(wf <= 1.01 * ws + 1e-300, "{f:?} {m} +- {r}: {wf} vs {ws}");
+                let (alpha, zeta, delta) = smooth_line(m - r, m + r, f).unwrap();
+                for j in 0..=32 {
+                    let t = m - r + 2.0 * r * j as f64 / 32.0;
+                    let v = exact(t);
+                    let line = alpha * t + zeta;
+                    // `v` is within an ulp of the exact value; the line's own
+                    // evaluation here rounds twice.
+                    let slack = 4.0 * f64::EPSILON * (v.abs() + (alpha * t).abs() + zeta.abs());
+                    assert!((v - line).abs() <= delta + slack, "{f:?} {m} +- {r} at {t}");
+                }
+            }
+            eprintln!("{f:?}: Taylor / pieces width, worst {worst:.5}");
+        }
+    }
+
+    /// Near the ends of the floating-point range (`r^2` underflowing, `f''`
+    /// overflowing) a line is either refused or still holds the values.
+    #[test]
+    fn smooth_lines_at_extreme_magnitudes() {
+        for f in [Smooth::Sqrt, Smooth::InverseSqrt, Smooth::Ln, Smooth::Exp] {
+            for e in -307..308 {
+                for rel in [1e-300, 1e-20, 1e-10, 1e-5, 1e-3, 7e-3] {
+                    let m = 10f64.powi(e) * 1.2345;
+                    let r = if f == Smooth::Exp { rel } else { m * rel };
+                    let (a, b) = (m - r, m + r);
+                    let Some((alpha, zeta, delta)) = smooth_line(a, b, f) else {
+                        continue;
+                    };
+                    for t in [a, 0.5 * a + 0.5 * b, b] {
+                        let v = match f {
+                            Smooth::Sqrt => t.sqrt(),
+                            Smooth::InverseSqrt => 1.0 / t.sqrt(),
+                            Smooth::Ln => correct::ln(t),
+                            Smooth::Exp => correct::exp(t),
+                        };
+                        let line = alpha * t + zeta;
+                        let slack = 4.0 * f64::EPSILON * (v.abs() + (alpha * t).abs() + zeta.abs());
+                        assert!(
+                            (v - line).abs() <= delta + slack,
+                            "{f:?} m={m:e} r={r:e} t={t:e}: {v} vs {line} +- {delta}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn smooth_lines_refuse_wide_or_outside_ranges() {
+        assert!(smooth(&Affine::from_range(1.0, 1.1), Smooth::Sqrt).is_none());
+        assert!(smooth(&Affine::from_range(-1e-3, 1e-3), Smooth::InverseSqrt).is_none());
+        assert!(smooth(&Affine::from_range(0.0, 1e-9), Smooth::Ln).is_none());
+        assert!(smooth(&Affine::from_range(1000.0, 1000.001), Smooth::Exp).is_none());
+        assert!(smooth(&Affine::constant(2.0), Smooth::Sqrt).is_none());
     }
 
     #[test]
