@@ -212,7 +212,7 @@ fn measure<const D: usize>() {
     let lat = Lattice::<D>::PLAIN;
     let mut rng = Rng(99);
     for with_err in [false, true] {
-        for r in [0.001, 0.003, 0.01, 0.02, 0.03, 0.09] {
+        for r in [0.001, 0.003, 0.01, 0.02, 0.03, 0.05, 0.07, 0.09] {
             let mut rad = Vec::new();
             for _ in 0..400 {
                 let c: [f64; D] = core::array::from_fn(|_| rng.range(-20.0, 20.0));

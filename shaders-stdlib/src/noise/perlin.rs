@@ -269,6 +269,12 @@ pub trait Num:
         let one = Self::k(1.0);
         Self::k(60.0) * self * (one - self) * (one - self - self)
     }
+    /// `fade'''(t) = 60 (1 - 6 t (1 - t))`.
+    #[inline(always)]
+    fn dddfade(self) -> Self {
+        let one = Self::k(1.0);
+        Self::k(60.0) * (one - Self::k(6.0) * self * (one - self))
+    }
     /// `a + u (b - a)` for `u` in `[0, 1]`.
     #[inline(always)]
     fn lerp(u: Self, a: Self, b: Self) -> Self {
@@ -465,6 +471,103 @@ pub fn raw_hess_in_cell<T: Num, const D: usize>(
         }
     }
     (v[0], gr[0], hs[0])
+}
+
+/// The raw noise's third derivatives with respect to `t` (with the value,
+/// gradient and Hessian of [`raw_hess_in_cell`]). Differentiating
+/// `r = a + u (b - a)` (`u = fade(t_k)`) three times by Leibniz's rule, with
+/// `D = b - a` and its derivatives:
+///
+/// ```text
+/// T_jlq = lerp(u, Ta, Tb)_jlq + u' (sum over the indices equal to k of D's Hessian in the other two)
+///       + u'' (sum over the pairs equal to k of D's gradient in the third) + [j = l = q = k] u''' D
+/// ```
+#[allow(clippy::type_complexity)]
+pub fn raw_third_in_cell<T: Num, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[T; D],
+) -> (T, [T; D], [[T; D]; D], [[[T; D]; D]; D]) {
+    let one = T::k(1.0);
+    let zero = T::k(0.0);
+    let mut v = [zero; 16];
+    let mut gr = [[zero; D]; 16];
+    let mut hs = [[[zero; D]; D]; 16];
+    let mut th = [[[[zero; D]; D]; D]; 16];
+    let n = 1usize << D;
+    let hashes = Lattice::<D>::corner_hashes(w);
+    for b in 0..n {
+        let g = gradient::<D>(hashes[b]);
+        let mut d = *t;
+        for k in 0..D {
+            if (b >> k) & 1 == 1 {
+                d[k] = t[k] - one;
+            }
+            gr[b][k] = T::k(g[k]);
+        }
+        v[b] = T::dot::<D>(&g, &d);
+    }
+    let mut m = n;
+    for k in 0..D {
+        let (u, du, ddu, dddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade(), t[k].dddfade());
+        m /= 2;
+        for j in 0..m {
+            let (lo, hi) = (2 * j, 2 * j + 1);
+            let dv = v[hi] - v[lo];
+            let dg: [T; D] = core::array::from_fn(|l| gr[hi][l] - gr[lo][l]);
+            let dh: [[T; D]; D] =
+                core::array::from_fn(|l| core::array::from_fn(|q| hs[hi][l][q] - hs[lo][l][q]));
+            let mut tj = [[[zero; D]; D]; D];
+            for a in 0..D {
+                for b in 0..D {
+                    for c in 0..D {
+                        let mut x = T::lerp(u, th[lo][a][b][c], th[hi][a][b][c]);
+                        if a == k {
+                            x = x + du * dh[b][c];
+                        }
+                        if b == k {
+                            x = x + du * dh[a][c];
+                        }
+                        if c == k {
+                            x = x + du * dh[a][b];
+                        }
+                        if a == k && b == k {
+                            x = x + ddu * dg[c];
+                        }
+                        if a == k && c == k {
+                            x = x + ddu * dg[b];
+                        }
+                        if b == k && c == k {
+                            x = x + ddu * dg[a];
+                        }
+                        if a == k && b == k && c == k {
+                            x = x + dddu * dv;
+                        }
+                        tj[a][b][c] = x;
+                    }
+                }
+            }
+            let mut gj = [zero; D];
+            let mut hj = [[zero; D]; D];
+            for l in 0..D {
+                gj[l] = T::lerp(u, gr[lo][l], gr[hi][l]);
+                for q in 0..D {
+                    hj[l][q] = T::lerp(u, hs[lo][l][q], hs[hi][l][q]);
+                }
+            }
+            gj[k] = gj[k] + du * dv;
+            for l in 0..D {
+                let dl = du * dg[l];
+                hj[k][l] = hj[k][l] + dl;
+                hj[l][k] = hj[l][k] + dl;
+            }
+            hj[k][k] = hj[k][k] + ddu * dv;
+            v[j] = T::lerp(u, v[lo], v[hi]);
+            gr[j] = gj;
+            hs[j] = hj;
+            th[j] = tj;
+        }
+    }
+    (v[0], gr[0], hs[0], th[0])
 }
 
 /// A point type the fast path runs on (`f32` or `f64`).

@@ -9,13 +9,26 @@
 //! n(c + d) = n(c) + g . d + 1/2 d^T H d + R3,      |R3| <= sum_{|a| = 3} C_a r^a / a!
 //! ```
 //!
-//! with `g`, `H` the gradient and Hessian at `c` (computed in outward-rounded
-//! arithmetic, [`raw_hess_in_cell`]) and `C_a` a bound of `|d^a n|` valid
-//! everywhere. The expansion holds across cell borders: with the quintic fade
-//! the noise is C2 (value, gradient and Hessian agree on every face, see
-//! [`perlin`](super::perlin)), and its third derivatives are bounded on every
-//! cell, so the Hessian is Lipschitz along the segment from `c` to `x` and the
-//! integral form of the remainder gives the bound above.
+//! with `g`, `H` the gradient and Hessian at `c` (computed in `f64` with
+//! a-priori rounding bounds, [`raw_hess_in_cell`], [`VALUE_ERROR`]) and `C_a` a
+//! bound of `|d^a n|` valid everywhere. The expansion holds across cell
+//! borders: with the quintic fade the noise is C2 (value, gradient and Hessian
+//! agree on every face, see [`perlin`](super::perlin)), and its third
+//! derivatives are bounded on every cell, so the Hessian is Lipschitz along the
+//! segment from `c` to `x` and the integral form of the remainder,
+//! `R3 = int_0^1 (1 - s)^2 / 2 D^3 n(c + s d)[d, d, d] ds`, gives the bound above.
+//!
+//! Inside one cell per axis `n` is a polynomial, so `D^3 n(c + s d)[d^3]` is
+//! within `s sup |D^4 n [d^4]|` of its value at the centre, and
+//!
+//! ```text
+//! |R3| <= sum_{|a| = 3} |T_a| r^a / a!  +  sum_{|b| = 4} C_b r^b / b!
+//! ```
+//!
+//! with `T` the third derivatives at `c` ([`raw_third_in_cell`]): much tighter
+//! than the global constants (typical third derivatives are a fraction of
+//! `C_a`). It is computed where the global bound exceeds 1 % of the linear
+//! part `sum_k |g_k| r_k`, and the smaller of the two is kept.
 //!
 //! The linear part keeps the correlation with the inputs (`g_k (x_k - c_k)`
 //! with the input forms themselves); the quadratic and cubic parts, the
@@ -45,7 +58,8 @@
 //! sum_b |d^(a-e_m) W_b| |g_bm| <= prod_k F_((a - e_m)_k) * 2^(#(a - e_m))
 //! ```
 //!
-//! and `C_a` is the first plus `sum_m a_m` times the second. In 1-D,
+//! and `C_a` is the first plus `sum_m a_m` times the second, for any order
+//! `|a|` (with `F_4 = 360` for the fourth-order constants). In 1-D,
 //! `C_3 = 60 + 3 * 2 * 10/sqrt(3) = 94.6` (the true maximum of `|n'''|` is above 40).
 
 use affine_core::round::{add_up, mul_up, sub_down, sub_up};
@@ -53,7 +67,7 @@ use affine_core::{AffineCarrier, Interval};
 
 use super::affine::{boxed, Boxed};
 use super::bound::INV_BOUND;
-use super::perlin::{raw_hess_in_cell, Lattice};
+use super::perlin::{raw_hess_in_cell, raw_third_in_cell, Lattice};
 use super::rig::R;
 
 /// Bounds of the rounding error of the raw noise's value, gradient entries and
@@ -74,6 +88,9 @@ pub const VALUE_ERROR: f64 = 1e-10;
 pub const GRADIENT_ERROR: f64 = 1e-9;
 /// See [`VALUE_ERROR`].
 pub const HESSIAN_ERROR: f64 = 1e-8;
+/// The third derivatives' rounding (`|T| <= 4000` after four levels of the
+/// same recursion); checked like the others.
+pub const THIRD_ERROR: f64 = 1e-7;
 
 /// `x` rounded to the grid of `g = ulp(2 max(|x|, 1))`, a power of two: then
 /// `x - floor(x)` is a multiple of `g` below 1, so the local coordinate is
@@ -92,9 +109,10 @@ pub(crate) fn box_radius<const D: usize>(bx: &Boxed<D>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Upper bounds of `max |fade^(j)|` on `[0, 1]`, `j = 0..3`: `1`, `15/8` (at 1/2),
-/// `10/sqrt(3) = 5.77350269...` (at `(3 - sqrt(3))/6`), `60` (at 0 and 1).
-const FADE_DERIVATIVE_MAX: [f64; 4] = [1.0, 1.875, 5.773_502_7, 60.0];
+/// Upper bounds of `max |fade^(j)|` on `[0, 1]`, `j = 0..4`: `1`, `15/8` (at 1/2),
+/// `10/sqrt(3) = 5.77350269...` (at `(3 - sqrt(3))/6`), `60` (at 0 and 1), `360`
+/// (`fade'''' = 720 t - 360`, at 0 and 1).
+const FADE_DERIVATIVE_MAX: [f64; 5] = [1.0, 1.875, 5.773_502_7, 60.0, 360.0];
 
 /// The widest box (largest `r_k`, in lattice cells) the expansion is tried on:
 /// past a tenth of a cell the cubic term (`C_3 r^3 / 6`) outgrows what the
@@ -109,13 +127,17 @@ pub const TAYLOR_RADIUS_MAX: f64 = 0.1;
 /// cost. Median radius ratios, Taylor / the best of the others, inputs with
 /// an error term (without):
 ///
-/// | D | r = 0.003 | 0.01 | 0.02 | 0.03 | 0.09 |
-/// |---|---|---|---|---|---|
-/// | 1 | 0.98 (1.00) | 0.95 (1.00) | 0.91 (1.00) | 0.89 (1.00) | 0.99 (1.17) |
-/// | 2 | 0.96 (0.99) | 0.90 (0.99) | 0.85 (1.00) | 0.83 (1.03) | 1.07 (1.51) |
-/// | 3 | 0.94 (0.99) | 0.86 (0.97) | 0.83 (1.03) | 0.86 (1.11) | 1.54 (2.20) |
-/// | 4 | 0.91 (0.96) | 0.83 (0.94) | 0.86 (1.03) | 0.97 (1.20) | 2.09 (2.62) |
-pub const TAYLOR_ALONE: [f64; 4] = [0.02, 0.02, 0.02, 0.01];
+/// | D | r = 0.003 | 0.01 | 0.02 | 0.03 | 0.05 | 0.09 |
+/// |---|---|---|---|---|---|---|
+/// | 1 | 0.98 (1.00) | 0.94 (0.99) | 0.89 (0.98) | 0.87 (0.97) | 0.83 (0.99) | 0.84 (1.04) |
+/// | 2 | 0.96 (0.99) | 0.89 (0.98) | 0.81 (0.96) | 0.75 (0.95) | 0.73 (0.99) | 0.81 (1.18) |
+/// | 3 | 0.94 (0.98) | 0.82 (0.93) | 0.72 (0.90) | 0.68 (0.89) | 0.66 (0.97) | 1.28 (1.62) |
+/// | 4 | 0.90 (0.95) | 0.75 (0.86) | 0.65 (0.79) | 0.60 (0.80) | 0.69 (1.07) | 1.76 (2.18) |
+///
+/// (Boxes inside one cell take the cubic remainder from the third derivatives
+/// at the centre; those across a border, more frequent as `r` grows, the
+/// global constants.)
+pub const TAYLOR_ALONE: [f64; 4] = [0.05, 0.05, 0.03, 0.02];
 
 /// `prod_k F_(a_k)` and the number of `a_k > 0`.
 const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
@@ -130,12 +152,12 @@ const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
     (p, active)
 }
 
-/// `C_a`: a bound of `|d^a n|` for the raw noise, everywhere (module docs),
-/// in plain arithmetic (products and sums of a few small positive numbers:
-/// relative error below `2^-48`, which [`CubicTable`] covers).
-const fn third_derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
+/// `C_a`: a bound of `|d^a n|` (`|a| >= 1`) for the raw noise, everywhere in a
+/// cell (module docs), in plain arithmetic (products and sums of a few small
+/// positive numbers: relative error below `2^-48`, which [`Table`] covers).
+const fn derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
     let (p, active) = weight_derivative_bound(a);
-    // prod F * 2^(#a - 1) * D (#a >= 1 since |a| = 3).
+    // prod F * 2^(#a - 1) * D (#a >= 1 since |a| >= 1).
     let mut c = p * (1u64 << (active - 1)) as f64 * D as f64;
     let mut m = 0;
     while m < D {
@@ -150,67 +172,110 @@ const fn third_derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
     c
 }
 
-/// The terms of the cubic remainder, one per multi-index `|a| = 3` (at most
-/// 20 for `D = 4`): the three axes `i <= j <= l` and `C_a / a!`, raised by
-/// `2^-40` relative to cover the rounding of their computation.
-struct CubicTable<const D: usize> {
-    axes: [[usize; 3]; 20],
-    coef: [f64; 20],
+/// The terms of a Taylor remainder of order `N` (3 or 4), one per multi-index
+/// `|a| = N` (at most 35, for `D = N = 4`): the axes `i_1 <= ... <= i_N` and
+/// `C_a / a!`, raised by `2^-40` relative to cover the rounding of their
+/// computation.
+struct Table<const D: usize, const N: usize> {
+    axes: [[usize; 4]; 35],
+    coef: [f64; 35],
     len: usize,
 }
 
-impl<const D: usize> CubicTable<D> {
-    const TABLE: CubicTable<D> = Self::build();
+impl<const D: usize, const N: usize> Table<D, N> {
+    const TABLE: Table<D, N> = Self::build();
 
-    const fn build() -> CubicTable<D> {
-        let mut t = CubicTable {
-            axes: [[0; 3]; 20],
-            coef: [0.0; 20],
+    const fn build() -> Table<D, N> {
+        let mut t = Table {
+            axes: [[0; 4]; 35],
+            coef: [0.0; 35],
             len: 0,
         };
-        let mut i = 0;
-        while i < D {
-            let mut j = i;
-            while j < D {
-                let mut l = j;
-                while l < D {
-                    let mut a = [0usize; D];
-                    a[i] += 1;
-                    a[j] += 1;
-                    a[l] += 1;
-                    let mut factorial = 1.0;
-                    let mut k = 0;
-                    while k < D {
-                        factorial *= [1.0, 1.0, 2.0, 6.0][a[k]];
-                        k += 1;
-                    }
-                    t.axes[t.len] = [i, j, l];
-                    t.coef[t.len] =
-                        third_derivative_bound(&a) / factorial * (1.0 + 1.0 / (1u64 << 40) as f64);
-                    t.len += 1;
-                    l += 1;
+        // Every N-tuple of axes in increasing order, from a counter in base D.
+        let mut code = 0;
+        while code < D.pow(N as u32) {
+            let mut idx = [0usize; 4];
+            let mut x = code;
+            let mut ordered = true;
+            let mut k = 0;
+            while k < N {
+                idx[k] = x % D;
+                x /= D;
+                if k > 0 && idx[k] < idx[k - 1] {
+                    ordered = false;
                 }
-                j += 1;
+                k += 1;
             }
-            i += 1;
+            if ordered {
+                let mut a = [0usize; D];
+                let mut k = 0;
+                while k < N {
+                    a[idx[k]] += 1;
+                    k += 1;
+                }
+                let mut factorial = 1.0;
+                let mut k = 0;
+                while k < D {
+                    factorial *= [1.0, 1.0, 2.0, 6.0, 24.0][a[k]];
+                    k += 1;
+                }
+                t.axes[t.len] = idx;
+                t.coef[t.len] =
+                    derivative_bound(&a) / factorial * (1.0 + 1.0 / (1u64 << 40) as f64);
+                t.len += 1;
+            }
+            code += 1;
         }
         t
     }
 }
 
-/// `sum_{|a| = 3} C_a r^a / a!`: the bound of the cubic remainder of the raw
-/// noise over the box of radii `r` about its centre. A sum of at most 20
-/// positive products of four factors, rounded to nearest: relative error
-/// below `2^-46`, covered by the final `2^-40` (plus the smallest normal, for
-/// underflow).
-pub fn cubic_remainder<const D: usize>(r: &[f64; D]) -> f64 {
-    let table = &CubicTable::<D>::TABLE;
+/// `sum_{|a| = N} C_a r^a / a!`, `N` = 3 or 4: the bound of the Taylor
+/// remainder of order `N` of the raw noise over the box of radii `r` about its
+/// centre. A sum of at most 35 positive products of five factors, rounded to
+/// nearest: relative error below `2^-46`, covered by the final `2^-40` (plus
+/// the smallest normal, for underflow).
+fn remainder<const D: usize, const N: usize>(r: &[f64; D]) -> f64 {
+    let table = &Table::<D, N>::TABLE;
     let mut sum = 0.0f64;
     for e in 0..table.len {
-        let [i, j, l] = table.axes[e];
-        sum += table.coef[e] * r[i] * r[j] * r[l];
+        let mut term = table.coef[e];
+        for k in 0..N {
+            term *= r[table.axes[e][k]];
+        }
+        sum += term;
     }
     sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE
+}
+
+/// `sum_{|a| = 3} C_a r^a / a!`: the bound of the cubic remainder of the raw
+/// noise over the box of radii `r` about its centre, wherever the box lies.
+pub fn cubic_remainder<const D: usize>(r: &[f64; D]) -> f64 {
+    remainder::<D, 3>(r)
+}
+
+/// The cubic remainder over a box inside one cell: `n` is a polynomial there,
+/// so the third derivative along the segment is its value `T` at the centre
+/// plus at most the fourth-derivative bound times the distance, and the
+/// integral form of the remainder gives
+/// `sum_{|a| = 3} |T_a| r^a / a! + sum_{|b| = 4} C_b r^b / b!`
+/// (`|T_a|` raised by [`THIRD_ERROR`]).
+fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64; D]) -> f64 {
+    let table = &Table::<D, 3>::TABLE;
+    let mut sum = 0.0f64;
+    for e in 0..table.len {
+        let [i, j, l, _] = table.axes[e];
+        // 1 / a! for the multi-index of (i, j, l).
+        let factorial = if i == l {
+            6.0
+        } else if i == j || j == l {
+            2.0
+        } else {
+            1.0
+        };
+        sum += (third[i][j][l].abs() + THIRD_ERROR) / factorial * r[i] * r[j] * r[l];
+    }
+    sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE + remainder::<D, 4>(r)
 }
 
 /// The expansion of `snoise` over the box of `p` (see the module docs), or
@@ -241,7 +306,22 @@ pub fn snoise_taylor<F: AffineCarrier, const D: usize>(
         t[k] = c[k] - cell[k] as f64;
         debug_assert_eq!(t[k] + cell[k] as f64, c[k], "inexact local coordinate");
     }
-    let (n, g, h) = raw_hess_in_cell::<f64, D>(&lattice.cell(&cell), &t);
+    let w = lattice.cell(&cell);
+    let (mut n, mut g, mut h) = raw_hess_in_cell::<f64, D>(&w, &t);
+    let mut cubic = cubic_remainder(&r);
+    // Inside one cell per axis the third derivatives at the centre give a
+    // tighter cubic remainder than the global constants; worth their cost
+    // only where the global one is more than 1 % of the linear part.
+    let one_cell = (0..D).all(|k| {
+        let i = cell[k] as f64;
+        bx.lo[k].floor() == i && bx.hi[k].floor() == i
+    });
+    let linear: f64 = (0..D).map(|k| g[k].abs() * r[k]).sum();
+    if one_cell && cubic > 0.01 * linear {
+        let third;
+        (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
+        cubic = cubic.min(cubic_remainder_in_cell(&third, &r));
+    }
     let within = |x: f64, e: f64| R::new(sub_down(x, e), add_up(x, e));
     // The constant part: n(c), the quadratic term, the cubic remainder and the
     // gradient's rounding times the box, as one interval.
@@ -256,7 +336,6 @@ pub fn snoise_taylor<F: AffineCarrier, const D: usize>(
         let spread = mul_up(GRADIENT_ERROR, r[j]);
         constant = constant + R::new(-spread, spread);
     }
-    let cubic = cubic_remainder(&r);
     constant = constant + R::new(-cubic, cubic);
     let mut out = F::from_interval(Interval::new(constant.lo, constant.hi).with_decoration(bx.dec));
     for k in 0..D {
@@ -312,8 +391,72 @@ mod tests {
 
     #[test]
     fn the_one_dimensional_constant_is_the_documented_one() {
-        let c = third_derivative_bound(&[3usize]);
+        let c = derivative_bound(&[3usize]);
         assert!((c - (60.0 + 6.0 * 10.0 / 3f64.sqrt())).abs() < 1e-6, "{c}");
+    }
+
+    /// The third derivatives match central differences of the Hessian, the
+    /// fourth-order constants bound central differences of the third
+    /// derivatives, and the `f64` third derivatives lie within
+    /// [`THIRD_ERROR`] / 100 of the outward-rounded ones.
+    #[test]
+    fn third_derivatives_and_fourth_order_constants() {
+        let lattice = Lattice::<3>::shifted([5, 1, 9]);
+        let at = |x: [f64; 3]| {
+            let cell = x.map(|v| v.floor() as i64);
+            let t: [f64; 3] = core::array::from_fn(|k| x[k] - cell[k] as f64);
+            (lattice.cell(&cell), t)
+        };
+        let (mut fd_gap, mut worst4, mut rounding) = (0.0f64, 0.0f64, 0.0f64);
+        let h = 1e-5;
+        for s in 0..2000u32 {
+            // Points away from the cell borders (central differences stay in the cell).
+            let q: [f64; 3] = core::array::from_fn(|k| {
+                let f = (s as f64 * [0.618_034, 0.414_214, 0.732_051][k]).fract();
+                (s % 7) as f64 + 0.01 + 0.98 * f
+            });
+            let (w, t) = at(q);
+            let (_, _, _, third) = raw_third_in_cell::<f64, 3>(&w, &t);
+            let (_, _, _, third_r) = raw_third_in_cell::<R, 3>(&w, &t.map(R::point));
+            for m in 0..3 {
+                let (mut a, mut b) = (t, t);
+                a[m] += h;
+                b[m] -= h;
+                let ha = raw_hess_in_cell::<f64, 3>(&w, &a).2;
+                let hb = raw_hess_in_cell::<f64, 3>(&w, &b).2;
+                let ta = raw_third_in_cell::<f64, 3>(&w, &a).3;
+                let tb = raw_third_in_cell::<f64, 3>(&w, &b).3;
+                for j in 0..3 {
+                    for l in 0..3 {
+                        let fd = (ha[j][l] - hb[j][l]) / (2.0 * h);
+                        fd_gap = fd_gap.max((fd - third[m][j][l]).abs());
+                        let e = third_r[m][j][l];
+                        let x = third[m][j][l];
+                        rounding = rounding.max((e.lo - x).max(x - e.hi).max(0.0) + e.width());
+                        for q in 0..3 {
+                            let d4 = ((ta[j][l][q] - tb[j][l][q]) / (2.0 * h)).abs();
+                            let mut idx = [0usize; 3];
+                            for i in [m, j, l, q] {
+                                idx[i] += 1;
+                            }
+                            worst4 = worst4.max(d4 / derivative_bound(&idx));
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            fd_gap < 1e-3,
+            "third derivatives against differences of the Hessian: {fd_gap}"
+        );
+        assert!(
+            worst4 <= 1.0 && worst4 > 0.05,
+            "fourth derivatives against their bounds: {worst4}"
+        );
+        assert!(
+            100.0 * rounding <= THIRD_ERROR,
+            "rounding of the third derivatives: {rounding}"
+        );
     }
 
     /// `C_a` bounds the third derivatives of the raw noise: checked against
@@ -346,7 +489,7 @@ mod tests {
                         idx[m] += 1;
                         idx[j] += 1;
                         idx[l] += 1;
-                        let bound = third_derivative_bound(&idx);
+                        let bound = derivative_bound(&idx);
                         worst = worst.max(d3 / bound);
                     }
                 }
