@@ -247,6 +247,27 @@ impl Spaces {
         self.with(Space::Camera, Xform::from_f64(r, -(r * e)))
     }
 
+    /// `Spaces::IDENTITY.look_at(eye, target, up)`, remembered per thread for the
+    /// last arguments: a surface's spaces are the same for every sample of a
+    /// scene, and the camera's frame (two normalizations, a cross product, a
+    /// 3 x 3 product in f64) was a sixth of a point sample of `wood`.
+    pub fn camera(eye: [f32; 3], target: [f32; 3], up: [f32; 3]) -> Spaces {
+        use std::cell::Cell;
+        type Key = ([f32; 3], [f32; 3], [f32; 3]);
+        thread_local! {
+            static LAST: Cell<Option<(Key, Spaces)>> = const { Cell::new(None) };
+        }
+        let key = (eye, target, up);
+        LAST.with(|last| match last.get() {
+            Some((k, s)) if k == key => s,
+            _ => {
+                let s = Spaces::IDENTITY.look_at(eye, target, up);
+                last.set(Some((key, s)));
+                s
+            }
+        })
+    }
+
     /// The map `world -> space`.
     pub fn to(&self, space: Space) -> Xform {
         Spaces::slot(space).map_or(Xform::IDENTITY, |i| self.to[i])
@@ -306,6 +327,27 @@ impl Spaces {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn camera_is_look_at_for_every_sequence_of_eyes() {
+        let (t, up) = ([0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+        for eye in [
+            [0.0, 0.0, 5.0],
+            [1.0, 2.0, 3.0],
+            [1.0, 2.0, 3.0],
+            [0.0, 0.0, 5.0],
+        ] {
+            assert_eq!(
+                Spaces::camera(eye, t, up),
+                Spaces::IDENTITY.look_at(eye, t, up)
+            );
+        }
+        let other = [0.5, 0.5, 0.0];
+        assert_eq!(
+            Spaces::camera([0.0, 0.0, 5.0], other, up),
+            Spaces::IDENTITY.look_at([0.0, 0.0, 5.0], other, up)
+        );
+    }
     use super::*;
 
     #[test]

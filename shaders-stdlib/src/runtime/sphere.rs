@@ -242,7 +242,7 @@ impl Surface for Sphere {
     /// Object and shader space are world space (the sphere sits at the origin,
     /// unscaled); camera space looks from the eye at the centre with `+y` up.
     fn spaces(&self) -> Spaces {
-        Spaces::IDENTITY.look_at(self.eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+        Spaces::camera(self.eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0])
     }
 
     /// Over ranges, the divided-difference copies come from

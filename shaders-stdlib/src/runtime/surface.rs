@@ -113,7 +113,7 @@ impl Surface for Plane {
     }
 
     fn spaces(&self) -> Spaces {
-        Spaces::IDENTITY.look_at(self.eye, [0.5, 0.5, 0.0], [0.0, 1.0, 0.0])
+        Spaces::camera(self.eye, [0.5, 0.5, 0.0], [0.0, 1.0, 0.0])
     }
 }
 
