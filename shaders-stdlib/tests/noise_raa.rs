@@ -8,18 +8,9 @@ use affine_core::Raa;
 use shaders_stdlib::noise::taylor::{snoise_taylor, TAYLOR_RADIUS_MAX};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+mod common;
+
+use common::Rng;
 
 const TOL: f64 = 1e-11;
 
@@ -109,7 +100,7 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
 }
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let lats = [
         Lattice::<D>::PLAIN,
         Lattice::periodic([2.0; D]),
@@ -210,7 +201,7 @@ fn measure<const D: usize>() {
     use shaders_stdlib::noise::raa::{snoise_cell_join, snoise_mean_value};
     use shaders_stdlib::noise::taylor::TAYLOR_ALONE;
     let lat = Lattice::<D>::PLAIN;
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for with_err in [false, true] {
         for r in [0.001, 0.003, 0.01, 0.02, 0.03, 0.05, 0.07, 0.09] {
             let mut rad = Vec::new();

@@ -217,11 +217,17 @@ fn smooth_line(a: f64, b: f64, f: Smooth) -> Option<(f64, f64, f64)> {
 /// `f(x)` by the Taylor line when `x`'s range is small enough (module docs);
 /// `None` otherwise, and for the entire form or a constant.
 pub(crate) fn smooth<F: Form>(x: &F, f: Smooth) -> Option<F> {
+    by_line(x, |a, b| smooth_line(a, b, f))
+}
+
+/// `x` through the line `line(a, b)` gives for its range `[a, b]`; `None` for
+/// the entire form, a constant, or a range the line refuses.
+fn by_line<F: Form>(x: &F, line: impl FnOnce(f64, f64) -> Option<(f64, f64, f64)>) -> Option<F> {
     if x.is_entire() || x.is_point() {
         return None;
     }
     let (a, b) = x.lo_hi();
-    let (alpha, zeta, delta) = smooth_line(a, b, f)?;
+    let (alpha, zeta, delta) = line(a, b)?;
     Some(F::affine_approx(x, alpha, zeta, delta, x.dec()))
 }
 
@@ -229,12 +235,7 @@ pub(crate) fn smooth<F: Form>(x: &F, f: Smooth) -> Option<F> {
 /// [`SMALL`] (the module docs); `None` otherwise, and for the entire form or a
 /// constant (the caller's own cases).
 pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
-    if x.is_entire() || x.is_point() {
-        return None;
-    }
-    let (a, b) = x.lo_hi();
-    let (alpha, zeta, delta) = sinusoid_line(a, b, cos)?;
-    Some(F::affine_approx(x, alpha, zeta, delta, x.dec()))
+    by_line(x, |a, b| sinusoid_line(a, b, cos))
 }
 
 /// `(alpha, zeta, delta)` with `|f(t) - alpha t - zeta| <= delta` for every `t`

@@ -362,22 +362,20 @@ pub fn raw_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D]) -> T
     v[0]
 }
 
-/// The raw noise and its gradient with respect to `t` (equal to the gradient
-/// with respect to `p`, since `t = p - i`).
-///
-/// Differentiating one lerp `r = a + u (b - a)` along axis `k` (`u = fade(t_k)`):
-/// `dr/dt_j = da/dt_j + u (db/dt_j - da/dt_j)` for `j != k`, plus
-/// `fade'(t_k) (b - a)` for `j = k`; each corner term has gradient `g_c`.
+/// The corner terms of a cell: per corner `b` the value `g_b . (t - b)` and its
+/// gradient `g_b` (the linear functions the derivative recursions start from).
 #[inline(always)]
-pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D]) -> (T, [T; D]) {
+fn corner_terms<T: Num, const D: usize>(
+    w: &[[usize; 2]; D],
+    t: &[T; D],
+) -> ([T; 16], [[T; D]; 16]) {
     let one = T::k(1.0);
     let zero = T::k(0.0);
     let mut v = [zero; 16];
     let mut gr = [[zero; D]; 16];
-    let n = 1usize << D;
-    let hs = Lattice::<D>::corner_hashes(w);
-    for b in 0..n {
-        let g = gradient::<D>(hs[b]);
+    let hashes = Lattice::<D>::corner_hashes(w);
+    for b in 0..1usize << D {
+        let g = gradient::<D>(hashes[b]);
         let mut d = *t;
         for k in 0..D {
             if (b >> k) & 1 == 1 {
@@ -387,6 +385,20 @@ pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D])
         }
         v[b] = T::dot::<D>(&g, &d);
     }
+    (v, gr)
+}
+
+/// The raw noise and its gradient with respect to `t` (equal to the gradient
+/// with respect to `p`, since `t = p - i`).
+///
+/// Differentiating one lerp `r = a + u (b - a)` along axis `k` (`u = fade(t_k)`):
+/// `dr/dt_j = da/dt_j + u (db/dt_j - da/dt_j)` for `j != k`, plus
+/// `fade'(t_k) (b - a)` for `j = k`; each corner term has gradient `g_c`.
+#[inline(always)]
+pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D]) -> (T, [T; D]) {
+    let zero = T::k(0.0);
+    let n = 1usize << D;
+    let (mut v, mut gr) = corner_terms(w, t);
     let mut m = n;
     for k in 0..D {
         let u = t[k].fade();
@@ -422,24 +434,10 @@ pub fn raw_hess_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D]) {
-    let one = T::k(1.0);
     let zero = T::k(0.0);
-    let mut v = [zero; 16];
-    let mut gr = [[zero; D]; 16];
-    let mut hs = [[[zero; D]; D]; 16];
     let n = 1usize << D;
-    let hashes = Lattice::<D>::corner_hashes(w);
-    for b in 0..n {
-        let g = gradient::<D>(hashes[b]);
-        let mut d = *t;
-        for k in 0..D {
-            if (b >> k) & 1 == 1 {
-                d[k] = t[k] - one;
-            }
-            gr[b][k] = T::k(g[k]);
-        }
-        v[b] = T::dot::<D>(&g, &d);
-    }
+    let (mut v, mut gr) = corner_terms(w, t);
+    let mut hs = [[[zero; D]; D]; 16];
     let mut m = n;
     for k in 0..D {
         let u = t[k].fade();
@@ -487,25 +485,11 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D], [[[T; D]; D]; D]) {
-    let one = T::k(1.0);
     let zero = T::k(0.0);
-    let mut v = [zero; 16];
-    let mut gr = [[zero; D]; 16];
+    let n = 1usize << D;
+    let (mut v, mut gr) = corner_terms(w, t);
     let mut hs = [[[zero; D]; D]; 16];
     let mut th = [[[[zero; D]; D]; D]; 16];
-    let n = 1usize << D;
-    let hashes = Lattice::<D>::corner_hashes(w);
-    for b in 0..n {
-        let g = gradient::<D>(hashes[b]);
-        let mut d = *t;
-        for k in 0..D {
-            if (b >> k) & 1 == 1 {
-                d[k] = t[k] - one;
-            }
-            gr[b][k] = T::k(g[k]);
-        }
-        v[b] = T::dot::<D>(&g, &d);
-    }
     let mut m = n;
     for k in 0..D {
         let (u, du, ddu, dddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade(), t[k].dddfade());
