@@ -327,6 +327,7 @@ impl Spaces {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
 
     #[test]
     fn camera_is_look_at_for_every_sequence_of_eyes() {
@@ -348,7 +349,6 @@ mod tests {
             Spaces::IDENTITY.look_at([0.0, 0.0, 5.0], other, up)
         );
     }
-    use super::*;
 
     #[test]
     fn camera_maps_the_eye_to_the_origin_and_the_target_ahead() {

@@ -35,7 +35,7 @@ use super::cellnoise::CELL_MAX;
 use super::perlin::{raw_in_cell, Lattice};
 use super::range::{cellnoise_box, raw_grad_box, snoise_box};
 use super::rig::R;
-use super::taylor::{box_radius, snoise_taylor, TAYLOR_ALONE};
+use super::taylor::{box_radius, snoise_taylor_in, TAYLOR_ALONE};
 use super::{Noise, NoiseGradient};
 
 fn from_r(r: R, dec: Decoration) -> Raa {
@@ -131,7 +131,7 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     }
     // On small boxes the expansion is the tightest construction (measured,
     // `noise::taylor`) and the others are skipped.
-    let taylor = snoise_taylor(p, lattice);
+    let taylor = snoise_taylor_in(p, &bx, lattice);
     if box_radius(&bx) <= TAYLOR_ALONE[D - 1] {
         if let Some(t) = taylor {
             return t;

@@ -285,7 +285,15 @@ pub fn snoise_taylor<F: AffineCarrier, const D: usize>(
     p: &[F; D],
     lattice: &Lattice<D>,
 ) -> Option<F> {
-    let bx = boxed(p);
+    snoise_taylor_in(p, &boxed(p), lattice)
+}
+
+/// [`snoise_taylor`] with the box of `p` already at hand (its bounds `bx`).
+pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
+    p: &[F; D],
+    bx: &Boxed<D>,
+    lattice: &Lattice<D>,
+) -> Option<F> {
     if bx.entire {
         return None;
     }
