@@ -1,5 +1,5 @@
 //! The compare harness as a bench: every classic shader at 64 x 64 (override with
-//! `AFFINE_COMPARE_SIZE`), every method of `affine_shaders::compare::variants`;
+//! `AFFINE_COMPARE_SIZE`), every method of `affine_shaders::paper::compare::variants`;
 //! writes the tables into the repository's `BENCHMARKS.md` (between the compare
 //! markers) and the plots into `bench-plots/`.
 //!
@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use affine_shaders::compare;
+use affine_shaders::paper::compare;
 use affine_shaders::shaders_stdlib::shaders::{find, registry, Entry};
 
 fn main() {

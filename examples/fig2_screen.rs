@@ -8,6 +8,6 @@
 //! cargo run --release --example fig2_screen -- 128
 //! ```
 
-fn main() {
-    affine_shaders::figures::run_example(0);
+fn main() -> std::process::ExitCode {
+    affine_shaders::paper::figures::run_example(0, std::env::args().skip(1))
 }

@@ -8,6 +8,6 @@
 //! cargo run --release --example fig3_wood -- 128
 //! ```
 
-fn main() {
-    affine_shaders::figures::run_example(1);
+fn main() -> std::process::ExitCode {
+    affine_shaders::paper::figures::run_example(1, std::env::args().skip(1))
 }

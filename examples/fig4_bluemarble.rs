@@ -8,6 +8,6 @@
 //! cargo run --release --example fig4_bluemarble -- 128
 //! ```
 
-fn main() {
-    affine_shaders::figures::run_example(2);
+fn main() -> std::process::ExitCode {
+    affine_shaders::paper::figures::run_example(2, std::env::args().skip(1))
 }

@@ -8,6 +8,6 @@
 //! cargo run --release --example fig4_bluemarble_2x -- 128
 //! ```
 
-fn main() {
-    affine_shaders::figures::run_example(3);
+fn main() -> std::process::ExitCode {
+    affine_shaders::paper::figures::run_example(3, std::env::args().skip(1))
 }

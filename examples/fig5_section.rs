@@ -7,24 +7,30 @@
 //! cargo run --release --example fig5_section
 //! ```
 
-use affine_shaders::figures::section_plot;
+use std::process::ExitCode;
+
+use affine_shaders::paper::figures::{section_plot, size_argument};
 use affine_shaders::Scene;
 
-fn main() {
-    let size = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(512);
+fn main() -> ExitCode {
+    let size = match size_argument(std::env::args().nth(1)) {
+        Ok(n) => n,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     match section_plot(&Scene::default(), size, std::path::Path::new("out")) {
         Ok((files, one, two)) => {
             for f in files {
                 println!("wrote {}", f.display());
             }
             println!("mean enclosure width of Ci.b: {one:.4} at 1x rate, {two:.4} at 2x rate");
+            ExitCode::SUCCESS
         }
         Err(e) => {
             eprintln!("error: {e}");
-            std::process::exit(1);
+            ExitCode::FAILURE
         }
     }
 }

@@ -8,6 +8,6 @@
 //! cargo run --release --example fig7_eroded -- 128
 //! ```
 
-fn main() {
-    affine_shaders::figures::run_example(5);
+fn main() -> std::process::ExitCode {
+    affine_shaders::paper::figures::run_example(5, std::env::args().skip(1))
 }

@@ -15,17 +15,13 @@
 //! problem and the valid choices and exits with code 2 before anything is written.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use clap::{error::ErrorKind, Parser, Subcommand};
 use shaders_stdlib::shaders::{find, registry, Entry};
 
 use crate::bake::{bake, BakeOptions, Method, MAX_SIZE};
-use crate::figures::{
-    bake_figure, figure_floor, refine_figure, section_plot, table, Row, FIGURES, FLOOR_CELLS,
-    FLOOR_GRID,
-};
 use crate::output::{check_writable, write_all};
+use crate::paper::figures::FIGURES;
 use crate::Scene;
 
 /// Bake procedural shaders into textures with guaranteed per-texel bounds.
@@ -289,7 +285,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
                 "affine-shaders compare {shader} --size {size}{}",
                 to.unwrap_or_default()
             );
-            crate::compare::run(&entries, size, report.as_deref(), &command)
+            crate::paper::compare::run(&entries, size, report.as_deref(), &command)
                 .map(|_| ())
                 .map_err(io_failure)
         }
@@ -330,78 +326,7 @@ fn figures(size: &str, out: &Path, refine: &str) -> Result<(), Failure> {
         shader_entry(fig.shader)?;
     }
     writable(out)?;
-    let scene = Scene::default();
-    let start = Instant::now();
-    let mut rows = Vec::new();
-    for fig in FIGURES {
-        eprintln!(
-            "figure {}: {} at {size}x{size}, rate {}",
-            fig.number, fig.stem, fig.rate
-        );
-        let (flat, hier, files) =
-            bake_figure(&scene, &fig, size, out, Some(0.01), true).map_err(io_failure)?;
-        for f in files {
-            println!("wrote {}", f.display());
-        }
-        let floor = figure_floor(&scene, &fig, &flat).map_err(io_failure)?;
-        let refined = (refine > 1)
-            .then(|| refine_figure(&scene, &fig, size, refine, true))
-            .transpose()
-            .map_err(io_failure)?;
-        rows.push(Row {
-            fig,
-            flat,
-            hier,
-            refined,
-            floor,
-        });
-    }
-    eprintln!("figure 5: the blue-marble cross-section");
-    let (files, w1, w2) = section_plot(&scene, size, out).map_err(io_failure)?;
-    for f in files {
-        println!("wrote {}", f.display());
-    }
-    let t = table(&rows);
-    let note = format!(
-        "The default method (cascade: raa, then affine where it can still pass), flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
-         Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
-         no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
-         Ours / floor = our fractions below 5 % and 1 % over the floor's, on the floor's cells.\n\
-         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).{refined_note}\n\
-         Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
-         Total {:.1} s.\n",
-        out.join("bluemarble_section.png").display(),
-        start.elapsed().as_secs_f64(),
-        g = FLOOR_GRID,
-        c = FLOOR_CELLS,
-        refined_note = if refine > 1 {
-            format!("\nRefined = the same bakes with sub-texel refinement: a texel above 0.01 split into 2x2 parts with its own du, dv, again while they miss it, down to {refine}x{refine} (evaluations include the sub-cells'; BakeOptions::refine).")
-        } else {
-            String::new()
-        },
-    );
-    println!("\n{t}\n{note}");
-    crate::output::write_atomic(&out.join("table.md"), format!("{t}\n{note}").as_bytes())
-        .map_err(io_failure)?;
-    // The gallery page: the same table, every figure's images side by side, and the
-    // error-against-time plots of `bench-plots/` (in the current folder, else in the
-    // source tree this binary was built from).
-    let figs: Vec<_> = rows.iter().map(|r| r.fig).collect();
-    let local = PathBuf::from("bench-plots");
-    let bench = if local.is_dir() {
-        local
-    } else {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("bench-plots")
-    };
-    let page = crate::gallery::write_gallery(&crate::gallery::Gallery {
-        out,
-        size,
-        figures: &figs,
-        table: &t,
-        note: &note,
-        bench: Some(&bench),
-    })
-    .map_err(io_failure)?;
+    let page = crate::paper::figures::run_all(out, size, refine).map_err(io_failure)?;
     println!("wrote {}", page.display());
     Ok(())
 }

@@ -32,10 +32,8 @@ pub use shaders_stdlib;
 
 pub mod bake;
 pub mod cli;
-pub mod compare;
-pub mod figures;
-pub mod gallery;
 pub mod output;
+pub mod paper;
 pub mod scene;
 pub mod surface;
 

@@ -27,8 +27,9 @@ use std::process::{Command, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use affine_shaders::figures::FIGURES;
-use affine_shaders::gallery::{parse_markdown_table, references};
+use affine_shaders::paper::figures::FIGURES;
+use affine_shaders::paper::gallery::references;
+use affine_shaders::paper::table::Table;
 use cli_support::{run, scratch};
 use serde_json::Value;
 
@@ -129,12 +130,11 @@ fn the_page_names_only_files_in_the_output_folder() {
         assert!(!html.contains(bad), "the page is not self-contained: {bad}");
     }
     // table.md (the same table as the page's) holds the stats files' numbers.
-    let (header, rows) =
-        parse_markdown_table(&std::fs::read_to_string(out().join("table.md")).unwrap());
-    assert_eq!(rows.len(), FIGURES.len());
-    for (fig, row) in FIGURES.iter().zip(&rows) {
+    let table = Table::from_markdown(&std::fs::read_to_string(out().join("table.md")).unwrap());
+    assert_eq!(table.rows.len(), FIGURES.len());
+    for (fig, row) in FIGURES.iter().zip(&table.rows) {
         for (col, want) in expected_cells(fig.stem) {
-            let k = header.iter().position(|h| h == col).expect(col);
+            let k = table.column(col).expect(col);
             assert_eq!(row[k], want, "table.md, {} column {col}", fig.stem);
         }
     }

@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use affine_shaders::compare::carriers;
+use affine_shaders::paper::compare::carriers;
 use affine_shaders::shaders_stdlib::shaders::{registry, Entry};
 use affine_shaders::{Affine, DynShader, Interval, Raa, Scene};
 use criterion::Criterion;

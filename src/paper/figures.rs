@@ -7,6 +7,8 @@
 //! is the blue-marble cross-section plot ([`section_plot`]).
 
 use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
 
 use affine_core::{affine::Affine, Interval};
 use shaders_stdlib::shaders::find;
@@ -14,6 +16,8 @@ use shaders_stdlib::shaders::find;
 use crate::bake::floor::{sampled_floor, Floor};
 use crate::bake::{bake, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
+use crate::paper::gallery::{write_gallery, Gallery};
+use crate::paper::table::Table;
 use crate::Scene;
 
 /// One baked figure.
@@ -148,25 +152,47 @@ pub fn refine_figure(
     Ok(bake(scene, shader.as_ref(), &o))
 }
 
-/// The main of the per-figure examples (`examples/fig*.rs`): bakes `FIGURES[index]`
-/// at the size given as the first command-line argument (default 512) into `out/`,
-/// prints the files, its within_5 / within_1 beside the paper's, and the
-/// evaluations hierarchical mode (threshold 0.01) would need. Exits 1 on an I/O error.
-pub fn run_example(index: usize) {
-    let size = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(512);
+/// The texture size an example was given as its first argument: 512 when none,
+/// else a whole number from 1 to [`MAX_SIZE`](crate::bake::MAX_SIZE).
+pub fn size_argument(arg: Option<String>) -> Result<u32, String> {
+    let Some(a) = arg else { return Ok(512) };
+    match a.parse::<u32>() {
+        Ok(n) if (1..=crate::bake::MAX_SIZE).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "the size must be a whole number from 1 to {}, not '{a}'",
+            crate::bake::MAX_SIZE
+        )),
+    }
+}
+
+/// The main of the per-figure examples (`examples/fig*.rs`), given the arguments
+/// after the program name: bakes `FIGURES[index]` at the size given as the first
+/// argument (default 512) into `out/`, prints the files, its within_5 / within_1
+/// beside the paper's, and the evaluations hierarchical mode (threshold 0.01) would
+/// need. A bad size is one line and exit code 2, an I/O error exit code 1.
+pub fn run_example(index: usize, mut args: impl Iterator<Item = String>) -> ExitCode {
+    let size = match size_argument(args.next()) {
+        Ok(n) => n,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let fig = FIGURES[index];
-    let out = Path::new("out");
-    let (flat, hier, files) =
-        match bake_figure(&Scene::default(), &fig, size, out, Some(0.01), true) {
-            Ok(r) => r,
-            Err(e) => {
-                eprintln!("error: {e}");
-                std::process::exit(1);
-            }
-        };
+    let (flat, hier, files) = match bake_figure(
+        &Scene::default(),
+        &fig,
+        size,
+        Path::new("out"),
+        Some(0.01),
+        true,
+    ) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
     for f in files {
         println!("wrote {}", f.display());
     }
@@ -181,6 +207,82 @@ pub fn run_example(index: usize) {
             h.stats.evaluations, h.stats.flat_evaluations
         );
     }
+    ExitCode::SUCCESS
+}
+
+/// The folder, relative to the current one, that holds the error-against-time plots
+/// the gallery shows (`cargo bench --bench compare` writes them).
+pub const BENCH_PLOTS: &str = "bench-plots";
+
+/// The main job: every figure at `size` into `out` (with sub-texel refinement
+/// beside the default bake when `refine > 1`), the figure 5 plot, `table.md` and
+/// the gallery page; prints the files and the table as it goes. Returns the page's
+/// path. The caller validates `size`, `refine` and `out` (the command line does).
+pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
+    let scene = Scene::default();
+    let start = Instant::now();
+    let mut rows = Vec::new();
+    for fig in FIGURES {
+        eprintln!(
+            "figure {}: {} at {size}x{size}, rate {}",
+            fig.number, fig.stem, fig.rate
+        );
+        let (flat, hier, files) = bake_figure(&scene, &fig, size, out, Some(0.01), true)?;
+        for f in files {
+            println!("wrote {}", f.display());
+        }
+        let floor = figure_floor(&scene, &fig, &flat)?;
+        let refined = (refine > 1)
+            .then(|| refine_figure(&scene, &fig, size, refine, true))
+            .transpose()?;
+        rows.push(Row {
+            fig,
+            flat,
+            hier,
+            refined,
+            floor,
+        });
+    }
+    eprintln!("figure 5: the blue-marble cross-section");
+    let (files, w1, w2) = section_plot(&scene, size, out)?;
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    let t = table(&rows);
+    let note = format!(
+        "The default method (cascade: raa, then affine where it can still pass), flat mode, {size}x{size} texels on the figures' sphere; sound = fraction of f64 point samples inside their texel's range.\n\
+         Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
+         no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
+         Ours / floor = our fractions below 5 % and 1 % over the floor's, on the floor's cells.\n\
+         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).{refined_note}\n\
+         Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
+         Total {:.1} s.\n",
+        out.join("bluemarble_section.png").display(),
+        start.elapsed().as_secs_f64(),
+        g = FLOOR_GRID,
+        c = FLOOR_CELLS,
+        refined_note = if refine > 1 {
+            format!("\nRefined = the same bakes with sub-texel refinement: a texel above 0.01 split into 2x2 parts with its own du, dv, again while they miss it, down to {refine}x{refine} (evaluations include the sub-cells'; BakeOptions::refine).")
+        } else {
+            String::new()
+        },
+    );
+    let md = t.markdown();
+    println!("\n{md}\n{note}");
+    write_atomic(&out.join("table.md"), format!("{md}\n{note}").as_bytes())?;
+    // The gallery page: the same table, every figure's images side by side, and the
+    // error-against-time plots of `bench-plots/` in the current folder (the
+    // repository's root, where the README runs this; elsewhere the page names the
+    // command that makes them).
+    let figs: Vec<_> = rows.iter().map(|r| r.fig).collect();
+    write_gallery(&Gallery {
+        out,
+        size,
+        figures: &figs,
+        table: &t,
+        note: &note,
+        bench: Some(Path::new(BENCH_PLOTS)),
+    })
 }
 
 /// One enclosure of the cross-section: `u` range and the channel's bounds.
@@ -392,77 +494,108 @@ pub struct Row {
 }
 
 /// The stats table of the figures beside the paper's numbers and the sampled
-/// floor (the best any sound method can reach, estimated on sampled cells).
-pub fn table(rows: &[Row]) -> String {
+/// floor (the best any sound method can reach, estimated on sampled cells); its
+/// Markdown is `table.md`, its HTML the gallery's.
+pub fn table(rows: &[Row]) -> Table {
     let refined = rows.iter().any(|r| r.refined.is_some());
-    let mut s = String::new();
-    s += "| fig | shader | ours < 5 % | ours < 1 % | paper < 5 % | paper < 1 % | floor < 5 % | floor < 1 % | ours / floor | sound | s/texel (us) | hier. evaluations (saved) |";
-    s += if refined {
-        " refined < 5 % | refined < 1 % | refined evaluations | refined s/texel (us) |\n"
-    } else {
-        "\n"
-    };
-    s += "|---|---|---|---|---|---|---|---|---|---|---|---|";
-    s += if refined { "---|---|---|---|\n" } else { "\n" };
-    for Row {
-        fig,
-        flat,
-        hier,
-        refined: refined_bake,
-        floor,
-    } in rows
-    {
-        let st = &flat.stats;
-        let sound = st.sound.map_or("-".to_string(), |x| format!("{:.4}", x));
-        let h = hier.as_ref().map_or("-".to_string(), |h| {
-            let saved = h.stats.evaluations_saved as f64 / h.stats.flat_evaluations as f64;
-            format!(
-                "{} of {} ({:.1} %)",
-                h.stats.evaluations,
-                h.stats.flat_evaluations,
-                100.0 * saved
-            )
-        });
-        // Ours against the floor on the floor's own cells (both fractions there).
-        let ratio = |ours: f64, floor: f64| {
-            if floor > 0.0 {
-                format!("{:.2}", ours / floor)
-            } else {
-                "-".to_string()
-            }
-        };
-        s += &format!(
-            "| {} | {} | {:.1} % | {:.1} % | {:.0} % | {:.0} % | {:.1} % | {:.1} % | {} / {} | {} | {:.1} | {} |",
-            fig.number,
-            fig.remark,
-            100.0 * st.within_5,
-            100.0 * st.within_1,
-            100.0 * fig.paper.0,
-            100.0 * fig.paper.1,
-            100.0 * floor.floor_5,
-            100.0 * floor.floor_1,
-            ratio(floor.ours_5, floor.floor_5),
-            ratio(floor.ours_1, floor.floor_1),
-            sound,
-            st.micros_per_cell,
-            h
+    let mut header: Vec<String> = [
+        "fig",
+        "shader",
+        "ours < 5 %",
+        "ours < 1 %",
+        "paper < 5 %",
+        "paper < 1 %",
+        "floor < 5 %",
+        "floor < 1 %",
+        "ours / floor",
+        "sound",
+        "s/texel (us)",
+        "hier. evaluations (saved)",
+    ]
+    .map(String::from)
+    .to_vec();
+    if refined {
+        header.extend(
+            [
+                "refined < 5 %",
+                "refined < 1 %",
+                "refined evaluations",
+                "refined s/texel (us)",
+            ]
+            .map(String::from),
         );
-        if refined {
-            s += &refined_bake
-                .as_ref()
-                .map_or(" - | - | - | - |".to_string(), |r| {
-                    let rs = &r.stats;
-                    format!(
-                        " {:.1} % | {:.1} % | {} ({} sub-cells) | {:.1} |",
-                        100.0 * rs.within_5,
-                        100.0 * rs.within_1,
-                        rs.evaluations,
-                        rs.refine_evaluations,
-                        rs.micros_per_cell
-                    )
-                });
-        }
-        s += "\n";
     }
-    s
+    let percent = |x: f64| format!("{:.1} %", 100.0 * x);
+    // Ours against the floor on the floor's own cells (both fractions there).
+    let ratio = |ours: f64, floor: f64| {
+        if floor > 0.0 {
+            format!("{:.2}", ours / floor)
+        } else {
+            "-".to_string()
+        }
+    };
+    let body = rows
+        .iter()
+        .map(|row| {
+            let (fig, st, floor) = (&row.fig, &row.flat.stats, &row.floor);
+            let hier = row.hier.as_ref().map_or("-".to_string(), |h| {
+                let saved = h.stats.evaluations_saved as f64 / h.stats.flat_evaluations as f64;
+                format!(
+                    "{} of {} ({:.1} %)",
+                    h.stats.evaluations,
+                    h.stats.flat_evaluations,
+                    100.0 * saved
+                )
+            });
+            let mut cells = vec![
+                fig.number.to_string(),
+                fig.remark.to_string(),
+                percent(st.within_5),
+                percent(st.within_1),
+                format!("{:.0} %", 100.0 * fig.paper.0),
+                format!("{:.0} %", 100.0 * fig.paper.1),
+                percent(floor.floor_5),
+                percent(floor.floor_1),
+                format!(
+                    "{} / {}",
+                    ratio(floor.ours_5, floor.floor_5),
+                    ratio(floor.ours_1, floor.floor_1)
+                ),
+                st.sound.map_or("-".to_string(), |x| format!("{x:.4}")),
+                format!("{:.1}", st.micros_per_cell),
+                hier,
+            ];
+            if refined {
+                match &row.refined {
+                    Some(r) => {
+                        let rs = &r.stats;
+                        cells.extend([
+                            percent(rs.within_5),
+                            percent(rs.within_1),
+                            format!("{} ({} sub-cells)", rs.evaluations, rs.refine_evaluations),
+                            format!("{:.1}", rs.micros_per_cell),
+                        ]);
+                    }
+                    None => cells.extend(["-"; 4].map(String::from)),
+                }
+            }
+            cells
+        })
+        .collect();
+    Table { header, rows: body }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_example_size_is_checked_not_guessed() {
+        assert_eq!(size_argument(None), Ok(512));
+        assert_eq!(size_argument(Some("64".into())), Ok(64));
+        for bad in ["0", "x", "-3", "4097", "1.5", ""] {
+            let e = size_argument(Some(bad.into())).unwrap_err();
+            assert!(e.contains(&format!("not '{bad}'")), "{e}");
+        }
+    }
 }

@@ -2,7 +2,7 @@
 //!
 //! After the figures are baked, [`write_gallery`] writes one static HTML page into
 //! the output folder: the statistics table beside the paper's numbers (the same
-//! table as `table.md`, converted from its Markdown), then for every figure the
+//! table as `table.md`, rendered from the same value), then for every figure the
 //! error plot, the texture and the render on the sphere side by side (the paper's
 //! left, middle and right images) with the command that makes them, the figure 5
 //! cross-section, and the error-against-time plots of the compare harness.
@@ -15,14 +15,15 @@
 //! makes it instead.
 //!
 //! ```
-//! use affine_shaders::figures::FIGURES;
-//! use affine_shaders::gallery::{references, render, Gallery};
+//! use affine_shaders::paper::figures::FIGURES;
+//! use affine_shaders::paper::gallery::{references, render, Gallery};
+//! use affine_shaders::paper::table::Table;
 //!
 //! let dir = std::env::temp_dir().join(format!("gallery-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
 //! std::fs::write(dir.join("wood.png"), b"").unwrap(); // pretend only this was baked
-//! let table = "| fig | shader | ours < 5 % |\n|---|---|---|\n| 3 | wood | 97.0 % |\n";
-//! let page = Gallery { out: &dir, size: 512, figures: &FIGURES[1..2], table, note: "", bench: None };
+//! let table = Table::from_markdown("| fig | shader | ours < 5 % |\n|---|---|---|\n| 3 | wood | 97.0 % |\n");
+//! let page = Gallery { out: &dir, size: 512, figures: &FIGURES[1..2], table: &table, note: "", bench: None };
 //! let html = render(&page, &[]);
 //! assert!(html.contains(r#"<img src="wood.png""#));
 //! // Only files that exist are referenced; the missing ones are named with their command.
@@ -34,8 +35,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::figures::Figure;
 use crate::output::write_atomic;
+use crate::paper::figures::Figure;
+use crate::paper::table::Table;
 
 /// The page's file name inside the output folder.
 pub const INDEX: &str = "index.html";
@@ -56,8 +58,8 @@ pub struct Gallery<'a> {
     pub size: u32,
     /// The baked figures, in the order of the table's rows.
     pub figures: &'a [Figure],
-    /// The statistics table in Markdown ([`crate::figures::table`], as in `table.md`).
-    pub table: &'a str,
+    /// The statistics table ([`crate::paper::figures::table`], the one in `table.md`).
+    pub table: &'a Table,
     /// The notes under the table (one paragraph per line; `` `code` `` and `*emphasis*`).
     pub note: &'a str,
     /// The folder holding the error-against-time plots (`bench-plots/`), if any.
@@ -68,11 +70,12 @@ pub struct Gallery<'a> {
 /// renamed). Returns the page's path.
 ///
 /// ```no_run
-/// use affine_shaders::figures::FIGURES;
-/// use affine_shaders::gallery::{write_gallery, Gallery};
+/// use affine_shaders::paper::figures::FIGURES;
+/// use affine_shaders::paper::gallery::{write_gallery, Gallery};
+/// use affine_shaders::paper::table::Table;
 ///
-/// // After the figures are in out/ (what `cargo run --release` does):
-/// let table = std::fs::read_to_string("out/table.md").unwrap();
+/// // After the figures are in out/ (what `cargo run --release` does), the page again:
+/// let table = Table::from_markdown(&std::fs::read_to_string("out/table.md").unwrap());
 /// let page = Gallery {
 ///     out: "out".as_ref(),
 ///     size: 512,
@@ -136,8 +139,8 @@ pub fn copy_bench_plots(bench: &Path, out: &Path) -> std::io::Result<Vec<String>
 /// overwrite the other figure of the same shader:
 ///
 /// ```
-/// use affine_shaders::figures::FIGURES;
-/// use affine_shaders::gallery::figure_command;
+/// use affine_shaders::paper::figures::FIGURES;
+/// use affine_shaders::paper::gallery::figure_command;
 /// let (cmd, file) = figure_command(&FIGURES[3], 512, std::path::Path::new("out"));
 /// assert_eq!(cmd, "cargo run --release -- bake bluemarble --size 512 --method cascade --rate 2 --out out/bluemarble_2x");
 /// assert_eq!(file, "out/bluemarble_2x/bluemarble.png");
@@ -150,7 +153,7 @@ pub fn figure_command(fig: &Figure, size: u32, out: &Path) -> (String, String) {
     } else {
         out.join(fig.stem)
     };
-    let method = crate::figures::figure_options(fig, size, false).method;
+    let method = crate::paper::figures::figure_options(fig, size, false).method;
     let mut cmd = format!(
         "cargo run --release -- bake {} --size {size} --method {method}",
         fig.shader
@@ -193,29 +196,6 @@ pub fn references(html: &str) -> Vec<String> {
         }
     }
     refs
-}
-
-/// A Markdown table: its header cells and its body rows (the separator row
-/// dropped). Lines not starting with `|` are ignored.
-pub fn parse_markdown_table(md: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = md
-        .lines()
-        .map(str::trim)
-        .filter(|l| l.starts_with('|'))
-        .map(|l| {
-            l.trim_matches('|')
-                .split('|')
-                .map(|c| c.trim().to_string())
-                .collect::<Vec<_>>()
-        });
-    let header = lines.next().unwrap_or_default();
-    let rows = lines
-        .filter(|r| {
-            !r.iter()
-                .all(|c| !c.is_empty() && c.chars().all(|ch| ch == '-' || ch == ':'))
-        })
-        .collect();
-    (header, rows)
 }
 
 /// `s` with `& < > " '` written as HTML entities.
@@ -331,8 +311,8 @@ const TRIPLE: [(&str, &str, &str); 3] = [
 pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
     let exists = |name: &str| g.out.join(name).is_file();
     let all = figures_command(g.size, g.out);
-    let (header, rows) = parse_markdown_table(g.table);
-    let col = |name: &str| header.iter().position(|h| h == name);
+    let Table { header, rows } = g.table;
+    let col = |name: &str| g.table.column(name);
     let mut h = String::new();
     let _ = writeln!(
         h,
@@ -377,7 +357,7 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
         }
     );
     h += "<table id=\"stats\">\n<thead><tr>";
-    for c in &header {
+    for c in header {
         let _ = write!(h, "<th>{}</th>", escape(c));
     }
     h += "</tr></thead>\n<tbody>\n";
@@ -565,7 +545,7 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::figures::FIGURES;
+    use crate::paper::figures::FIGURES;
 
     fn scratch(tag: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("affine-gallery-{tag}-{}", std::process::id()));
@@ -576,10 +556,13 @@ mod tests {
 
     const PNG: &[u8] = b"\x89PNG\r\n\x1a\nrest";
 
-    const TABLE: &str =
-        "| fig | shader | ours < 5 % | paper < 5 % | sound |\n|---|---|---|---|---|\n\
+    fn table() -> Table {
+        Table::from_markdown(
+            "| fig | shader | ours < 5 % | paper < 5 % | sound |\n|---|---|---|---|---|\n\
         | 2 | screen, with illumination | 12.1 % | 91 % | 1.0000 |\n\
-        | 3 | wood <noise> & rings | 28.0 % | 98 % | 1.0000 |\n";
+        | 3 | wood <noise> & rings | 28.0 % | 98 % | 1.0000 |\n",
+        )
+    }
 
     #[test]
     fn only_existing_files_are_referenced_and_missing_ones_are_named() {
@@ -597,11 +580,12 @@ mod tests {
         std::fs::write(bench.join("not a plot.png"), PNG).unwrap();
         std::fs::write(bench.join("fake.png"), b"not a png").unwrap();
         std::fs::write(bench.join("notes.txt"), b"x").unwrap();
+        let table = table();
         let g = Gallery {
             out: &out,
             size: 16,
             figures: &FIGURES[..2],
-            table: TABLE,
+            table: &table,
             note: "Hier. = `--threshold 0.01`, *flat* mode.",
             bench: Some(&bench),
         };
@@ -658,11 +642,12 @@ mod tests {
     #[test]
     fn the_table_is_the_markdown_cell_for_cell() {
         let out = scratch("table");
+        let table = table();
         let g = Gallery {
             out: &out,
             size: 512,
             figures: &FIGURES[..2],
-            table: TABLE,
+            table: &table,
             note: "",
             bench: None,
         };
@@ -694,14 +679,6 @@ mod tests {
         assert_eq!(png_width(&dir.join("b.png")), None);
         assert_eq!(png_width(&dir.join("none.png")), None);
         let _ = std::fs::remove_dir_all(&dir);
-    }
-
-    #[test]
-    fn markdown_table_parsing() {
-        let (h, rows) = parse_markdown_table("note\n| a | b |\n|---|:-:|\n| 1 | 2 |\n\n| 3 | |\n");
-        assert_eq!(h, ["a", "b"]);
-        assert_eq!(rows, [vec!["1", "2"], vec!["3", ""]]);
-        assert_eq!(parse_markdown_table("").0, Vec::<String>::new());
     }
 
     #[test]

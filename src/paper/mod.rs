@@ -1,0 +1,12 @@
+//! The paper's reproduction, apart from the engine: the figures and their table
+//! ([`figures`], [`table`]), the compare harness behind the error-against-time plots
+//! ([`compare`]) and the gallery page that shows them ([`gallery`]).
+//!
+//! The engine (scene, bake, output, command line) knows nothing of the paper; this
+//! wing uses it the way any caller would. `PAPER-MAP.md` maps each section of the
+//! paper to the code here.
+
+pub mod compare;
+pub mod figures;
+pub mod gallery;
+pub mod table;
