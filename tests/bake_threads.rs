@@ -1,7 +1,8 @@
 //! Determinism across thread counts: bakes of every classic shader with 1, 2 and 8
 //! worker threads (rayon pools built by `BakeOptions::threads`) give the same cells
 //! bit for bit, the same evaluation counts and the same soundness check, in
-//! interval and affine, flat and hierarchical.
+//! interval and affine, flat and hierarchical; and the EXR file of a bake has the
+//! same bytes every time it is written.
 //!
 //! The size is 33 texels at rate 1: 9 tiles (16 x 16, the unit of parallel work, and
 //! the slivers of the last row and column; in hierarchical mode each tile is a root
@@ -89,4 +90,41 @@ fn one_two_and_eight_threads_bake_every_shader_bit_for_bit() {
         }
     }
     assert_eq!(bakes, registry().len() * 12);
+}
+
+/// The EXR of a bake has the same bytes however its blocks were compressed: the
+/// encoder compresses tiles in parallel, and the file stores them in increasing
+/// line order, not in the order they finished (what shards and merges rely on).
+#[test]
+fn the_exr_file_has_the_same_bytes_every_time() {
+    let scene = Scene::default();
+    let shader = registry()
+        .iter()
+        .find(|e| e.name == "checker")
+        .map(|e| (e.make)())
+        .expect("checker is in the registry");
+    // 300 x 300: 25 tiles of 64 x 64, compressed concurrently.
+    let o = BakeOptions {
+        size: 300,
+        method: Method::Interval,
+        check_samples: 0,
+        ..BakeOptions::default()
+    };
+    let first = bake(&scene, shader.as_ref(), &o);
+    let again = bake(
+        &scene,
+        shader.as_ref(),
+        &BakeOptions {
+            threads: Some(1),
+            ..o
+        },
+    );
+    let bytes = affine_shaders::output::bounds_exr(&first).unwrap();
+    for k in 0..8 {
+        let b = if k % 2 == 0 { &first } else { &again };
+        assert!(
+            affine_shaders::output::bounds_exr(b).unwrap() == bytes,
+            "write {k} differs from the first"
+        );
+    }
 }

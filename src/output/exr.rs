@@ -59,7 +59,13 @@ pub fn bounds_exr(bake: &Bake) -> std::io::Result<Vec<u8>> {
     let layer = Layer::new(
         (n, n),
         LayerAttributes::named(bake.stats.shader.as_str()),
-        Encoding::FAST_LOSSLESS,
+        // RLE in 64 x 64 tiles, compressed in parallel but stored in increasing
+        // line order (not in the order the tiles finished): the same bake, the
+        // same bytes.
+        Encoding {
+            line_order: LineOrder::Increasing,
+            ..Encoding::FAST_LOSSLESS
+        },
         AnyChannels::sort(channels.into()),
     );
     let mut out = std::io::Cursor::new(Vec::new());
