@@ -103,6 +103,9 @@ pub enum Problem {
     },
     /// An item other than `surface` or `fn`.
     BadItem,
+    /// A state the analyses rule out, met by the lowering: a bug in the macro, so no
+    /// input shows it (the one variant without a trybuild case).
+    Internal(&'static str),
 }
 
 impl Problem {
@@ -232,6 +235,10 @@ impl Problem {
                 "expected `surface` or `fn`".into(),
                 "write `[pub] surface name(param: f32 = 1.0, ...) { ... }` or a helper `fn name(x: f32) -> f32 { ... }`".into(),
             ),
+            Internal(what) => (
+                format!("internal error: {what}"),
+                "this is a bug in `shader!`, not in the shader: please report it with the shader's source".into(),
+            ),
         }
     }
 
@@ -345,6 +352,7 @@ mod tests {
             BadForRange => "BadForRange",
             BadField { .. } => "BadField",
             BadItem => "BadItem",
+            Internal(_) => "Internal",
         }
     }
 
@@ -464,7 +472,8 @@ mod tests {
         assert!(variants.len() >= 30, "{variants:?}");
         let cases = ui_cases();
         let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-        for v in &variants {
+        // No input reaches an internal error (that would be the bug it reports).
+        for v in variants.iter().filter(|v| **v != "Internal") {
             assert!(
                 cases.iter().any(|(p, _)| variant(p) == *v),
                 "`Problem::{v}` has no trybuild case: add one under tests/ui/ and to ui_cases"

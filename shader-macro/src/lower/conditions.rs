@@ -31,25 +31,12 @@
 use proc_macro2::{Span, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
-use super::{key, reads, Emitter, Level};
-use crate::ast::{Block, CmpOp, Expr, ExprKind, LogicOp, UnOp, VarId};
+use super::cse::{key, reads};
+use super::emitter::internal_error;
+use super::{Emitter, Level};
+use crate::ast::{Block, CmpOp, Expr, ExprKind, LogicOp, Ty, UnOp, VarId};
 
 impl Emitter<'_> {
-    /// A uniform comparison: a plain `bool`.
-    pub(crate) fn compare(&mut self, op: CmpOp, l: &Expr, r: &Expr) -> TokenStream {
-        let a = self.expr(l).tokens;
-        let b = self.expr(r).tokens;
-        let sym = match op {
-            CmpOp::Lt => quote!(<),
-            CmpOp::Le => quote!(<=),
-            CmpOp::Gt => quote!(>),
-            CmpOp::Ge => quote!(>=),
-            CmpOp::Eq => quote!(==),
-            CmpOp::Ne => quote!(!=),
-        };
-        quote!((#a #sym #b))
-    }
-
     /// The mask of a varying condition at `level`, with its polarity and its decision.
     ///
     /// Tracking the polarity keeps `1 - x` out of the common cases (`a < b` is the
@@ -91,9 +78,7 @@ impl Emitter<'_> {
                     CmpOp::Le | CmpOp::Gt => (a, b),
                     // Rejected by the uniformity analysis.
                     CmpOp::Eq | CmpOp::Ne => {
-                        let m = quote!(::core::compile_error!(
-                            "shader!: internal error: varying equality"
-                        ));
+                        let m = internal_error("varying equality", e.span);
                         return Mask {
                             truth: m.clone(),
                             m,
@@ -226,9 +211,7 @@ impl Emitter<'_> {
                 need_projection = true;
                 quote!(#projected)
             } else {
-                quote!(::core::compile_error!(
-                    "shader!: internal error: a carrier variable merged under a plain mask"
-                ))
+                internal_error("a carrier variable merged under a plain mask", id.span())
             };
             let other = match else_prefix {
                 Some(p) => {
@@ -251,6 +234,24 @@ impl Emitter<'_> {
             out.pre = quote!(let #projected = <#d as #rt::Differential<S>>::value(&#m););
         }
         out
+    }
+
+    /// `select(mask, then, else)` for a value of type `ty` at `level`.
+    pub(crate) fn select(
+        &self,
+        ty: Ty,
+        level: Level,
+        m: &TokenStream,
+        a: &TokenStream,
+        b: &TokenStream,
+    ) -> TokenStream {
+        let rt = &self.rt;
+        let t = self.scalar(level);
+        match ty {
+            Ty::Color => quote!(#rt::Color::select(&#m, &#a, &#b)),
+            Ty::Vec3 => quote!(#rt::Vec3::select(&#m, &#a, &#b)),
+            _ => quote!(<#t as #rt::Scalar>::select(&#m, &#a, &#b)),
+        }
     }
 }
 

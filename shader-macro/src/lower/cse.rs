@@ -22,7 +22,7 @@
 
 use proc_macro2::Ident;
 
-use crate::ast::VarId;
+use crate::ast::{Expr, ExprKind, VarId};
 
 struct Entry {
     key: String,
@@ -83,6 +83,44 @@ impl Cse {
         for s in &mut self.scopes {
             s.retain(|e| !e.reads.contains(&var));
         }
+    }
+}
+
+/// The variables an expression reads.
+pub fn reads(e: &Expr) -> Vec<VarId> {
+    let mut v = Vec::new();
+    e.walk(&mut |n| {
+        if let ExprKind::Var(x) = n.kind {
+            v.push(x);
+        }
+    });
+    v
+}
+
+/// A structural key of an expression: equal keys compute equal values.
+pub fn key(e: &Expr) -> String {
+    let kids = || {
+        e.children()
+            .iter()
+            .map(|c| key(c))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    match &e.kind {
+        ExprKind::Float(x) => format!("f{}", x.to_bits()),
+        ExprKind::Int(x) => format!("i{x}"),
+        ExprKind::Bool(b) => format!("b{b}"),
+        ExprKind::Str(s) => format!("{s:?}"),
+        ExprKind::Var(v) => format!("v{v}"),
+        ExprKind::Param(p) => format!("p{p}"),
+        ExprKind::Global(g) => format!("g{g:?}"),
+        ExprKind::Unary(op, _) => format!("{op:?}({})", kids()),
+        ExprKind::Binary(op, _, _) => format!("{op:?}({})", kids()),
+        ExprKind::Cmp(op, _, _) => format!("{op:?}({})", kids()),
+        ExprKind::Logic(op, _, _) => format!("{op:?}({})", kids()),
+        ExprKind::Field(_, i) => format!("F{i}({})", kids()),
+        ExprKind::Call(b, _) => format!("{}({})", b.name(), kids()),
+        ExprKind::Convert(_) => format!("C{:?}({})", e.ty, kids()),
     }
 }
 
