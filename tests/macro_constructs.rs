@@ -5,6 +5,7 @@
 
 use affine_shaders::prelude::*;
 use affine_shaders::shaders_stdlib::{ambient, diffuse};
+use test_rng::{Random, XorShift64Star};
 
 shader! {
     /// A helper: inlined at each call, generic over the scalar.
@@ -91,16 +92,6 @@ fn by_hand(sh: &Constructs, g: &Globals<f32>, lights: &Lights) -> Shaded<f32> {
     }
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 fn channels<S: Clone>(s: &Shaded<S>) -> [S; 6] {
     [
         s.ci.r.clone(),
@@ -116,7 +107,7 @@ fn channels<S: Clone>(s: &Shaded<S>) -> [S; 6] {
 fn f32_equals_the_hand_written_function() {
     let lights = Lights::default();
     let plane = Plane::default();
-    let mut rng = Rng(99);
+    let mut rng = XorShift64Star::new(99);
     for sh in [
         Constructs::default(),
         Constructs {
@@ -126,7 +117,7 @@ fn f32_equals_the_hand_written_function() {
         },
     ] {
         for _ in 0..3000 {
-            let (u, v) = (rng.next() as f32, rng.next() as f32);
+            let (u, v) = (rng.next_f64() as f32, rng.next_f64() as f32);
             let got = shade(&sh, &plane, u, v, 1e-3, 1e-3, &lights);
             let g = plane.globals(&u, &v, 1e-3, 1e-3, Constructs::NEEDS.read);
             assert_eq!(got, by_hand(&sh, &g, &lights), "at ({u}, {v})");
@@ -139,12 +130,12 @@ fn interval_and_affine_enclose_point_samples() {
     let lights = Lights::default();
     let plane = Plane::default();
     let sh = Constructs::default();
-    let mut rng = Rng(2024);
+    let mut rng = XorShift64Star::new(2024);
     let (mut wi, mut wa) = (0.0, 0.0);
     for region in 0..200 {
-        let side = |r: &mut Rng| 1e-4 + r.next() * 0.05;
+        let side = |r: &mut XorShift64Star| 1e-4 + r.next_f64() * 0.05;
         let (w, h) = (side(&mut rng), side(&mut rng));
-        let (u0, v0) = (rng.next() * (1.0 - w), rng.next() * (1.0 - h));
+        let (u0, v0) = (rng.next_f64() * (1.0 - w), rng.next_f64() * (1.0 - h));
         let (u1, v1) = (u0 + w, v0 + h);
         let iv: Shaded<Interval> = shade(
             &sh,
@@ -169,7 +160,7 @@ fn interval_and_affine_enclose_point_samples() {
         wi += iv[0].width();
         wa += af[0].width();
         for _ in 0..64 {
-            let (u, v) = (u0 + rng.next() * w, v0 + rng.next() * h);
+            let (u, v) = (u0 + rng.next_f64() * w, v0 + rng.next_f64() * h);
             let p: Shaded<f64> = shade(&sh, &plane, u, v, 1e-3, 1e-3, &lights);
             for (c, x) in channels(&p).into_iter().enumerate() {
                 // Allow for the point sample's own f64 rounding.

@@ -546,6 +546,7 @@ mod tests {
 #[cfg(test)]
 pub(crate) mod oracle {
     use crate::Scalar;
+    use test_rng::{Random, XorShift64};
 
     /// Relative slack for the f64 reference's own rounding: the point
     /// evaluation is itself rounded (a few ulps over a chain), while the
@@ -569,16 +570,13 @@ pub(crate) mod oracle {
             }
         }
         out.push(ranges.iter().map(|&(lo, hi)| 0.5 * (lo + hi)).collect());
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = XorShift64::new(0x9e37_79b9_7f4a_7c15);
         for _ in 0..random {
             out.push(
                 ranges
                     .iter()
                     .map(|&(lo, hi)| {
-                        s ^= s << 13;
-                        s ^= s >> 7;
-                        s ^= s << 17;
-                        let t = (s >> 11) as f64 / (1u64 << 53) as f64;
+                        let t = rng.next_f64();
                         (lo + t * (hi - lo)).clamp(lo, hi)
                     })
                     .collect(),

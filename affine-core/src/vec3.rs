@@ -390,6 +390,7 @@ impl<S> From<Color<S>> for Vec3<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use test_rng::{Random, XorShift64};
 
     type V = Vec3<f64>;
 
@@ -408,13 +409,8 @@ mod tests {
     /// A deterministic spread of test vectors.
     fn samples() -> Vec<V> {
         let mut out = Vec::new();
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
-        };
+        let mut rng = XorShift64::new(0x2545_f491_4f6c_dd1d);
+        let mut next = || rng.next_f64() * 4.0 - 2.0;
         for _ in 0..200 {
             out.push(v(next(), next(), next()));
         }

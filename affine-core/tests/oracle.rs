@@ -20,36 +20,29 @@ mod ulps;
 use ulps::steps;
 
 use affine_core::{correct, Interval};
+use test_rng::{Random, XorShift64};
 
-/// The generator of `gen.py`.
-struct Rng(u64);
+/// The rest of `gen.py`'s draws over its generator, xorshift64 (its `next`,
+/// `unit` and `uni` are [`Random`]'s `next_u64`, `next_f64` and `range`; scaling
+/// by `2^-53` or dividing by `2^53` is the same exact operation).
+trait GenPy {
+    /// Random bits as an f64, drawn again until finite.
+    fn bits(&mut self) -> f64;
+    /// `2^-k` for `k` uniform in `lo..=hi`.
+    fn tiny(&mut self, lo: u64, hi: u64) -> f64;
+}
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        let mut x = self.0;
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        self.0 = x;
-        x
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 * f64::from_bits((1023 - 53) << 52)
-    }
-    fn uni(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
+impl GenPy for XorShift64 {
     fn bits(&mut self) -> f64 {
         loop {
-            let v = f64::from_bits(self.next());
+            let v = f64::from_bits(self.next_u64());
             if v.is_finite() {
                 return v;
             }
         }
     }
-    /// `2^-k` for `k` uniform in `lo..=hi`.
     fn tiny(&mut self, lo: u64, hi: u64) -> f64 {
-        let k = lo + self.next() % (hi - lo + 1);
+        let k = lo + self.next_u64() % (hi - lo + 1);
         if k <= 1022 {
             f64::from_bits((1023 - k) << 52)
         } else {
@@ -59,57 +52,57 @@ impl Rng {
 }
 
 /// The `i`-th input of `name` (`gen.py`'s `inputs`).
-fn input(name: &str, i: usize, r: &mut Rng) -> (f64, f64) {
+fn input(name: &str, i: usize, r: &mut XorShift64) -> (f64, f64) {
     use std::f64::consts::FRAC_PI_2;
     let c = i % 4;
     match name {
         "exp" => match c {
-            0 => (r.uni(-745.5, 709.9), 0.0),
+            0 => (r.range(-745.5, 709.9), 0.0),
             1 => (r.bits(), 0.0),
-            2 => (r.uni(-1.0, 1.0) * r.tiny(0, 60), 0.0),
-            _ => (r.uni(-20.0, 20.0), 0.0),
+            2 => (r.range(-1.0, 1.0) * r.tiny(0, 60), 0.0),
+            _ => (r.range(-20.0, 20.0), 0.0),
         },
         "ln" | "log2" | "log10" => match c {
             0 => (r.bits().abs(), 0.0),
-            1 => (1.0 + r.uni(-1.0, 1.0) * r.tiny(1, 52), 0.0),
-            2 => (r.uni(0.0, 100.0), 0.0),
-            _ => (r.uni(0.0, 1.0) * r.tiny(0, 1000), 0.0),
+            1 => (1.0 + r.range(-1.0, 1.0) * r.tiny(1, 52), 0.0),
+            2 => (r.range(0.0, 100.0), 0.0),
+            _ => (r.range(0.0, 1.0) * r.tiny(0, 1000), 0.0),
         },
         "sin" | "cos" | "tan" => match c {
             0 => (r.bits(), 0.0),
-            1 => (r.uni(-1e4, 1e4), 0.0),
+            1 => (r.range(-1e4, 1e4), 0.0),
             2 => {
-                let k = (r.next() % 2001) as f64 - 1000.0;
-                (k * FRAC_PI_2 + r.uni(-1.0, 1.0) * r.tiny(20, 60), 0.0)
+                let k = (r.next_u64() % 2001) as f64 - 1000.0;
+                (k * FRAC_PI_2 + r.range(-1.0, 1.0) * r.tiny(20, 60), 0.0)
             }
-            _ => (r.uni(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
+            _ => (r.range(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
         },
         "asin" | "acos" => match c {
-            0 => (r.uni(-1.0, 1.0), 0.0),
-            1 => (1.0 - r.unit() * r.tiny(0, 52), 0.0),
-            2 => (-1.0 + r.unit() * r.tiny(0, 52), 0.0),
-            _ => (r.uni(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
+            0 => (r.range(-1.0, 1.0), 0.0),
+            1 => (1.0 - r.next_f64() * r.tiny(0, 52), 0.0),
+            2 => (-1.0 + r.next_f64() * r.tiny(0, 52), 0.0),
+            _ => (r.range(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
         },
         "atan" => match c {
             0 => (r.bits(), 0.0),
-            1 => (r.uni(-10.0, 10.0), 0.0),
-            2 => (r.uni(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
-            _ => (r.uni(-1e17, 1e17), 0.0),
+            1 => (r.range(-10.0, 10.0), 0.0),
+            2 => (r.range(-1.0, 1.0) * r.tiny(0, 1000), 0.0),
+            _ => (r.range(-1e17, 1e17), 0.0),
         },
         "atan2" => match c {
             0 => (r.bits(), r.bits()),
-            1 => (r.uni(-10.0, 10.0), r.uni(-10.0, 10.0)),
-            2 => (r.uni(-1.0, 1.0) * r.tiny(0, 60), r.uni(-1.0, 1.0)),
-            _ => (r.uni(-1.0, 1.0), r.uni(-1.0, 1.0) * r.tiny(0, 60)),
+            1 => (r.range(-10.0, 10.0), r.range(-10.0, 10.0)),
+            2 => (r.range(-1.0, 1.0) * r.tiny(0, 60), r.range(-1.0, 1.0)),
+            _ => (r.range(-1.0, 1.0), r.range(-1.0, 1.0) * r.tiny(0, 60)),
         },
         "pow" => match c {
-            0 => (r.uni(0.0, 10.0), r.uni(-50.0, 50.0)),
+            0 => (r.range(0.0, 10.0), r.range(-50.0, 50.0)),
             1 => (
-                1.0 + r.uni(-1.0, 1.0) * r.tiny(10, 40),
-                r.uni(-1.0, 1.0) / r.tiny(20, 40),
+                1.0 + r.range(-1.0, 1.0) * r.tiny(10, 40),
+                r.range(-1.0, 1.0) / r.tiny(20, 40),
             ),
-            2 => (r.uni(-10.0, -0.01), (r.next() % 41) as f64 - 20.0),
-            _ => (r.bits().abs(), r.uni(-2.0, 2.0)),
+            2 => (r.range(-10.0, -0.01), (r.next_u64() % 41) as f64 - 20.0),
+            _ => (r.bits().abs(), r.range(-2.0, 2.0)),
         },
         _ => unreachable!("{name}"),
     }
@@ -151,7 +144,7 @@ fn correctly_rounded_and_within_one_float_against_mpmath() {
         let (hname, count) = header.split_once(' ').expect("name count");
         assert_eq!(hname, *name, "functions out of order");
         let count: usize = count.parse().unwrap();
-        let mut r = Rng(0x9E37_79B9_7F4A_7C15 ^ (fi as u64 + 1));
+        let mut r = XorShift64::new(0x9E37_79B9_7F4A_7C15 ^ (fi as u64 + 1));
         let (mut ok, mut tight, mut one) = (0, 0, 0);
         for i in 0..count {
             let (x, y) = input(name, i, &mut r);

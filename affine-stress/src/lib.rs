@@ -36,6 +36,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use affine_core::{Affine, Deriv, Grad, Interval, Raa};
 use expr::{affine_assignments, contains_samples, raa_assignments, Expr};
 use ops::{BINARY, TERNARY, UNARY};
+use test_rng::{Random, SplitMix64};
 
 /// Deepest tree [`decode`] builds.
 pub const MAX_DEPTH: usize = 7;
@@ -297,32 +298,6 @@ pub fn check(input: &Input) -> Result<usize, Violation> {
     Ok(misses)
 }
 
-/// A small seeded generator (SplitMix64) for the byte strings of [`run`].
-#[derive(Clone, Debug)]
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// Fill `buf` with random bytes.
-    pub fn fill(&mut self, buf: &mut [u8]) {
-        for chunk in buf.chunks_mut(8) {
-            let v = self.next_u64().to_le_bytes();
-            chunk.copy_from_slice(&v[..chunk.len()]);
-        }
-    }
-}
-
 /// What a [`run`] did.
 #[derive(Debug, Default)]
 pub struct Report {
@@ -341,8 +316,8 @@ pub struct Report {
 
 /// Run `executions` cases from the seeded generator on `threads` threads
 /// (case `k` of the run is the same whatever the thread count: its bytes
-/// come from `Rng::new(seed ^ k)`), returning the counts and the first
-/// violations.
+/// come from a `test_rng::SplitMix64` seeded with `seed` and `k`), returning
+/// the counts and the first violations.
 pub fn run(executions: u64, seed: u64, threads: usize) -> Report {
     let threads = threads.max(1) as u64;
     let parts: Vec<Report> = std::thread::scope(|s| {
@@ -353,7 +328,7 @@ pub fn run(executions: u64, seed: u64, threads: usize) -> Report {
                     let mut buf = Vec::with_capacity(160);
                     let mut k = t;
                     while k < executions {
-                        let mut rng = Rng::new(seed ^ k.wrapping_mul(0xa076_1d64_78bd_642f));
+                        let mut rng = SplitMix64::new(seed ^ k.wrapping_mul(0xa076_1d64_78bd_642f));
                         let len = 8 + (rng.next_u64() % 120) as usize;
                         buf.resize(len, 0);
                         rng.fill(&mut buf);

@@ -16,15 +16,11 @@ use affine_core::{Interval, Vec3};
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use noise::{NoiseFn, Perlin};
 use shaders_stdlib::noise::Noise;
+use test_rng::{Random, XorShift64};
 
 fn points() -> Vec<[f64; 3]> {
-    let mut s = 0x2545F4914F6CDD1Du64;
-    let mut r = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 128.0 - 64.0
-    };
+    let mut rng = XorShift64::new(0x2545F4914F6CDD1D);
+    let mut r = || rng.next_f64() * 128.0 - 64.0;
     (0..1024).map(|_| [r(), r(), r()]).collect()
 }
 

@@ -37,7 +37,7 @@ fn filterstep_is_a_ramp_of_the_footprint_and_sound_on_ranges() {
         1.0
     );
     // Ranges: x = a u + b v over boxes, as Deriv carriers over intervals and affine forms.
-    let mut rng = Rng::new(5);
+    let mut rng = XorShift64Star::new(5);
     for _ in 0..300 {
         let (a, b) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
         let (u0, v0) = (rng.range(0.0, 1.0), rng.range(0.0, 1.0));
@@ -117,7 +117,7 @@ fn transforms_are_exact_linear_maps_and_identity_where_spaces_coincide() {
         assert_eq!(q.x.bounds(), pa.x.bounds());
         assert_eq!(q.x.len(), pa.x.len());
     }
-    let mut rng = Rng::new(9);
+    let mut rng = XorShift64Star::new(9);
     for _ in 0..200 {
         let lo = [
             rng.range(-2.0, 2.0),
@@ -208,7 +208,7 @@ fn fresnel_matches_the_normal_incidence_value_and_is_sound() {
     // Total internal reflection: Kr = 1.
     let ig = Vec3::new(0.9f64, 0.0, -0.1);
     assert!((fresnel(&ig, &n, &1.5) - 1.0).abs() < 1e-12);
-    let mut rng = Rng::new(21);
+    let mut rng = XorShift64Star::new(21);
     for _ in 0..300 {
         let c = [
             rng.range(-1.0, 1.0),
@@ -300,9 +300,9 @@ fn noise_names_lower_to_the_noise_module() {
         }
     }
     let lights = Lights::default();
-    let mut rng = Rng::new(77);
+    let mut rng = XorShift64Star::new(77);
     for _ in 0..200 {
-        let (u, v) = (rng.next() as f32, rng.next() as f32);
+        let (u, v) = (rng.next_f64() as f32, rng.next_f64() as f32);
         let got = shade(&Nz, &Plane::default(), u, v, DU, DV, &lights);
         let p = Vec3::new(u, v, 0.0);
         assert_eq!(got.ci.r, f32::noise3(&p));

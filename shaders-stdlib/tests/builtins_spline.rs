@@ -3,7 +3,7 @@
 //! across knots, over the whole range, for floats and colours.
 
 mod common;
-use common::Rng;
+use common::{Random, XorShift64Star};
 use shaders_stdlib::builtins::spline::{spline, spline_color, Basis};
 use shaders_stdlib::{Affine, Color, Interval, Scalar};
 
@@ -46,8 +46,10 @@ fn reference(basis: Basis, x: f64, k: &[f64]) -> f64 {
 }
 
 /// Deterministic pseudo-random numbers.
-fn knots(rng: &mut Rng, n: usize) -> Vec<f32> {
-    (0..n).map(|_| (rng.next() * 4.0 - 2.0) as f32).collect()
+fn knots(rng: &mut XorShift64Star, n: usize) -> Vec<f32> {
+    (0..n)
+        .map(|_| (rng.next_f64() * 4.0 - 2.0) as f32)
+        .collect()
 }
 
 fn bases_and_counts() -> Vec<(Basis, usize)> {
@@ -63,7 +65,7 @@ fn bases_and_counts() -> Vec<(Basis, usize)> {
 
 #[test]
 fn points_follow_the_renderman_definition() {
-    let mut rng = Rng::new(3);
+    let mut rng = XorShift64Star::new(3);
     for (basis, n) in bases_and_counts() {
         let k32 = knots(&mut rng, n);
         let k: Vec<f64> = k32.iter().map(|&x| x as f64).collect();
@@ -117,7 +119,7 @@ fn check_range(basis: Basis, k32: &[f32], lo: f64, hi: f64) {
 
 #[test]
 fn ranges_inside_a_segment_across_knots_and_everywhere_are_enclosed() {
-    let mut rng = Rng::new(17);
+    let mut rng = XorShift64Star::new(17);
     for (basis, n) in bases_and_counts() {
         let k = knots(&mut rng, n);
         let nseg = basis.segments(n) as f64;
@@ -133,8 +135,8 @@ fn ranges_inside_a_segment_across_knots_and_everywhere_are_enclosed() {
             check_range(basis, &k, lo, hi);
         }
         for _ in 0..60 {
-            let a = rng.next() * 1.2 - 0.1;
-            let w = 10f64.powf(-4.0 + 3.5 * rng.next());
+            let a = rng.next_f64() * 1.2 - 0.1;
+            let w = 10f64.powf(-4.0 + 3.5 * rng.next_f64());
             check_range(basis, &k, a, a + w);
         }
     }
@@ -170,10 +172,16 @@ fn affine_splines_stay_correlated_with_their_input_inside_a_segment() {
 
 #[test]
 fn colour_splines_match_per_channel_splines_and_are_enclosed() {
-    let mut rng = Rng::new(29);
+    let mut rng = XorShift64Star::new(29);
     let n = 13;
     let kc: Vec<Color<f32>> = (0..n)
-        .map(|_| Color::new(rng.next() as f32, rng.next() as f32, rng.next() as f32))
+        .map(|_| {
+            Color::new(
+                rng.next_f64() as f32,
+                rng.next_f64() as f32,
+                rng.next_f64() as f32,
+            )
+        })
         .collect();
     let ch = |f: fn(&Color<f32>) -> f32| -> Vec<f64> { kc.iter().map(|c| f(c) as f64).collect() };
     let (kr, kg, kb) = (ch(|c| c.r), ch(|c| c.g), ch(|c| c.b));
@@ -189,8 +197,8 @@ fn colour_splines_match_per_channel_splines_and_are_enclosed() {
         .map(|c| Color::new(c.r as f64, c.g as f64, c.b as f64))
         .collect();
     for _ in 0..80 {
-        let lo = rng.next();
-        let hi = (lo + 10f64.powf(-3.0 + 2.5 * rng.next())).min(1.0);
+        let lo = rng.next_f64();
+        let hi = (lo + 10f64.powf(-3.0 + 2.5 * rng.next_f64())).min(1.0);
         let iv = spline_color(Basis::CatmullRom, &Interval::new(lo, hi), &ki);
         let af = spline_color(Basis::CatmullRom, &Affine::from_range(lo, hi), &ka);
         for j in 0..=100 {

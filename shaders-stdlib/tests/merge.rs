@@ -65,7 +65,7 @@ fn measure<S: shaders_stdlib::Real>(
 ) -> Stats {
     let lights = Lights::default();
     let plane = Plane::default();
-    let mut rng = Rng::new(5);
+    let mut rng = XorShift64Star::new(5);
     let mut st = Stats {
         blend: 0.0,
         join: 0.0,

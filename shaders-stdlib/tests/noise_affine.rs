@@ -8,18 +8,8 @@ use affine_core::{Deriv, Grad, Interval, Scalar, Vec3};
 use shaders_stdlib::noise::affine::{fade_affine, snoise_affine, uncorrelated_radius, Method};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+// xorshift64: the generator the width table of `src/noise/affine.rs` was measured with.
+use test_rng::{Random, XorShift64 as Rng};
 
 const TOL: f64 = 1e-11;
 
@@ -122,7 +112,7 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
         c[k] = match class {
             0 | 1 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
             2 => i + rng.range(-0.8 * rk, 0.8 * rk),
-            _ => i + rng.next(),
+            _ => i + rng.next_f64(),
         };
         r[k] = rk;
     }
@@ -130,7 +120,7 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
 }
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let lats = [
         Lattice::<D>::PLAIN,
         Lattice::periodic([2.0; D]),
@@ -209,7 +199,7 @@ fn fade_affine_keeps_the_input_symbol() {
 
 #[test]
 fn vector_and_carriers_over_affine_are_sound() {
-    let mut rng = Rng(77);
+    let mut rng = Rng::new(77);
     for n in 0..300 {
         let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32);
         let inp = Input::new(&mut rng, c, r, 2);
@@ -295,7 +285,7 @@ fn measure_methods() {
         ("3-4 cells/axis, r = 1.2", 3, 1.2, 1.2),
         ("many cells, r = 4", 3, 4.0, 4.0),
     ];
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     println!("| box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |");
     println!("|---|---|---|---|---|---|---|");
     for (name, class, r0, r1) in rows {
@@ -352,7 +342,7 @@ fn measure_methods() {
 /// operations) against the interval gradient: total and free widths.
 #[test]
 fn affine_gradient_keeps_correlation() {
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for (class, r) in [(0u32, 1.0 / 512.0), (2, 1.0 / 512.0), (1, 0.05)] {
         let (mut w_aff, mut f_aff, mut w_iv) = (0.0, 0.0, 0.0);
         for _ in 0..200 {
@@ -409,7 +399,7 @@ fn eroded_magnitude_and_its_derivative() {
         let s = ph.sin();
         [s.clone() * th.cos(), s * th.sin(), ph.cos()]
     };
-    let mut rng = Rng(512);
+    let mut rng = Rng::new(512);
     for res in [512.0f64, 2048.0] {
         let du = 1.0 / res;
         let mut rows: Vec<[f64; 4]> = Vec::new();
@@ -452,7 +442,7 @@ fn eroded_magnitude_and_its_derivative() {
 /// inputs with more symbols than the term cap (condensation).
 #[test]
 fn stress_magnitudes_widths_and_many_symbols() {
-    let mut rng = Rng(4242);
+    let mut rng = Rng::new(4242);
     for n in 0..300 {
         let scale = [1e3, 1e6, 1e9, 1e12, -1e7][n % 5];
         let c: [f64; 3] = core::array::from_fn(|_| scale + rng.range(-50.0, 50.0));
@@ -501,7 +491,7 @@ fn bluemarble_turbulence_width() {
         }
         t
     }
-    let mut rng = Rng(777);
+    let mut rng = Rng::new(777);
     let du = 1.0 / 512.0;
     let (mut wp, mut wb) = (Vec::new(), Vec::new());
     for _ in 0..150 {

@@ -7,23 +7,13 @@ use shaders_stdlib::noise::fractal::{amplitude_sum, fbm3, turbulence3};
 use shaders_stdlib::noise::perlin::{raw_grad_point, raw_point};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+// xorshift64, the sequence these tests have always drawn (the same seeds, the same boxes).
+use test_rng::{Random, XorShift64};
 
 /// Sample the raw noise of dimension D densely: a fine grid over the first
 /// `cells` lattice cells (all hash configurations recur within 256) plus
 /// random points; returns max |n|.
-fn sampled_max<const D: usize>(n: usize, rng: &mut Rng) -> f64 {
+fn sampled_max<const D: usize>(n: usize, rng: &mut XorShift64) -> f64 {
     let mut m = 0.0f64;
     for _ in 0..n {
         let p: [f64; D] = core::array::from_fn(|_| rng.range(-300.0, 300.0));
@@ -36,7 +26,7 @@ fn sampled_max<const D: usize>(n: usize, rng: &mut Rng) -> f64 {
 
 #[test]
 fn the_proved_bound_holds_and_is_nearly_reached() {
-    let mut rng = Rng(0x9E3779B97F4A7C15);
+    let mut rng = XorShift64::new(0x9E3779B97F4A7C15);
     // 1-D: a dense grid over all 256 cells.
     let mut m1 = 0.0f64;
     for i in 0..256 * 200 {
@@ -114,7 +104,7 @@ fn the_proved_bound_holds_and_is_nearly_reached() {
 
 #[test]
 fn ranges_hold_on_f32_and_f64() {
-    let mut rng = Rng(7);
+    let mut rng = XorShift64::new(7);
     for _ in 0..100_000 {
         let p = Vec3::new(
             rng.range(-50.0, 50.0),
@@ -157,7 +147,7 @@ fn ranges_hold_on_f32_and_f64() {
 
 #[test]
 fn f32_matches_f64() {
-    let mut rng = Rng(11);
+    let mut rng = XorShift64::new(11);
     for _ in 0..20_000 {
         let p = Vec3::new(
             rng.range(-20.0, 20.0) as f32,
@@ -179,7 +169,7 @@ fn zero_at_lattice_points_and_continuous_across_borders() {
     }
     // Across a border x = k the values on both sides agree to O(eps), and so do
     // the gradients (the quintic fade makes the noise C2).
-    let mut rng = Rng(3);
+    let mut rng = XorShift64::new(3);
     for _ in 0..5000 {
         let k = (rng.range(-40.0, 40.0)).floor();
         let (y, z, w) = (
@@ -204,7 +194,7 @@ fn zero_at_lattice_points_and_continuous_across_borders() {
 
 #[test]
 fn pnoise_is_periodic() {
-    let mut rng = Rng(5);
+    let mut rng = XorShift64::new(5);
     for _ in 0..5000 {
         let p = Vec3::new(
             rng.range(-10.0, 10.0),
@@ -240,7 +230,7 @@ fn pnoise_is_periodic() {
 
 #[test]
 fn cellnoise_is_constant_per_cell_and_varies_between() {
-    let mut rng = Rng(9);
+    let mut rng = XorShift64::new(9);
     let mut distinct = std::collections::HashSet::new();
     for _ in 0..3000 {
         let i = [
@@ -251,9 +241,9 @@ fn cellnoise_is_constant_per_cell_and_varies_between() {
         let c0 = f64::cellnoise3(&Vec3::new(i[0], i[1], i[2]));
         for _ in 0..8 {
             let p = Vec3::new(
-                i[0] + rng.next() * 0.999,
-                i[1] + rng.next() * 0.999,
-                i[2] + rng.next() * 0.999,
+                i[0] + rng.next_f64() * 0.999,
+                i[1] + rng.next_f64() * 0.999,
+                i[2] + rng.next_f64() * 0.999,
             );
             assert_eq!(f64::cellnoise3(&p), c0);
             assert_eq!(f32::cellnoise3(&p.map(|x| *x as f32)) as f64, c0);
@@ -277,7 +267,7 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
 
 #[test]
 fn vector_noise_channels_are_decorrelated() {
-    let mut rng = Rng(13);
+    let mut rng = XorShift64::new(13);
     let (mut x, mut y, mut z) = (vec![], vec![], vec![]);
     for _ in 0..50_000 {
         let p = Vec3::new(
@@ -299,7 +289,7 @@ fn vector_noise_channels_are_decorrelated() {
 
 #[test]
 fn fractal_sums_stay_in_their_bounds() {
-    let mut rng = Rng(17);
+    let mut rng = XorShift64::new(17);
     let b = amplitude_sum(6, 0.5);
     for _ in 0..5000 {
         let p = Vec3::new(
@@ -324,7 +314,7 @@ fn fractal_sums_stay_in_their_bounds() {
 
 #[test]
 fn gradient_matches_finite_differences() {
-    let mut rng = Rng(19);
+    let mut rng = XorShift64::new(19);
     let h = 1e-6;
     for _ in 0..3000 {
         let p: [f64; 4] = core::array::from_fn(|_| rng.range(-20.0, 20.0));
@@ -349,7 +339,7 @@ fn gradient_matches_finite_differences() {
 
 #[test]
 fn deriv_and_grad_carriers_match_finite_differences() {
-    let mut rng = Rng(23);
+    let mut rng = XorShift64::new(23);
     for _ in 0..2000 {
         let (u, v) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
         // p(u, v) = (3u + v, u v, 2v - u): a point that moves with both parameters.

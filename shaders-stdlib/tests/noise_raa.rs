@@ -10,7 +10,7 @@ use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
 mod common;
 
-use common::Rng;
+use common::{Random, XorShift64Star};
 
 const TOL: f64 = 1e-11;
 
@@ -20,7 +20,7 @@ struct Input<const D: usize> {
 }
 
 impl<const D: usize> Input<D> {
-    fn new(rng: &mut Rng, c: [f64; D], r: [f64; D], with_err: bool) -> Self {
+    fn new(rng: &mut XorShift64Star, c: [f64; D], r: [f64; D], with_err: bool) -> Self {
         let x = core::array::from_fn(|k| {
             let (wu, wv) = (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
             let we = if with_err { rng.range(0.0, 0.3) } else { 0.0 };
@@ -44,7 +44,14 @@ impl<const D: usize> Input<D> {
 
     /// Every sampled point's value lies within `y`'s error term of `y` at the
     /// same slot values.
-    fn check(&self, y: &Raa, f: impl Fn(&[f64; D]) -> f64, rng: &mut Rng, n: usize, what: &str) {
+    fn check(
+        &self,
+        y: &Raa,
+        f: impl Fn(&[f64; D]) -> f64,
+        rng: &mut XorShift64Star,
+        n: usize,
+        what: &str,
+    ) {
         assert!(
             !y.bounds().lo().is_nan() && !y.bounds().hi().is_nan(),
             "{what}: NaN"
@@ -58,7 +65,7 @@ impl<const D: usize> Input<D> {
             } else {
                 (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0))
             };
-            let fr: [f64; D] = core::array::from_fn(|_| match rng.next() {
+            let fr: [f64; D] = core::array::from_fn(|_| match rng.next_f64() {
                 t if t < 0.25 => -1.0,
                 t if t < 0.5 => 1.0,
                 _ => rng.range(-1.0, 1.0),
@@ -78,7 +85,7 @@ impl<const D: usize> Input<D> {
 
 /// Box classes: inside a cell (Taylor-sized and wider), across one border,
 /// across many.
-fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) {
+fn class_box<const D: usize>(rng: &mut XorShift64Star, class: u32) -> ([f64; D], [f64; D]) {
     let mut c = [0.0; D];
     let mut r = [0.0; D];
     for k in 0..D {
@@ -90,9 +97,9 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
             _ => rng.range(0.6, 3.0),
         };
         c[k] = match class {
-            0 | 1 if rng.next() < 0.5 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
+            0 | 1 if rng.next_f64() < 0.5 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
             0..=2 => i + rng.range(-0.8 * rk, 0.8 * rk),
-            _ => i + rng.next(),
+            _ => i + rng.next_f64(),
         };
         r[k] = rk;
     }
@@ -100,7 +107,7 @@ fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) 
 }
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
-    let mut rng = Rng::new(seed);
+    let mut rng = XorShift64Star::new(seed);
     let lats = [
         Lattice::<D>::PLAIN,
         Lattice::periodic([2.0; D]),
@@ -201,7 +208,7 @@ fn measure<const D: usize>() {
     use shaders_stdlib::noise::raa::{snoise_cell_join, snoise_mean_value};
     use shaders_stdlib::noise::taylor::TAYLOR_ALONE;
     let lat = Lattice::<D>::PLAIN;
-    let mut rng = Rng::new(99);
+    let mut rng = XorShift64Star::new(99);
     for with_err in [false, true] {
         for r in [0.001, 0.003, 0.01, 0.02, 0.03, 0.05, 0.07, 0.09] {
             let mut rad = Vec::new();

@@ -5,18 +5,8 @@
 use affine_core::{Deriv, Grad, Interval, Vec3};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+// xorshift64, the sequence these tests have always drawn (the same seeds, the same boxes).
+use test_rng::{Random, XorShift64};
 
 /// f64 samples carry their own rounding (~1e-16); the enclosures are of the
 /// exact real noise.
@@ -24,31 +14,31 @@ const TOL: f64 = 1e-12;
 
 /// One axis of a random box: `kind` 0 = a point, 1 = inside one cell,
 /// 2 = across one border, 3 = many cells.
-fn axis(rng: &mut Rng, kind: u32) -> (f64, f64) {
+fn axis(rng: &mut XorShift64, kind: u32) -> (f64, f64) {
     let i = rng.range(-60.0, 60.0).floor();
     match kind {
         0 => {
-            let x = i + rng.next();
+            let x = i + rng.next_f64();
             (x, x)
         }
         1 => {
-            let a = rng.next();
-            let b = a + (1.0 - a) * rng.next().powi(2);
+            let a = rng.next_f64();
+            let b = a + (1.0 - a) * rng.next_f64().powi(2);
             (i + a, i + b)
         }
         2 => (i + rng.range(0.05, 0.999), i + 1.0 + rng.range(0.001, 0.95)),
         _ => {
-            let a = i + rng.next();
+            let a = i + rng.next_f64();
             (a, a + rng.range(1.1, 5.0))
         }
     }
 }
 
-fn random_box<const D: usize>(rng: &mut Rng, kind: Option<u32>) -> [(f64, f64); D] {
+fn random_box<const D: usize>(rng: &mut XorShift64, kind: Option<u32>) -> [(f64, f64); D] {
     core::array::from_fn(|_| {
-        let k = kind.unwrap_or_else(|| (rng.next() * 4.0) as u32);
+        let k = kind.unwrap_or_else(|| (rng.next_f64() * 4.0) as u32);
         // Mostly narrow boxes on "point" and "one cell" so the mean-value path runs.
-        if k == 1 && rng.next() < 0.5 {
+        if k == 1 && rng.next_f64() < 0.5 {
             let i = rng.range(-60.0, 60.0).floor();
             let a = rng.range(0.0, 0.99);
             return (i + a, i + a + rng.range(0.0, 0.01));
@@ -58,7 +48,7 @@ fn random_box<const D: usize>(rng: &mut Rng, kind: Option<u32>) -> [(f64, f64); 
 }
 
 /// Points inside the box: the corners, a grid, and random points.
-fn samples<const D: usize>(b: &[(f64, f64); D], rng: &mut Rng, n: usize) -> Vec<[f64; D]> {
+fn samples<const D: usize>(b: &[(f64, f64); D], rng: &mut XorShift64, n: usize) -> Vec<[f64; D]> {
     let mut out = Vec::new();
     for c in 0..(1usize << D) {
         out.push(core::array::from_fn(|k| {
@@ -87,7 +77,7 @@ fn samples<const D: usize>(b: &[(f64, f64); D], rng: &mut Rng, n: usize) -> Vec<
     }
     for _ in 0..n {
         out.push(core::array::from_fn(|k| {
-            b[k].0 + (b[k].1 - b[k].0) * rng.next()
+            b[k].0 + (b[k].1 - b[k].0) * rng.next_f64()
         }));
     }
     out
@@ -98,7 +88,7 @@ fn iv<const D: usize>(b: &[(f64, f64); D]) -> [Interval; D] {
 }
 
 fn check_sound<const D: usize>(seed: u64, boxes: usize) {
-    let mut rng = Rng(seed);
+    let mut rng = XorShift64::new(seed);
     let lattices = [
         Lattice::<D>::PLAIN,
         Lattice::shifted([89; D]),
@@ -157,7 +147,7 @@ fn sound_4d() {
 
 #[test]
 fn point_intervals_are_tight_and_wide_boxes_get_the_full_range() {
-    let mut rng = Rng(31);
+    let mut rng = XorShift64::new(31);
     for _ in 0..2000 {
         let p = Vec3::new(
             rng.range(-9.0, 9.0),
@@ -188,7 +178,7 @@ fn point_intervals_are_tight_and_wide_boxes_get_the_full_range() {
 
 #[test]
 fn vector_noise_over_boxes_is_sound() {
-    let mut rng = Rng(37);
+    let mut rng = XorShift64::new(37);
     for n in 0..800 {
         let b = random_box::<3>(&mut rng, Some((n % 4) as u32));
         let e = Interval::vnoise3(&Vec3::new(
@@ -207,7 +197,7 @@ fn vector_noise_over_boxes_is_sound() {
 
 #[test]
 fn derivative_carriers_over_intervals_are_sound() {
-    let mut rng = Rng(41);
+    let mut rng = XorShift64::new(41);
     for _ in 0..400 {
         let (u0, v0) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
         let (hu, hv) = (rng.range(0.0, 0.05), rng.range(0.0, 0.05));
@@ -240,7 +230,7 @@ fn derivative_carriers_over_intervals_are_sound() {
         };
         let nd = Deriv::<Interval>::snoise3(&pd);
         for _ in 0..40 {
-            let (uu, vv) = (u0 + hu * rng.next(), v0 + hv * rng.next());
+            let (uu, vv) = (u0 + hu * rng.next_f64(), v0 + hv * rng.next_f64());
             let p = pt(uu, vv);
             let val = f64::snoise_on(&p, &Lattice::PLAIN);
             assert!(ng.f.lo() - TOL <= val && val <= ng.f.hi() + TOL);

@@ -66,9 +66,9 @@ fn f32_equals_the_hand_written_shader() {
         frequency: 7.0,
         ..Screen::default()
     };
-    let mut rng = Rng::new(7);
+    let mut rng = XorShift64Star::new(7);
     for _ in 0..2000 {
-        let (u, v) = (rng.next() as f32, rng.next() as f32);
+        let (u, v) = (rng.next_f64() as f32, rng.next_f64() as f32);
         let got = shade(&sh, &plane, u, v, DU, DV, &lights);
         let g = plane.globals(&u, &v, DU, DV, Screen::NEEDS.read);
         let mut input = ShadeInput::new(g, &lights);

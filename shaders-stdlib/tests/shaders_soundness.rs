@@ -6,13 +6,13 @@
 //! median affine / interval width ratio per shader.
 
 mod common;
-use common::Rng;
+use common::{Random, XorShift64Star};
 use shaders_stdlib::shaders::{registry, Entry};
 use shaders_stdlib::{
     shade_input, Affine, Color, Interval, Lights, Plane, Scalar, Shaded, Sphere, Surface,
 };
 
-/// xorshift64*: deterministic, so failures reproduce.
+/// The derivative step: one texel of a 512 x 512 bake.
 const DU: f32 = 1.0 / 512.0;
 
 fn six<S: Clone>(s: &Shaded<S>) -> [S; 6] {
@@ -39,10 +39,10 @@ fn check<Su: Surface>(e: &Entry, plane: &Su, sides: Sides, regions: usize, point
     let sh = (e.make)();
     let needs = sh.needs();
     let lights = Lights::default();
-    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15 ^ e.name.len() as u64);
+    let mut rng = XorShift64Star::new(0x9e37_79b9_7f4a_7c15 ^ e.name.len() as u64);
     let mut ratios = Vec::new();
     for k in 0..regions {
-        let side = |rng: &mut Rng| match sides {
+        let side = |rng: &mut XorShift64Star| match sides {
             Sides::Random => 10f64.powf(rng.range(-4.0, 0.25f64.log10())),
             Sides::Texel => 1.0 / 512.0,
         };

@@ -165,6 +165,7 @@ pub(crate) fn sqrt_lh(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use test_rng::{Random, XorShift64};
 
     #[test]
     fn exact_results_are_not_widened() {
@@ -217,12 +218,9 @@ mod tests {
             f64::INFINITY,
             f64::NEG_INFINITY,
         ];
-        let mut r = 0x9E37_79B9_7F4A_7C15u64;
+        let mut r = XorShift64::new(0x9E37_79B9_7F4A_7C15);
         for _ in 0..10_000 {
-            r ^= r << 13;
-            r ^= r >> 7;
-            r ^= r << 17;
-            let v = f64::from_bits(r);
+            let v = f64::from_bits(r.next_u64());
             if !v.is_nan() {
                 vals.push(v);
             }

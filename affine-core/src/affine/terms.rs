@@ -505,6 +505,7 @@ pub(crate) fn clone_into(slot: &mut MaybeUninit<Affine>, x: &Affine) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use test_rng::{Random, XorShift64};
 
     fn syms(n: usize) -> Vec<Symbol> {
         (0..n).map(|_| fresh_symbol()).collect()
@@ -533,13 +534,8 @@ mod tests {
         // Against a sort: the kept terms are the `keep` largest magnitudes (ties
         // go by position, first ones removed), in symbol order, and the removed
         // bound is at least their exact sum. Small value sets make ties common.
-        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rng = XorShift64::new(0x9E37_79B9_7F4A_7C15);
+        let mut next = || rng.next_u64();
         for round in 0..3000 {
             let m = 2 + (next() % 32) as usize;
             let keep = m - 1 - (round % 4).min(m - 1);

@@ -16,6 +16,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use super::arith::{add, scale};
 use super::{Affine, Symbol};
 use crate::Interval;
+use test_rng::{Random, XorShift64Star};
 
 /// Ranges that stress the approximations: zeros of both signs, poles, domain
 /// edges, +-1, multiples of pi/2, integers, huge and tiny magnitudes, widths
@@ -301,26 +302,24 @@ pub(crate) fn hand_mul(a: Interval, b: Interval) -> Interval {
     )
 }
 
-/// A small deterministic generator (xorshift64*).
-pub(crate) struct Rng(u64);
+/// The unit tests' generator: xorshift64* started at the seed times
+/// `0x9E37_79B9_7F4A_7C15`, made odd; with the draws of affine inputs.
+pub(crate) struct Rng(XorShift64Star);
 
 impl Rng {
     pub(crate) fn new(seed: u64) -> Rng {
-        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+        Rng(XorShift64Star::new(
+            seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
+        ))
     }
 
     pub(crate) fn next(&mut self) -> u64 {
-        let mut x = self.0;
-        x ^= x >> 12;
-        x ^= x << 25;
-        x ^= x >> 27;
-        self.0 = x;
-        x.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        self.0.next_u64()
     }
 
     /// Uniform in `[lo, hi]`.
     pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
+        let u = self.0.next_f64();
         let v = lo + (hi - lo) * u;
         if v.is_finite() {
             v.clamp(lo, hi)

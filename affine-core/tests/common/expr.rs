@@ -10,6 +10,7 @@ use super::cases::{at, Case, Tolerance};
 use super::ops::{Bin, Tern, Un};
 use affine_core::affine::Symbol;
 use affine_core::{Affine, Decoration, Interval, Raa, Scalar};
+use test_rng::{Random, XorShift64};
 
 /// An expression in two variables `x` and `y`.
 #[derive(Clone, Debug, PartialEq)]
@@ -163,7 +164,7 @@ pub fn affine_assignments(
         return Ok(0);
     }
     let (sx, sy) = (only_symbol(&ax), only_symbol(&ay));
-    let mut state = seed | 1;
+    let mut rng = XorShift64::new(seed | 1);
     let mut oracle_misses = 0;
     for _ in 0..n {
         // A random point of the box, and the symbol values that give it: the
@@ -171,8 +172,8 @@ pub fn affine_assignments(
         // the f64 point is exactly the one the symbols stand for, up to one
         // rounding of the symbol (subnormal or tiny ranges would otherwise
         // see a large relative error in the point).
-        let px = at(x.0, x.1, (uniform(&mut state) + 1.0) / 2.0);
-        let py = at(y.0, y.1, (uniform(&mut state) + 1.0) / 2.0);
+        let px = at(x.0, x.1, rng.next_f64());
+        let py = at(y.0, y.1, rng.next_f64());
         let (ex, ey) = (symbol_value(&ax, px), symbol_value(&ay, py));
         let Some(want) = e.eval_point(&px, &py).filter(|w: &f64| w.is_finite()) else {
             continue;
@@ -220,11 +221,11 @@ pub fn raa_assignments(
             ((p - a.center()) / c).clamp(-1.0, 1.0)
         }
     };
-    let mut state = seed | 1;
+    let mut rng = XorShift64::new(seed | 1);
     let mut oracle_misses = 0;
     for _ in 0..n {
-        let px = at(x.0, x.1, (uniform(&mut state) + 1.0) / 2.0);
-        let py = at(y.0, y.1, (uniform(&mut state) + 1.0) / 2.0);
+        let px = at(x.0, x.1, rng.next_f64());
+        let py = at(y.0, y.1, rng.next_f64());
         let (eu, ev) = (slot(&ax, ax.coeff_u(), px), slot(&ay, ay.coeff_v(), py));
         let Some(want) = e.eval_point(&px, &py).filter(|w: &f64| w.is_finite()) else {
             continue;
@@ -280,12 +281,4 @@ fn symbol_value(a: &Affine, p: f64) -> f64 {
 
 fn only_symbol(a: &Affine) -> Option<Symbol> {
     a.terms().first().map(|(s, _)| *s)
-}
-
-/// A uniform value in `[-1, 1]` from a xorshift state (never 0).
-pub fn uniform(state: &mut u64) -> f64 {
-    *state ^= *state << 13;
-    *state ^= *state >> 7;
-    *state ^= *state << 17;
-    (*state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
 }

@@ -3,11 +3,12 @@
 
 use proc_macro2::TokenStream;
 
-use super::harness::{fuzz_factor, Rng, Tally};
+use super::harness::{fuzz_factor, Tally};
+use test_rng::{Random, SplitMix64};
 
 /// A random shader from a small grammar of the language, with mistakes mixed in.
 struct Grammar<'a> {
-    rng: &'a mut Rng,
+    rng: &'a mut SplitMix64,
     vars: Vec<String>,
 }
 
@@ -267,7 +268,7 @@ impl Grammar<'_> {
 
 #[test]
 fn robustness_random_shaders_from_the_grammar() {
-    let mut rng = Rng(0x6a3d);
+    let mut rng = SplitMix64::new(0x6a3d);
     let mut t = Tally::default();
     for i in 0..1500 * fuzz_factor() {
         let src = Grammar {

@@ -1,37 +1,11 @@
-//! What every robustness test shares: the random source, token-tree edits, the
-//! stdlib's shaders lexed from their sources, and the checks on an expansion.
+//! What every robustness test shares: token-tree edits, the stdlib's shaders
+//! lexed from their sources, and the checks on an expansion (the random source
+//! is `test_rng`'s SplitMix64).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use proc_macro2::{Delimiter, Group, Span, TokenStream, TokenTree};
 use quote::quote;
-
-/// SplitMix64: a small deterministic random source.
-pub(super) struct Rng(pub(super) u64);
-
-impl Rng {
-    pub(super) fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `0..n` (`n > 0`).
-    pub(super) fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-
-    /// True with probability `1 / n`.
-    pub(super) fn one_in(&mut self, n: usize) -> bool {
-        self.below(n) == 0
-    }
-
-    pub(super) fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
-        &xs[self.below(xs.len())]
-    }
-}
 
 /// The multiplier of the random cases (`SHADER_MACRO_FUZZ`, default 1).
 pub(super) fn fuzz_factor() -> usize {

@@ -18,8 +18,9 @@
 //! (`cargo test -p shader-macro --release robustness -- --nocapture` prints the counts).
 //! Spans are read through proc-macro2's `span-locations` (a dev-dependency feature).
 //!
-//! The files: [`harness`] (the random source, token-tree edits, the stdlib's
-//! shaders lexed, and the [`harness::Tally`] that expands and checks each input),
+//! The files: [`harness`] (token-tree edits, the stdlib's shaders lexed, and the
+//! [`harness::Tally`] that expands and checks each input; the random source is
+//! `test_rng::SplitMix64`),
 //! [`mutations`] (the stdlib shaders cut, with a token deleted, a group unwrapped,
 //! siblings swapped), [`soup`] (random token soup and single-token substitutions),
 //! [`grammar`] (random shaders with mistakes), [`typed`] (random well-typed shaders)

@@ -3,7 +3,8 @@
 
 use proc_macro2::{Group, Literal, TokenStream, TokenTree};
 
-use super::harness::{edited, fuzz_factor, regroup, size, stdlib_shaders, Rng, Tally};
+use super::harness::{edited, fuzz_factor, regroup, size, stdlib_shaders, Tally};
+use test_rng::{Random, SplitMix64};
 
 /// Leaves and groups to build soup from, lexed once so that each has a real span.
 struct Vocabulary {
@@ -51,14 +52,14 @@ impl Vocabulary {
     }
 
     /// A random leaf; now and then a fresh literal re-spanned to a vocabulary token.
-    fn leaf(&self, rng: &mut Rng) -> TokenTree {
+    fn leaf(&self, rng: &mut SplitMix64) -> TokenTree {
         let t = rng.pick(&self.leaves).clone();
         if rng.one_in(8) {
-            let x = f64::from_bits(rng.next());
+            let x = f64::from_bits(rng.next_u64());
             let mut l = if x.is_finite() {
                 Literal::f64_unsuffixed(x)
             } else {
-                Literal::i64_unsuffixed(rng.next() as i64)
+                Literal::i64_unsuffixed(rng.next_u64() as i64)
             };
             l.set_span(t.span());
             return TokenTree::Literal(l);
@@ -67,7 +68,7 @@ impl Vocabulary {
     }
 
     /// Random token soup of about `len` trees, nested at most `depth` deep.
-    fn soup(&self, rng: &mut Rng, len: usize, depth: u32) -> TokenStream {
+    fn soup(&self, rng: &mut SplitMix64, len: usize, depth: u32) -> TokenStream {
         let mut out = Vec::new();
         for _ in 0..len {
             if depth > 0 && rng.one_in(5) {
@@ -104,7 +105,7 @@ impl Vocabulary {
 #[test]
 fn robustness_random_soup_and_single_token_substitutions() {
     let voc = Vocabulary::new();
-    let mut rng = Rng(0x5eed);
+    let mut rng = SplitMix64::new(0x5eed);
     let k = fuzz_factor();
     let mut t = Tally::default();
     for i in 0..2000 * k {

@@ -3,13 +3,14 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::harness::{compile_errors, fuzz_factor, Rng, Tally};
+use super::harness::{compile_errors, fuzz_factor, Tally};
+use test_rng::{Random, SplitMix64};
 
 /// A random *well-typed* shader: float, point and colour expressions and statements
 /// the language accepts, so that the checker passes and the analyses and the
 /// lowering run (varying conditions and loops, CSE, derivatives, noise, splines).
 struct Typed<'a> {
-    rng: &'a mut Rng,
+    rng: &'a mut SplitMix64,
     /// Variables in scope: name, type (`f` float, `p` point, `c` colour), mutable.
     vars: Vec<(String, char, bool)>,
     next: usize,
@@ -313,7 +314,7 @@ impl Typed<'_> {
 
 #[test]
 fn robustness_random_well_typed_shaders_are_accepted() {
-    let mut rng = Rng(0x7e57);
+    let mut rng = SplitMix64::new(0x7e57);
     let mut t = Tally::default();
     let mut rejected = Vec::new();
     for i in 0..600 * fuzz_factor() {

@@ -3,27 +3,9 @@
 #![allow(dead_code, reason = "each test file uses a different subset")]
 
 use shaders_stdlib::{shade, Affine, Color, Interval, Lights, Plane, Scalar, Shaded, Shader};
-
-/// A small deterministic generator (xorshift64*), so failures reproduce.
-pub struct Rng(u64);
-
-impl Rng {
-    /// Seeded generator.
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed.max(1))
-    }
-    /// Uniform in [0, 1).
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+/// The generator of these tests: xorshift64*, the sequence their seeds have always
+/// drawn (`noise_raa.rs`'s width table was measured with it).
+pub use test_rng::{Random, XorShift64Star};
 
 /// A region `[u0, u1] x [v0, v1]` of the plane's parameters.
 #[derive(Clone, Copy, Debug)]
@@ -34,7 +16,7 @@ pub struct Region {
 
 impl Region {
     /// A random region inside the unit square with sides in `[1e-4, max_side]`.
-    pub fn random(rng: &mut Rng, max_side: f64) -> Region {
+    pub fn random(rng: &mut XorShift64Star, max_side: f64) -> Region {
         let w = rng.range(1e-4, max_side);
         let h = rng.range(1e-4, max_side);
         let u0 = rng.range(0.0, 1.0 - w);
@@ -46,7 +28,7 @@ impl Region {
     }
 
     /// A random point inside.
-    pub fn sample(&self, rng: &mut Rng) -> (f64, f64) {
+    pub fn sample(&self, rng: &mut XorShift64Star) -> (f64, f64) {
         (
             rng.range(self.u[0], self.u[1]),
             rng.range(self.v[0], self.v[1]),
@@ -112,7 +94,7 @@ pub fn check_enclosures_with<Sh: Shader>(
     points: usize,
     max_side: f64,
 ) -> (f64, f64) {
-    let mut rng = Rng::new(seed);
+    let mut rng = XorShift64Star::new(seed);
     let (mut wi, mut wa, mut n) = (0.0, 0.0, 0.0);
     for k in 0..regions {
         let r = Region::random(&mut rng, max_side);
