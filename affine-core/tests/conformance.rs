@@ -9,9 +9,9 @@
 mod common;
 
 use affine_core::{Affine, Deriv, Grad, Interval, Raa};
-use common::cases::Case;
-use common::ops::{BINARY, TERNARY, UNARY};
-use common::ranges::{spicy, spicy_pairs};
+use affine_stress::cases::Case;
+use affine_stress::ops::{BINARY, TERNARY, UNARY};
+use affine_stress::ranges::{spicy, spicy_pairs};
 use common::{check_binary, check_ternary, check_unary, report};
 use proptest::prelude::*;
 

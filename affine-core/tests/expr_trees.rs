@@ -4,15 +4,13 @@
 //! noise symbols the f64 value must be reachable by the result's own new
 //! symbols (libaa's validation: it checks the correlations, not just the range).
 //!
-//! The trees and checks live in `common/expr.rs` (shared with the
-//! `affine-stress` crate, whose seeded long run and fuzz target go further).
+//! The trees and checks live in `affine-stress` (`affine_stress::expr`), whose
+//! seeded long run and fuzz target go further.
 //! `EXPR_CASES=N` raises the number of cases per carrier (default 256).
 
-mod common;
-
 use affine_core::{Affine, Deriv, Grad, Interval, Raa};
-use common::expr::{affine_assignments, contains_samples, grid, raa_assignments, Expr};
-use common::ops::{Bin, Tern, Un, BINARY, TERNARY, UNARY};
+use affine_stress::expr::{affine_assignments, contains_samples, grid, raa_assignments, Expr};
+use affine_stress::ops::{Bin, Tern, Un, BINARY, TERNARY, UNARY};
 use proptest::prelude::*;
 
 fn expr() -> impl Strategy<Value = Expr> {

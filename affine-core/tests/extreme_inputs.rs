@@ -17,8 +17,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use affine_core::{Affine, Decoration, Deriv, Grad, Interval, Raa, Scalar};
-use common::cases::{at, encloses, Case};
-use common::ops::{Un, BINARY, TERNARY, UNARY};
+use affine_stress::cases::{at, encloses, Case};
+use affine_stress::ops::{Un, BINARY, TERNARY, UNARY};
 use common::{check_binary, check_ternary, check_unary, positions, report, Failure};
 
 const MAX: f64 = f64::MAX;

@@ -11,13 +11,11 @@
 //! (about 1 when the cost is linear; printed, not asserted, since timings on
 //! a shared machine are noisy).
 
-mod common;
-
 use std::time::Instant;
 
 use affine_core::affine::max_terms;
 use affine_core::{Affine, Grad, Interval, Scalar};
-use common::cases::{Case, Tolerance};
+use affine_stress::cases::{Case, Tolerance};
 
 /// Chain lengths, in operations.
 const LENGTHS: [usize; 3] = [1_000, 10_000, 100_000];

@@ -4,10 +4,8 @@
 //! `[-1, 1]` (an affine form off the origin may reach a little past 1: the
 //! linearisation's own slack, kept for its correlations).
 
-mod common;
-
 use affine_core::{Affine, Deriv, Grad, Interval, Raa, Vec3};
-use common::cases::{Case, Tolerance};
+use affine_stress::cases::{Case, Tolerance};
 
 /// Boxes `[lo, hi]` per component: tiny to wide, off the origin, touching it,
 /// holding it.

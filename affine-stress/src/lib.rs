@@ -11,9 +11,9 @@
 //! bytes): a failing input is a byte string either way, replayable with
 //! [`decode`] + [`check`].
 //!
-//! The operation table, the carriers' oracles and the tree checks are the ones
-//! affine-core's own tests use (`affine-core/tests/common/{ops,cases,ranges,expr}.rs`),
-//! included here by path so there is one copy.
+//! The operation table ([`ops`]), the carriers' oracles ([`cases`]), the input
+//! ranges ([`ranges`]) and the trees with their checks ([`expr`]) live here, and
+//! affine-core's own integration tests use them too (a dev-dependency).
 //!
 //! ```
 //! let input = affine_stress::decode(&[12, 3, 200, 7, 1, 2, 3, 4, 5, 6, 7, 8, 9]);
@@ -21,13 +21,9 @@
 //! ```
 #![deny(missing_docs)]
 
-#[path = "../../affine-core/tests/common/cases.rs"]
 pub mod cases;
-#[path = "../../affine-core/tests/common/expr.rs"]
 pub mod expr;
-#[path = "../../affine-core/tests/common/ops.rs"]
 pub mod ops;
-#[path = "../../affine-core/tests/common/ranges.rs"]
 pub mod ranges;
 
 use std::fmt;

@@ -1,13 +1,11 @@
-//! Shared test machinery: operations as data, input ranges, and range/point cases.
+//! The conformance checks of one operation on given ranges, against its f64
+//! oracle at sampled points. The operations as data, the range types' oracles
+//! and the input ranges are `affine-stress`'s ([`affine_stress::ops`],
+//! [`affine_stress::cases`], [`affine_stress::ranges`]).
 #![allow(dead_code)] // each test binary uses its own part of the shared machinery
 
-pub mod cases;
-pub mod expr;
-pub mod ops;
-pub mod ranges;
-
-use cases::{Case, Tolerance};
-use ops::{Bin, Tern, Un};
+use affine_stress::cases::{Case, Tolerance};
+use affine_stress::ops::{Bin, Tern, Un};
 
 /// One containment failure, for the report.
 #[derive(Debug)]

@@ -2,12 +2,11 @@
 //! soundness checks run on them: containment of f64 point samples, and (for
 //! Affine) libaa's validation at random assignments of the input noise symbols.
 //!
-//! Shared by `affine-core/tests/expr_trees.rs` (proptest) and the
-//! `affine-stress` crate (byte decoder, seeded long runs, the fuzz target),
-//! which includes this file by path.
+//! Used by `affine-core/tests/expr_trees.rs` (proptest) and by this crate's
+//! byte decoder, seeded long runs and fuzz target.
 
-use super::cases::{at, Case, Tolerance};
-use super::ops::{Bin, Tern, Un};
+use crate::cases::{at, Case, Tolerance};
+use crate::ops::{Bin, Tern, Un};
 use affine_core::affine::Symbol;
 use affine_core::{Affine, Decoration, Interval, Raa, Scalar};
 use test_rng::{Random, XorShift64};
