@@ -15,6 +15,7 @@ pub fn expand_pretty(src: TokenStream) -> String {
 
 #[test]
 fn screen_expands() {
+    // Inline, in BMRT's variant (not the stdlib's `screen`): the expander's unit tests run on tokens.
     let out = expand_pretty(quote! {
         pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
                            roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0),

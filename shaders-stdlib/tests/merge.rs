@@ -1,8 +1,9 @@
-//! Which merge of an uncertain branch is tighter on the screen shader:
-//! the paper's blend `mask*then + (1-mask)*else`, or the join (the hull for intervals,
-//! `Affine::join` for affine forms, which keeps the shared symbols). The shader's
-//! output uses `Scalar::select`; this test recomputes its one varying `if` both ways,
-//! on the same input symbols, and compares the final `Ci`.
+//! Which merge of an uncertain branch is tighter on the stdlib's screen shader
+//! (`src/shaders/screen.rs`): the paper's blend `mask*then + (1-mask)*else`, or the
+//! join (the hull for intervals, `Affine::join` for affine forms, which keeps the
+//! shared symbols). The shader's output uses `Scalar::select`; this test recomputes
+//! its one varying `if` both ways, on the same input symbols, and compares the final
+//! `Ci`.
 //!
 //! Measured (`cargo test -p shaders-stdlib --test merge -- --nocapture`): see the
 //! printed table; the assertions pin that `select` is the tighter of the two.
@@ -10,26 +11,13 @@
 mod common;
 
 use common::*;
+use shaders_stdlib::shaders::screen::Screen;
 use shaders_stdlib::{shade, shader, Affine, Interval, Lights, Plane, Scalar, Shaded};
 
 shader! {
-    /// The screen shader in BMRT's variant (docs/LANGUAGE.md, *The classic shaders*).
-    pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
-                       roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0),
-                       density: f32 = 0.25, frequency: f32 = 20.0) {
-        let Nf = faceforward(normalize(N), I);
-        let V = -normalize(I);
-        if modulo(s * frequency, 1.0) < density || modulo(t * frequency, 1.0) < density {
-            Oi = Os;
-        } else {
-            Oi = color(0.0, 0.0, 0.0);
-        }
-        Ci = Oi * (Cs * (Ka * ambient() + Kd * diffuse(Nf))
-                   + specularcolor * Ks * specular(Nf, V, roughness));
-    }
-
-    /// Its lighting factor alone (what multiplies `Oi`).
-    pub surface screen_light(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
+    /// The stdlib screen's lighting factor alone (what multiplies `Oi`), which no
+    /// stdlib shader computes; `light_of` gives it `Screen`'s parameters.
+    pub surface screen_light(Ka: f32 = 0.1, Kd: f32 = 0.5, Ks: f32 = 0.5,
                              roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0)) {
         let Nf = faceforward(normalize(N), I);
         let V = -normalize(I);
@@ -38,13 +26,24 @@ shader! {
     }
 }
 
+/// The lighting factor of `sh`, with its parameters.
+fn light_of(sh: &Screen) -> ScreenLight {
+    ScreenLight {
+        Ka: sh.Ka,
+        Kd: sh.Kd,
+        Ks: sh.Ks,
+        roughness: sh.roughness,
+        specularcolor: sh.specularcolor,
+    }
+}
+
 /// The mask of "the condition fails" exactly as the macro builds it:
 /// `step(density, modulo(s f, 1)) * step(density, modulo(t f, 1))`.
 /// Also its decision, composed from the factors' as the macro does.
-fn fail_mask<S: Scalar>(s: &S, t: &S) -> (S, shaders_stdlib::Truth) {
-    let d = S::cst(0.25);
-    let m1 = S::step(&d, &s.mul_f32(20.0).modulo(1.0));
-    let m2 = S::step(&d, &t.mul_f32(20.0).modulo(1.0));
+fn fail_mask<S: Scalar>(sh: &Screen, s: &S, t: &S) -> (S, shaders_stdlib::Truth) {
+    let d = S::cst(sh.density);
+    let m1 = S::step(&d, &s.mul_f32(sh.frequency).modulo(1.0));
+    let m2 = S::step(&d, &t.mul_f32(sh.frequency).modulo(1.0));
     let truth = shaders_stdlib::lang::truth_and(m1.decide(), m2.decide());
     (m1 * m2, truth)
 }
@@ -65,6 +64,7 @@ fn measure<S: shaders_stdlib::Real>(
 ) -> Stats {
     let lights = Lights::default();
     let plane = Plane::default();
+    let sh = Screen::default();
     let mut rng = XorShift64Star::new(5);
     let mut st = Stats {
         blend: 0.0,
@@ -77,22 +77,14 @@ fn measure<S: shaders_stdlib::Real>(
     while st.regions < 300 {
         let r = Region::random(&mut rng, 0.03);
         let (u, v) = (make(r.u[0], r.u[1]), make(r.v[0], r.v[1]));
-        let (m, truth) = fail_mask(&u, &v);
+        let (m, truth) = fail_mask(&sh, &u, &v);
         if truth != shaders_stdlib::Truth::Unknown {
             continue; // only regions where the branch is uncertain
         }
         st.regions += 1;
-        let full: Shaded<S> = shade(
-            &Screen::default(),
-            &plane,
-            u.clone(),
-            v.clone(),
-            DU,
-            DV,
-            &lights,
-        );
+        let full: Shaded<S> = shade(&sh, &plane, u.clone(), v.clone(), DU, DV, &lights);
         let light: Shaded<S> = shade(
-            &ScreenLight::default(),
+            &light_of(&sh),
             &plane,
             u.clone(),
             v.clone(),
@@ -100,7 +92,7 @@ fn measure<S: shaders_stdlib::Real>(
             DV,
             &lights,
         );
-        // Os is 1 on the plane: the branches are 1 (strip) and 0 (hole).
+        // The branches are 1 (strip) and 0 (hole).
         let (strip, hole) = (S::cst(1.0), S::cst(0.0));
         // blend(fail, hole, strip) = strip + fail * (hole - strip).
         let oi_blend = blend(&m, &hole, &strip);

@@ -1,31 +1,15 @@
-//! The screen shader in BMRT's variant (docs/LANGUAGE.md, *The classic shaders*), end
-//! to end: f32 equals the same shader
-//! written by hand, and interval / affine shading enclose f64 point samples.
+//! The stdlib's screen shader (`src/shaders/screen.rs`, the paper's figure 2) end to
+//! end: f32 equals the same shader written by hand, and interval / affine shading
+//! enclose f64 point samples.
 
 mod common;
 
 use common::*;
+use shaders_stdlib::shaders::screen::Screen;
 use shaders_stdlib::{
-    ambient, diffuse, shade, shader, specular, Color, Globals, Lights, Plane, Scalar, ShadeInput,
-    Shaded, Shader, Surface, Vec3,
+    ambient, diffuse, shade, specular, Color, Globals, Lights, Plane, Scalar, ShadeInput, Shaded,
+    Shader, Surface, Vec3,
 };
-
-shader! {
-    /// The "screen" shader: a wire-frame lattice of opaque strips.
-    pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
-                       roughness: f32 = 0.1, specularcolor: Color = color(1.0, 1.0, 1.0),
-                       density: f32 = 0.25, frequency: f32 = 20.0) {
-        let Nf = faceforward(normalize(N), I);
-        let V = -normalize(I);
-        if modulo(s * frequency, 1.0) < density || modulo(t * frequency, 1.0) < density {
-            Oi = Os;
-        } else {
-            Oi = color(0.0, 0.0, 0.0);
-        }
-        Ci = Oi * (Cs * (Ka * ambient() + Kd * diffuse(Nf))
-                   + specularcolor * Ks * specular(Nf, V, roughness));
-    }
-}
 
 /// The screen shader written by hand on `f32` with the same runtime functions.
 fn screen_by_hand(sh: &Screen, g: &Globals<f32>, lights: &Lights) -> Shaded<f32> {
@@ -33,7 +17,7 @@ fn screen_by_hand(sh: &Screen, g: &Globals<f32>, lights: &Lights) -> Shaded<f32>
     let v = -g.i.normalize();
     let on = <f32 as Scalar>::modulo(&(g.s * sh.frequency), 1.0) < sh.density
         || <f32 as Scalar>::modulo(&(g.t * sh.frequency), 1.0) < sh.density;
-    let oi = if on { g.os } else { Color::new(0.0, 0.0, 0.0) };
+    let oi = Color::splat(if on { 1.0 } else { 0.0 });
     let amb = ambient::<f32>(lights).scale(&sh.Ka);
     let dif = diffuse::<f32>(lights, &g.p, &nf).mul_f32(sh.Kd);
     let spec =
@@ -47,13 +31,13 @@ fn defaults_and_needs() {
     let sh = Screen::default();
     assert_eq!(
         (sh.Ka, sh.Kd, sh.Ks, sh.roughness, sh.density, sh.frequency),
-        (1.0, 0.75, 0.4, 0.1, 0.25, 20.0)
+        (0.1, 0.5, 0.5, 0.1, 0.25, 20.0)
     );
     assert_eq!(sh.specularcolor, Color::new(1.0, 1.0, 1.0));
     assert_eq!(Screen::NAME, "screen");
     assert_eq!(
         Screen::NEEDS.read.names(),
-        vec!["P", "N", "Ng", "I", "s", "t", "Cs", "Os"]
+        vec!["P", "N", "Ng", "I", "s", "t", "Cs"]
     );
     assert!(Screen::NEEDS.deriv.is_empty());
 }

@@ -1,5 +1,6 @@
 use affine_shaders::prelude::*;
 
+// Inline, in BMRT's variant (not the stdlib's `screen`): this case checks that `shader!` compiles it through the prelude.
 shader! {
     /// The "screen" shader: a wire-frame lattice of opaque strips.
     pub surface screen(Ka: f32 = 1.0, Kd: f32 = 0.75, Ks: f32 = 0.4,
