@@ -8,6 +8,9 @@ use affine_core::{Deriv, Grad, Interval, Scalar, Vec3};
 use shaders_stdlib::noise::affine::{fade_affine, snoise_affine, uncorrelated_radius, Method};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
+mod common;
+
+use common::{class_box, InCell};
 // xorshift64: the generator the width table of `src/noise/affine.rs` was measured with.
 use test_rng::{Random, XorShift64 as Rng};
 
@@ -97,27 +100,11 @@ impl<const D: usize> Input<D> {
     }
 }
 
-/// Box classes: borders crossed per axis 0 (inside a cell), 1, or many.
-fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) {
-    let mut c = [0.0; D];
-    let mut r = [0.0; D];
-    for k in 0..D {
-        let i = rng.range(-40.0, 40.0).floor();
-        let rk = match class {
-            0 => rng.range(0.0, 0.01),
-            1 => rng.range(0.0, 0.2),
-            2 => rng.range(0.01, 0.3),
-            _ => rng.range(0.6, 3.0),
-        };
-        c[k] = match class {
-            0 | 1 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
-            2 => i + rng.range(-0.8 * rk, 0.8 * rk),
-            _ => i + rng.next_f64(),
-        };
-        r[k] = rk;
-    }
-    (c, r)
-}
+/// The boxes of [`class_box`]: classes 0 and 1 always inside a cell.
+const IN_CELL: InCell = InCell {
+    radius: 0.2,
+    straddle: false,
+};
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
     let mut rng = Rng::new(seed);
@@ -127,7 +114,7 @@ fn soundness<const D: usize>(seed: u64, boxes: usize) {
         Lattice::shifted([173; D]),
     ];
     for n in 0..boxes {
-        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32);
+        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32, IN_CELL);
         let m = 1 + n % 3;
         let inp = Input::new(&mut rng, c, r, m);
         let lat = lats[n % 3];
@@ -201,7 +188,7 @@ fn fade_affine_keeps_the_input_symbol() {
 fn vector_and_carriers_over_affine_are_sound() {
     let mut rng = Rng::new(77);
     for n in 0..300 {
-        let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32);
+        let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32, IN_CELL);
         let inp = Input::new(&mut rng, c, r, 2);
         let v = Affine::vnoise3(&Vec3::new(
             inp.x[0].clone(),
@@ -292,7 +279,7 @@ fn measure_methods() {
         let mut acc = [0.0f64; 11];
         let n = 400;
         for _ in 0..n {
-            let (mut c, _) = class_box::<3>(&mut rng, class);
+            let (mut c, _) = class_box::<3>(&mut rng, class, IN_CELL);
             if class == 2 {
                 for ck in c.iter_mut() {
                     *ck = ck.round() + rng.range(-0.5, 0.5) * r0;
@@ -346,7 +333,7 @@ fn affine_gradient_keeps_correlation() {
     for (class, r) in [(0u32, 1.0 / 512.0), (2, 1.0 / 512.0), (1, 0.05)] {
         let (mut w_aff, mut f_aff, mut w_iv) = (0.0, 0.0, 0.0);
         for _ in 0..200 {
-            let (mut c, _) = class_box::<3>(&mut rng, class);
+            let (mut c, _) = class_box::<3>(&mut rng, class, IN_CELL);
             if class == 2 {
                 for ck in c.iter_mut() {
                     *ck = ck.round() + rng.range(-0.5, 0.5) * r;

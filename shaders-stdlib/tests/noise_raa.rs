@@ -10,7 +10,7 @@ use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
 mod common;
 
-use common::{Random, XorShift64Star};
+use common::{class_box, InCell, Random, XorShift64Star};
 
 const TOL: f64 = 1e-11;
 
@@ -83,28 +83,12 @@ impl<const D: usize> Input<D> {
     }
 }
 
-/// Box classes: inside a cell (Taylor-sized and wider), across one border,
-/// across many.
-fn class_box<const D: usize>(rng: &mut XorShift64Star, class: u32) -> ([f64; D], [f64; D]) {
-    let mut c = [0.0; D];
-    let mut r = [0.0; D];
-    for k in 0..D {
-        let i = rng.range(-40.0, 40.0).floor();
-        let rk = match class {
-            0 => rng.range(0.0, 0.01),
-            1 => rng.range(0.0, TAYLOR_RADIUS_MAX),
-            2 => rng.range(0.01, 0.3),
-            _ => rng.range(0.6, 3.0),
-        };
-        c[k] = match class {
-            0 | 1 if rng.next_f64() < 0.5 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
-            0..=2 => i + rng.range(-0.8 * rk, 0.8 * rk),
-            _ => i + rng.next_f64(),
-        };
-        r[k] = rk;
-    }
-    (c, r)
-}
+/// The boxes of [`class_box`]: class 1 up to the Taylor expansion's radius, and
+/// classes 0 and 1 around a lattice point half of the time.
+const IN_CELL: InCell = InCell {
+    radius: TAYLOR_RADIUS_MAX,
+    straddle: true,
+};
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
     let mut rng = XorShift64Star::new(seed);
@@ -115,7 +99,7 @@ fn soundness<const D: usize>(seed: u64, boxes: usize) {
     ];
     let mut taylor_taken = 0;
     for n in 0..boxes {
-        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32);
+        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32, IN_CELL);
         let inp = Input::new(&mut rng, c, r, n % 2 == 1);
         let lat = lats[n % 3];
         let what = format!("D={D} box {n}");

@@ -1,5 +1,6 @@
 //! Shared helpers of the runtime's integration tests: a deterministic generator,
-//! random regions on the reference plane, and enclosure checks against f64 points.
+//! random regions on the reference plane, enclosure checks against f64 points, and
+//! the random boxes of the noise tests.
 #![allow(dead_code, reason = "each test file uses a different subset")]
 
 use shaders_stdlib::{shade, Affine, Color, Interval, Lights, Plane, Scalar, Shaded, Shader};
@@ -129,6 +130,46 @@ pub fn check_enclosures_with<Sh: Shader>(
         }
     }
     (wi / f64::max(n, 1.0), wa / f64::max(n, 1.0))
+}
+
+/// How [`class_box`] draws the axes of classes 0 and 1 (inside a cell).
+#[derive(Clone, Copy, Debug)]
+pub struct InCell {
+    /// The largest radius of class 1 (class 0's is 0.01).
+    pub radius: f64,
+    /// Whether such an axis is, half of the time, centred near a lattice point
+    /// instead (so it crosses one border, with a small radius).
+    pub straddle: bool,
+}
+
+/// A random box of noise inputs (centres, radii), each axis of `class`: 0 and 1
+/// inside a lattice cell (radius below 0.01, below `in_cell.radius`), 2 across one
+/// border (radius 0.01 to 0.3 around a lattice point), 3 across many (0.6 to 3).
+pub fn class_box<const D: usize>(
+    rng: &mut impl Random,
+    class: u32,
+    in_cell: InCell,
+) -> ([f64; D], [f64; D]) {
+    let mut c = [0.0; D];
+    let mut r = [0.0; D];
+    for k in 0..D {
+        let i = rng.range(-40.0, 40.0).floor();
+        let rk = match class {
+            0 => rng.range(0.0, 0.01),
+            1 => rng.range(0.0, in_cell.radius),
+            2 => rng.range(0.01, 0.3),
+            _ => rng.range(0.6, 3.0),
+        };
+        c[k] = match class {
+            0 | 1 if !in_cell.straddle || rng.next_f64() < 0.5 => {
+                i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0)
+            }
+            0..=2 => i + rng.range(-0.8 * rk, 0.8 * rk),
+            _ => i + rng.next_f64(),
+        };
+        r[k] = rk;
+    }
+    (c, r)
 }
 
 /// `Scalar` bounds of a colour, for assertions.
