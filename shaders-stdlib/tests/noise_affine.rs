@@ -8,18 +8,11 @@ use affine_core::{Deriv, Grad, Interval, Scalar, Vec3};
 use shaders_stdlib::noise::affine::{fade_affine, snoise_affine, uncorrelated_radius, Method};
 use shaders_stdlib::noise::{Lattice, Noise, NoiseGradient};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+mod common;
+
+use common::{class_box, InCell};
+// xorshift64: the generator the width table of `src/noise/affine.rs` was measured with.
+use test_rng::{Random, XorShift64 as Rng};
 
 const TOL: f64 = 1e-11;
 
@@ -107,37 +100,21 @@ impl<const D: usize> Input<D> {
     }
 }
 
-/// Box classes: borders crossed per axis 0 (inside a cell), 1, or many.
-fn class_box<const D: usize>(rng: &mut Rng, class: u32) -> ([f64; D], [f64; D]) {
-    let mut c = [0.0; D];
-    let mut r = [0.0; D];
-    for k in 0..D {
-        let i = rng.range(-40.0, 40.0).floor();
-        let rk = match class {
-            0 => rng.range(0.0, 0.01),
-            1 => rng.range(0.0, 0.2),
-            2 => rng.range(0.01, 0.3),
-            _ => rng.range(0.6, 3.0),
-        };
-        c[k] = match class {
-            0 | 1 => i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0),
-            2 => i + rng.range(-0.8 * rk, 0.8 * rk),
-            _ => i + rng.next(),
-        };
-        r[k] = rk;
-    }
-    (c, r)
-}
+/// The boxes of [`class_box`]: classes 0 and 1 always inside a cell.
+const IN_CELL: InCell = InCell {
+    radius: 0.2,
+    straddle: false,
+};
 
 fn soundness<const D: usize>(seed: u64, boxes: usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let lats = [
         Lattice::<D>::PLAIN,
         Lattice::periodic([2.0; D]),
         Lattice::shifted([173; D]),
     ];
     for n in 0..boxes {
-        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32);
+        let (c, r) = class_box::<D>(&mut rng, (n % 4) as u32, IN_CELL);
         let m = 1 + n % 3;
         let inp = Input::new(&mut rng, c, r, m);
         let lat = lats[n % 3];
@@ -209,9 +186,9 @@ fn fade_affine_keeps_the_input_symbol() {
 
 #[test]
 fn vector_and_carriers_over_affine_are_sound() {
-    let mut rng = Rng(77);
+    let mut rng = Rng::new(77);
     for n in 0..300 {
-        let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32);
+        let (c, r) = class_box::<3>(&mut rng, (n % 4) as u32, IN_CELL);
         let inp = Input::new(&mut rng, c, r, 2);
         let v = Affine::vnoise3(&Vec3::new(
             inp.x[0].clone(),
@@ -295,14 +272,14 @@ fn measure_methods() {
         ("3-4 cells/axis, r = 1.2", 3, 1.2, 1.2),
         ("many cells, r = 4", 3, 4.0, 4.0),
     ];
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     println!("| box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |");
     println!("|---|---|---|---|---|---|---|");
     for (name, class, r0, r1) in rows {
         let mut acc = [0.0f64; 11];
         let n = 400;
         for _ in 0..n {
-            let (mut c, _) = class_box::<3>(&mut rng, class);
+            let (mut c, _) = class_box::<3>(&mut rng, class, IN_CELL);
             if class == 2 {
                 for ck in c.iter_mut() {
                     *ck = ck.round() + rng.range(-0.5, 0.5) * r0;
@@ -352,11 +329,11 @@ fn measure_methods() {
 /// operations) against the interval gradient: total and free widths.
 #[test]
 fn affine_gradient_keeps_correlation() {
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for (class, r) in [(0u32, 1.0 / 512.0), (2, 1.0 / 512.0), (1, 0.05)] {
         let (mut w_aff, mut f_aff, mut w_iv) = (0.0, 0.0, 0.0);
         for _ in 0..200 {
-            let (mut c, _) = class_box::<3>(&mut rng, class);
+            let (mut c, _) = class_box::<3>(&mut rng, class, IN_CELL);
             if class == 2 {
                 for ck in c.iter_mut() {
                     *ck = ck.round() + rng.range(-0.5, 0.5) * r;
@@ -409,7 +386,7 @@ fn eroded_magnitude_and_its_derivative() {
         let s = ph.sin();
         [s.clone() * th.cos(), s * th.sin(), ph.cos()]
     };
-    let mut rng = Rng(512);
+    let mut rng = Rng::new(512);
     for res in [512.0f64, 2048.0] {
         let du = 1.0 / res;
         let mut rows: Vec<[f64; 4]> = Vec::new();
@@ -452,7 +429,7 @@ fn eroded_magnitude_and_its_derivative() {
 /// inputs with more symbols than the term cap (condensation).
 #[test]
 fn stress_magnitudes_widths_and_many_symbols() {
-    let mut rng = Rng(4242);
+    let mut rng = Rng::new(4242);
     for n in 0..300 {
         let scale = [1e3, 1e6, 1e9, 1e12, -1e7][n % 5];
         let c: [f64; 3] = core::array::from_fn(|_| scale + rng.range(-50.0, 50.0));
@@ -501,7 +478,7 @@ fn bluemarble_turbulence_width() {
         }
         t
     }
-    let mut rng = Rng(777);
+    let mut rng = Rng::new(777);
     let du = 1.0 / 512.0;
     let (mut wp, mut wb) = (Vec::new(), Vec::new());
     for _ in 0..150 {

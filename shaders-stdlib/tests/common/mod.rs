@@ -1,29 +1,12 @@
 //! Shared helpers of the runtime's integration tests: a deterministic generator,
-//! random regions on the reference plane, and enclosure checks against f64 points.
+//! random regions on the reference plane, enclosure checks against f64 points, and
+//! the random boxes of the noise tests.
 #![allow(dead_code, reason = "each test file uses a different subset")]
 
 use shaders_stdlib::{shade, Affine, Color, Interval, Lights, Plane, Scalar, Shaded, Shader};
-
-/// A small deterministic generator (xorshift64*), so failures reproduce.
-pub struct Rng(u64);
-
-impl Rng {
-    /// Seeded generator.
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed.max(1))
-    }
-    /// Uniform in [0, 1).
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+/// The generator of these tests: xorshift64*, the sequence their seeds have always
+/// drawn (`noise_raa.rs`'s width table was measured with it).
+pub use test_rng::{Random, XorShift64Star};
 
 /// A region `[u0, u1] x [v0, v1]` of the plane's parameters.
 #[derive(Clone, Copy, Debug)]
@@ -34,7 +17,7 @@ pub struct Region {
 
 impl Region {
     /// A random region inside the unit square with sides in `[1e-4, max_side]`.
-    pub fn random(rng: &mut Rng, max_side: f64) -> Region {
+    pub fn random(rng: &mut XorShift64Star, max_side: f64) -> Region {
         let w = rng.range(1e-4, max_side);
         let h = rng.range(1e-4, max_side);
         let u0 = rng.range(0.0, 1.0 - w);
@@ -46,7 +29,7 @@ impl Region {
     }
 
     /// A random point inside.
-    pub fn sample(&self, rng: &mut Rng) -> (f64, f64) {
+    pub fn sample(&self, rng: &mut XorShift64Star) -> (f64, f64) {
         (
             rng.range(self.u[0], self.u[1]),
             rng.range(self.v[0], self.v[1]),
@@ -112,7 +95,7 @@ pub fn check_enclosures_with<Sh: Shader>(
     points: usize,
     max_side: f64,
 ) -> (f64, f64) {
-    let mut rng = Rng::new(seed);
+    let mut rng = XorShift64Star::new(seed);
     let (mut wi, mut wa, mut n) = (0.0, 0.0, 0.0);
     for k in 0..regions {
         let r = Region::random(&mut rng, max_side);
@@ -147,6 +130,46 @@ pub fn check_enclosures_with<Sh: Shader>(
         }
     }
     (wi / f64::max(n, 1.0), wa / f64::max(n, 1.0))
+}
+
+/// How [`class_box`] draws the axes of classes 0 and 1 (inside a cell).
+#[derive(Clone, Copy, Debug)]
+pub struct InCell {
+    /// The largest radius of class 1 (class 0's is 0.01).
+    pub radius: f64,
+    /// Whether such an axis is, half of the time, centred near a lattice point
+    /// instead (so it crosses one border, with a small radius).
+    pub straddle: bool,
+}
+
+/// A random box of noise inputs (centres, radii), each axis of `class`: 0 and 1
+/// inside a lattice cell (radius below 0.01, below `in_cell.radius`), 2 across one
+/// border (radius 0.01 to 0.3 around a lattice point), 3 across many (0.6 to 3).
+pub fn class_box<const D: usize>(
+    rng: &mut impl Random,
+    class: u32,
+    in_cell: InCell,
+) -> ([f64; D], [f64; D]) {
+    let mut c = [0.0; D];
+    let mut r = [0.0; D];
+    for k in 0..D {
+        let i = rng.range(-40.0, 40.0).floor();
+        let rk = match class {
+            0 => rng.range(0.0, 0.01),
+            1 => rng.range(0.0, in_cell.radius),
+            2 => rng.range(0.01, 0.3),
+            _ => rng.range(0.6, 3.0),
+        };
+        c[k] = match class {
+            0 | 1 if !in_cell.straddle || rng.next_f64() < 0.5 => {
+                i + rng.range(rk, 1.0 - rk).clamp(0.0, 1.0)
+            }
+            0..=2 => i + rng.range(-0.8 * rk, 0.8 * rk),
+            _ => i + rng.next_f64(),
+        };
+        r[k] = rk;
+    }
+    (c, r)
 }
 
 /// `Scalar` bounds of a colour, for assertions.
