@@ -8,7 +8,7 @@
 
 pub use shaders_stdlib::{Plane, Sphere, Surface};
 
-use shaders_stdlib::{GlobalSet, Globals, Lights, Needs, Real, ShadeInput, Spaces};
+use shaders_stdlib::{GlobalSet, Globals, Lights, Needs, Real, ShadeInput, SharedSpaces};
 
 /// The surface a [`crate::Scene`] shades: one of the built-in surfaces.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,7 +38,7 @@ impl Surface for SceneSurface {
         }
     }
 
-    fn spaces(&self) -> Spaces {
+    fn spaces(&self) -> SharedSpaces {
         match self {
             SceneSurface::Sphere(s) => s.spaces(),
             SceneSurface::Plane(p) => p.spaces(),

@@ -21,6 +21,9 @@
 //! input symbol (an affine map of an affine form is affine). Identity maps are
 //! skipped (no operation at all), and so are zero and unit coefficients.
 
+use std::ops::Deref;
+use std::rc::Rc;
+
 use affine_core::{Scalar, Vec3};
 use glam::{DMat3, DVec3};
 
@@ -248,21 +251,22 @@ impl Spaces {
     }
 
     /// `Spaces::IDENTITY.look_at(eye, target, up)`, remembered per thread for the
-    /// last arguments: a surface's spaces are the same for every sample of a
-    /// scene, and the camera's frame (two normalizations, a cross product, a
-    /// 3 x 3 product in f64) was a sixth of a point sample of `wood`.
-    pub fn camera(eye: [f32; 3], target: [f32; 3], up: [f32; 3]) -> Spaces {
-        use std::cell::Cell;
+    /// last arguments and handed out shared: a surface's spaces are the same for
+    /// every sample of a scene, and the camera's frame (two normalizations, a cross
+    /// product, a 3 x 3 product in f64) was a sixth of a point sample of `wood`.
+    /// Allocates only when the arguments change.
+    pub fn camera(eye: [f32; 3], target: [f32; 3], up: [f32; 3]) -> Rc<Spaces> {
+        use std::cell::RefCell;
         type Key = ([f32; 3], [f32; 3], [f32; 3]);
         thread_local! {
-            static LAST: Cell<Option<(Key, Spaces)>> = const { Cell::new(None) };
+            static LAST: RefCell<Option<(Key, Rc<Spaces>)>> = const { RefCell::new(None) };
         }
         let key = (eye, target, up);
-        LAST.with(|last| match last.get() {
-            Some((k, s)) if k == key => s,
+        LAST.with_borrow_mut(|last| match last {
+            Some((k, s)) if *k == key => Rc::clone(s),
             _ => {
-                let s = Spaces::IDENTITY.look_at(eye, target, up);
-                last.set(Some((key, s)));
+                let s = Rc::new(Spaces::IDENTITY.look_at(eye, target, up));
+                *last = Some((key, Rc::clone(&s)));
                 s
             }
         })
@@ -325,6 +329,36 @@ impl Spaces {
     }
 }
 
+/// The spaces a shader input carries: the identity, or spaces shared with the
+/// surface that made them (by reference count). Two words, so that building and
+/// moving a point sample's input never moves the 288 bytes of a [`Spaces`];
+/// dereferences to the spaces.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum SharedSpaces {
+    /// Every space coincides with world space ([`Spaces::IDENTITY`]).
+    #[default]
+    Identity,
+    /// These spaces, shared.
+    Shared(Rc<Spaces>),
+}
+
+impl Deref for SharedSpaces {
+    type Target = Spaces;
+
+    fn deref(&self) -> &Spaces {
+        match self {
+            SharedSpaces::Identity => &Spaces::IDENTITY,
+            SharedSpaces::Shared(s) => s,
+        }
+    }
+}
+
+impl From<Spaces> for SharedSpaces {
+    fn from(s: Spaces) -> SharedSpaces {
+        SharedSpaces::Shared(Rc::new(s))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -339,15 +373,20 @@ mod tests {
             [0.0, 0.0, 5.0],
         ] {
             assert_eq!(
-                Spaces::camera(eye, t, up),
+                *Spaces::camera(eye, t, up),
                 Spaces::IDENTITY.look_at(eye, t, up)
             );
         }
         let other = [0.5, 0.5, 0.0];
         assert_eq!(
-            Spaces::camera([0.0, 0.0, 5.0], other, up),
+            *Spaces::camera([0.0, 0.0, 5.0], other, up),
             Spaces::IDENTITY.look_at([0.0, 0.0, 5.0], other, up)
         );
+        // The same arguments share one allocation; the identity needs none.
+        let (a, b) = (Spaces::camera(other, t, up), Spaces::camera(other, t, up));
+        assert!(Rc::ptr_eq(&a, &b));
+        assert_eq!(*SharedSpaces::Identity, Spaces::IDENTITY);
+        assert_eq!(*SharedSpaces::from(*a), *b);
     }
 
     #[test]

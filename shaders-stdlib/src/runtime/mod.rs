@@ -19,7 +19,7 @@ mod shader;
 mod sphere;
 mod surface;
 
-pub use crate::builtins::transform::{Space, Spaces, Xform};
+pub use crate::builtins::transform::{SharedSpaces, Space, Spaces, Xform};
 pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};

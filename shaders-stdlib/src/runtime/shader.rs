@@ -1,11 +1,9 @@
 //! The [`Shader`] trait the macro implements, its object-safe companion
 //! [`DynShader`], and the values passed in and out.
 
-use std::borrow::Cow;
-
 use affine_core::{affine::Affine, Color, Deriv, Grad, Interval, Raa};
 
-use super::{Globals, Lights, Needs, Real, Spaces};
+use super::{Globals, Lights, Needs, Real, SharedSpaces, Spaces};
 
 /// The result of shading: RenderMan's `Ci` (colour) and `Oi` (opacity).
 #[derive(Clone, Debug, PartialEq)]
@@ -29,9 +27,8 @@ pub struct ShadeInput<'a, S> {
     /// The lights.
     pub lights: &'a Lights,
     /// The coordinate systems `transform` and its kin map to (identity by default:
-    /// see [`Spaces`]). Borrowed where they are the identity, so that a point
-    /// sample of a shader without transforms does not copy them.
-    pub spaces: Cow<'a, Spaces>,
+    /// see [`Spaces`]), shared with the surface that made them.
+    pub spaces: SharedSpaces,
 }
 
 impl<'a, S> ShadeInput<'a, S> {
@@ -42,13 +39,13 @@ impl<'a, S> ShadeInput<'a, S> {
             deriv: None,
             grad: None,
             lights,
-            spaces: Cow::Borrowed(&Spaces::IDENTITY),
+            spaces: SharedSpaces::Identity,
         }
     }
 
     /// The same input with these coordinate systems.
     pub fn with_spaces(mut self, spaces: Spaces) -> Self {
-        self.spaces = Cow::Owned(spaces);
+        self.spaces = spaces.into();
         self
     }
 }

@@ -1,12 +1,10 @@
 //! The unit sphere of the paper's figures.
 
-use std::borrow::Cow;
-
 use affine_core::{Color, Deriv, Vec3};
 
 use super::{
     add_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput,
-    Spaces, Surface,
+    SharedSpaces, Spaces, Surface,
 };
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
@@ -241,14 +239,16 @@ impl Surface for Sphere {
 
     /// Object and shader space are world space (the sphere sits at the origin,
     /// unscaled); camera space looks from the eye at the centre with `+y` up.
-    fn spaces(&self) -> Spaces {
-        Spaces::camera(self.eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    fn spaces(&self) -> SharedSpaces {
+        SharedSpaces::Shared(Spaces::camera(self.eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]))
     }
 
     /// Over ranges, the divided-difference copies come from
     /// [`Sphere::with_derivs`] (the shifted points by rotation, sharing the noise
     /// symbols of the point itself); otherwise, and on points, from
-    /// [`shade_input`].
+    /// [`shade_input`]. Inlined into the caller so that the input (a kilobyte with
+    /// the empty derivative slots) is made in place, not copied out.
+    #[inline(always)]
     fn input<'a, S: Real>(
         &self,
         needs: Needs,
@@ -277,9 +277,9 @@ impl Surface for Sphere {
             grad: None,
             lights,
             spaces: if needs.spaces {
-                Cow::Owned(self.spaces())
+                self.spaces()
             } else {
-                Cow::Borrowed(&Spaces::IDENTITY)
+                SharedSpaces::Identity
             },
         }
     }

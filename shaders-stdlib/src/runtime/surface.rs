@@ -1,12 +1,11 @@
 //! What a surface supplies, the reference [`Plane`], and the [`shade`] driver.
 //! The figures' [`Sphere`](super::Sphere) is in `sphere.rs`.
 
-use std::borrow::Cow;
-
 use affine_core::{Color, Deriv, Grad, Vec3};
 
 use super::{
-    DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput, Shaded, Shader, Spaces,
+    DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput, Shaded, Shader, SharedSpaces,
+    Spaces,
 };
 
 /// A parametric surface: the globals as functions of the parameters `(u, v)`.
@@ -23,8 +22,8 @@ pub trait Surface {
     /// The coordinate systems of the scene this surface is seen in (what
     /// `transform("object", P)` and the others use). Every space coincides with
     /// world space unless the surface says otherwise.
-    fn spaces(&self) -> Spaces {
-        Spaces::IDENTITY
+    fn spaces(&self) -> SharedSpaces {
+        SharedSpaces::Identity
     }
 
     /// The input of a shader with `needs` at `(u, v)` with steps `du`, `dv`:
@@ -112,8 +111,8 @@ impl Surface for Plane {
         g
     }
 
-    fn spaces(&self) -> Spaces {
-        Spaces::camera(self.eye, [0.5, 0.5, 0.0], [0.0, 1.0, 0.0])
+    fn spaces(&self) -> SharedSpaces {
+        SharedSpaces::Shared(Spaces::camera(self.eye, [0.5, 0.5, 0.0], [0.0, 1.0, 0.0]))
     }
 }
 
@@ -177,9 +176,9 @@ where
     let mut globals = surface.globals(&u, &v, du, dv, needs.read);
     add_lights(&mut globals, lights);
     let spaces = if needs.spaces {
-        Cow::Owned(surface.spaces())
+        surface.spaces()
     } else {
-        Cow::Borrowed(&Spaces::IDENTITY)
+        SharedSpaces::Identity
     };
     if needs.deriv.is_empty() {
         return ShadeInput {
