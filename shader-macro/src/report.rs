@@ -479,6 +479,14 @@ mod tests {
                 "`Problem::{v}` has no trybuild case: add one under tests/ui/ and to ui_cases"
             );
         }
+        // The language reference documents every entry, under its own heading.
+        let docs = std::fs::read_to_string(format!("{root}/docs/LANGUAGE.md")).unwrap();
+        for v in &variants {
+            assert!(
+                docs.contains(&format!("\n### `{v}`: ")),
+                "docs/LANGUAGE.md has no section `### `{v}`: ...` in its catalogue of errors"
+            );
+        }
         for (p, case) in &cases {
             let (msg, hint) = p.render();
             let path = format!("{root}/{case}.stderr");
