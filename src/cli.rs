@@ -97,7 +97,7 @@ pub struct Failure {
     /// The message, without the `error: ` prefix.
     pub message: String,
     /// The exit code: 2 for bad input, 1 for a failure while working.
-    pub code: i32,
+    pub code: u8,
 }
 
 fn bad(message: String) -> Failure {
@@ -331,14 +331,15 @@ fn figures(size: &str, out: &Path, refine: &str) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The binary's entry: runs [`run`] on the process arguments, prints a failure
-/// as one `error: ...` line on stderr, and returns the exit code.
-pub fn main() -> i32 {
-    match run(std::env::args().skip(1)) {
-        Ok(()) => 0,
+/// The binary's entry: runs [`run`] on `args` (the process arguments after the
+/// program name, which the binary passes), prints a failure as one `error: ...`
+/// line on stderr, and returns the exit code.
+pub fn main(args: impl IntoIterator<Item = String>) -> std::process::ExitCode {
+    match run(args) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
         Err(f) => {
             eprintln!("error: {}", f.message);
-            f.code
+            std::process::ExitCode::from(f.code)
         }
     }
 }

@@ -3,6 +3,6 @@
 //! Without arguments it bakes every figure of the paper into `./out` at 512 x 512
 //! and prints the statistics table beside the paper's numbers.
 
-fn main() {
-    std::process::exit(affine_shaders::cli::main());
+fn main() -> std::process::ExitCode {
+    affine_shaders::cli::main(std::env::args().skip(1))
 }
