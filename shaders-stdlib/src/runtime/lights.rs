@@ -108,7 +108,9 @@ impl Lights {
 
     /// The first non-ambient light, which fills the globals `L` and `Cl`.
     pub fn first_direct(&self) -> Option<&Light> {
-        self.lights.iter().find(|l| l.kind != LightKind::Ambient)
+        self.lights
+            .iter()
+            .find(|l| !matches!(l.kind, LightKind::Ambient))
     }
 }
 

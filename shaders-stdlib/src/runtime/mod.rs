@@ -25,7 +25,7 @@ pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
 pub use sphere::Sphere;
-pub use surface::{add_lights, shade, shade_input, Plane, Surface};
+pub use surface::{add_lights, reads_lights, shade, shade_input, Plane, Surface};
 
 use affine_core::{affine::Affine, Deriv, Grad, Interval, Raa, Scalar};
 

@@ -3,8 +3,8 @@
 use affine_core::{Color, Deriv, Vec3};
 
 use super::{
-    add_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput,
-    SharedSpaces, Spaces, Surface,
+    add_lights, reads_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real,
+    ShadeInput, SharedSpaces, Spaces, Surface,
 };
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
@@ -269,8 +269,12 @@ impl Surface for Sphere {
             cos_sin::<S>(dv as f64 * PI as f64),
         ];
         let (mut globals, mut deriv) = self.with_derivs(&u, &v, du, dv, needs, &rot);
-        add_lights(&mut globals, lights);
-        add_lights(&mut deriv, lights);
+        if reads_lights(needs.read) {
+            add_lights(&mut globals, lights);
+        }
+        if reads_lights(needs.deriv) {
+            add_lights(&mut deriv, lights);
+        }
         ShadeInput {
             globals,
             deriv: Some(deriv),

@@ -119,6 +119,7 @@ impl Surface for Plane {
 /// Fills `L` and `Cl` of `g` from the first non-ambient light (the globals a
 /// shader reads outside `illuminance`), in place: a `Globals<Affine>` is several
 /// kilobytes, so the inputs are built where they stay rather than moved.
+/// Only where `needs` reads `L` or `Cl` ([`reads_lights`]) do the inputs call it.
 #[inline]
 pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
     if let Some(l) = lights.first_direct() {
@@ -127,6 +128,13 @@ pub fn add_lights<T: Real>(g: &mut Globals<T>, lights: &Lights) {
         }
         g.cl = Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b));
     }
+}
+
+/// Whether globals with these members read the light globals `L` or `Cl` (the
+/// lighting built-ins take the lights themselves, so most shaders do not).
+#[inline]
+pub fn reads_lights(needs: GlobalSet) -> bool {
+    needs.contains(GlobalSet::L) || needs.contains(GlobalSet::CL)
 }
 
 /// Shade `shader` on `surface` at parameters `(u, v)` (points or ranges) with
@@ -174,7 +182,9 @@ where
     // that where this is inlined the input is made in place: a point sample would
     // otherwise copy it, kilobytes for the derivative copies, several times.
     let mut globals = surface.globals(&u, &v, du, dv, needs.read);
-    add_lights(&mut globals, lights);
+    if reads_lights(needs.read) {
+        add_lights(&mut globals, lights);
+    }
     let spaces = if needs.spaces {
         surface.spaces()
     } else {
@@ -194,7 +204,9 @@ where
             let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
             let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
             let mut g = surface.globals(&ud, &vd, du, dv, needs.deriv);
-            add_lights(&mut g, lights);
+            if reads_lights(needs.deriv) {
+                add_lights(&mut g, lights);
+            }
             ShadeInput {
                 globals,
                 deriv: Some(g),
@@ -207,7 +219,9 @@ where
             let ug = Grad::variable_u(u.clone());
             let vg = Grad::variable_v(v.clone());
             let mut g = surface.globals(&ug, &vg, du, dv, needs.deriv);
-            add_lights(&mut g, lights);
+            if reads_lights(needs.deriv) {
+                add_lights(&mut g, lights);
+            }
             ShadeInput {
                 globals,
                 deriv: None,
