@@ -59,3 +59,40 @@ fn point_values_follow_the_definitions() {
     assert!((specular::<f64>(&above, &p, &n, &v, 0.2).r - 1.0).abs() < 1e-12);
     assert!((phong::<f64>(&above, &p, &n, &v, 10.0).r - 1.0).abs() < 1e-12);
 }
+
+shader! {
+    /// Reads the light globals themselves (the first direct light's `L` and `Cl`).
+    surface light_globals() {
+        Ci = Cl * normalize(L).z;
+    }
+}
+
+shader! {
+    /// Reads neither: the inputs may leave `L` and `Cl` unset.
+    surface no_light_globals() {
+        Ci = Cs * s;
+    }
+}
+
+#[test]
+fn the_light_globals_are_there_for_the_shaders_that_read_them() {
+    use shaders_stdlib::{reads_lights, shade, GlobalSet, Plane, Shader};
+    assert!(reads_lights(LightGlobals::NEEDS.read));
+    assert!(!reads_lights(NoLightGlobals::NEEDS.read));
+    assert!(reads_lights(GlobalSet::CL) && !reads_lights(GlobalSet::EMPTY));
+    // The first direct light of scene() shines along (0.3, -0.2, -1): L points back up.
+    let lights = scene();
+    let c = shade(
+        &LightGlobals,
+        &Plane::default(),
+        0.3f32,
+        0.4f32,
+        0.01,
+        0.01,
+        &lights,
+    )
+    .ci;
+    let l = [-0.3f32, 0.2, 1.0];
+    let want = 0.8 * l[2] / (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
+    assert!((c.r - want).abs() < 1e-6, "{} against {want}", c.r);
+}
