@@ -1,8 +1,9 @@
 //! The fixed-size carrier (`raa`) and the cascade (the default method): sound on
 //! every classic shader, the cascade never looser than its first stage and as
-//! tight as `affine` wherever its second stage ran, and hierarchical mode on both.
+//! tight as `interval` and `affine` wherever those stages ran, and hierarchical
+//! mode on both.
 
-use affine_shaders::bake::{BakeOptions, Method, CASCADE_THRESHOLD};
+use affine_shaders::bake::{BakeOptions, Method, Texel, CASCADE_THRESHOLD};
 use affine_shaders::shaders_stdlib::shaders::registry;
 
 mod bake_support;
@@ -48,39 +49,53 @@ fn raa_and_cascade_bakes_are_sound_for_every_shader() {
 }
 
 #[test]
-fn the_cascade_keeps_the_tighter_stage_and_counts_its_second_stage() {
-    for name in ["wood", "bluemarble", "plastic"] {
+fn the_cascade_keeps_the_tighter_stage_and_counts_its_later_stages() {
+    let inside = |c: &Texel, o: &Texel, k: usize| c.lo[k] >= o.lo[k] && c.hi[k] <= o.hi[k];
+    for name in ["wood", "bluemarble", "plastic", "granite"] {
         let fast = run(name, &opts(40, Method::Raa));
         let full = run(name, &opts(40, Method::Affine));
+        let ivl = run(name, &opts(40, Method::Interval));
         let cas = run(name, &opts(40, Method::Cascade));
-        let (mut missed, mut changed) = (0, 0);
-        for ((f, a), c) in fast.cells.iter().zip(&full.cells).zip(&cas.cells) {
+        let (mut missed, mut changed, mut by_interval) = (0, 0, 0);
+        for (((f, a), i), c) in fast
+            .cells
+            .iter()
+            .zip(&full.cells)
+            .zip(&ivl.cells)
+            .zip(&cas.cells)
+        {
             missed += (f.max_error() >= CASCADE_THRESHOLD) as u64;
             let same = (0..3).all(|k| (c.lo[k], c.hi[k]) == (f.lo[k], f.hi[k]));
             changed += !same as u64;
+            by_interval += (0..3).any(|k| !inside(c, a, k)) as u64;
             for k in 0..3 {
                 // Never looser than the first stage.
-                assert!(
-                    c.lo[k] >= f.lo[k] && c.hi[k] <= f.hi[k],
-                    "{name}: {f:?} {c:?}"
-                );
+                assert!(inside(c, f, k), "{name}: {f:?} {c:?}");
                 if !same {
-                    // Where the second stage ran, never looser than it either.
+                    // Where a later stage ran, never looser than it: the cell is
+                    // inside the affine result, or the interval one.
                     assert!(
-                        c.lo[k] >= a.lo[k] && c.hi[k] <= a.hi[k],
-                        "{name}: {a:?} {c:?}"
+                        inside(c, a, k) || inside(c, i, k),
+                        "{name}: {a:?} {i:?} {c:?}"
                     );
                 }
             }
         }
-        // The second stage runs only on cells the first stage left too wide.
-        let second = cas.stats.fallback_evaluations;
-        assert!(
-            changed <= second && second <= missed,
-            "{name}: {changed} {second} {missed}"
+        // The later stages run only on cells the first stage left too wide.
+        let (second, interval) = (
+            cas.stats.fallback_evaluations,
+            cas.stats.interval_evaluations,
         );
-        assert_eq!(cas.stats.evaluations, 40 * 40 + second, "{name}");
-        // Skipped where it cannot help: the statistics are the sparse form's.
+        assert!(
+            changed <= second + interval && second <= missed && interval <= missed,
+            "{name}: {changed} {second} {interval} {missed}"
+        );
+        assert_eq!(cas.stats.evaluations, 40 * 40 + second + interval, "{name}");
+        // The interval stage narrows some cells beyond the affine result.
+        if name == "bluemarble" {
+            assert!(by_interval > 0, "{name}");
+        }
+        // Skipped where it cannot help: the statistics at least the sparse form's.
         assert!(cas.stats.within_1 >= full.stats.within_1 - 1e-3, "{name}");
         assert!(cas.stats.within_5 >= full.stats.within_5 - 1e-3, "{name}");
     }
@@ -88,16 +103,19 @@ fn the_cascade_keeps_the_tighter_stage_and_counts_its_second_stage() {
 
 #[test]
 fn divided_difference_shaders_cascade_straight_to_the_sparse_form() {
-    for name in ["eroded", "bump"] {
+    // (stripes filters its step over the footprint from divided differences.)
+    for name in ["eroded", "bump", "stripes"] {
         let full = run(name, &opts(24, Method::Affine));
         let cas = run(name, &opts(24, Method::Cascade));
         for (a, c) in full.cells.iter().zip(&cas.cells) {
-            assert_eq!(
-                (a.lo, a.hi, a.mean_lo, a.mean_hi),
-                (c.lo, c.hi, c.mean_lo, c.mean_hi)
-            );
+            for k in 0..3 {
+                assert!(c.lo[k] >= a.lo[k] && c.hi[k] <= a.hi[k], "{a:?} {c:?}");
+                assert!(c.mean_lo[k] >= a.mean_lo[k] && c.mean_hi[k] <= a.mean_hi[k]);
+            }
         }
-        assert_eq!(cas.stats.evaluations, 24 * 24);
+        let interval = cas.stats.interval_evaluations;
+        assert!(interval <= 24 * 24);
+        assert_eq!(cas.stats.evaluations, 24 * 24 + interval);
         assert_eq!(cas.stats.fallback_evaluations, 24 * 24);
     }
 }

@@ -78,11 +78,15 @@ fn bake_writes_five_whole_files() {
         let x = json[k].as_f64().unwrap();
         assert!((0.0..=1.0).contains(&x), "{k} {x}");
     }
-    // The cascade: one raa evaluation per texel, and the sparse affine form
-    // again on the texels that raa left at least 0.01 wide.
+    // The cascade: one raa evaluation per texel, and intervals and the sparse
+    // affine form again on the texels that raa left at least 0.01 wide.
     let second = json["fallback_evaluations"].as_u64().unwrap();
-    assert!(second <= 256);
-    assert_eq!(json["evaluations"].as_u64().unwrap(), 256 + second);
+    let interval = json["interval_evaluations"].as_u64().unwrap();
+    assert!(second <= 256 && interval <= 256);
+    assert_eq!(
+        json["evaluations"].as_u64().unwrap(),
+        256 + second + interval
+    );
     assert!(json["seconds"].as_f64().unwrap() >= 0.0);
     let _ = std::fs::remove_dir_all(&dir);
 }

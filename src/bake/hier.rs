@@ -179,7 +179,7 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
     evals.add(Evals {
         total: 1,
         fallback: sparse_only as u64,
-        refine: 0,
+        ..Evals::default()
     });
     let coarse = coarse(ctx, i, j);
     let bw = i[1] - i[0];

@@ -73,14 +73,19 @@ pub enum Method {
     /// The fixed-size affine form [`Raa`]: guaranteed, the correlation with the
     /// texel's `u` and `v` kept, every other error in one term.
     Raa,
-    /// `raa` on every cell, then `affine` on the cells where some channel's
-    /// enclosure is at least [`CASCADE_THRESHOLD`] (or 5 times it) wide, or the
-    /// bake's threshold when hierarchical, and the sparse form may get it under
-    /// that (its part along the inputs is not already at the limit), keeping
-    /// per channel the intersection of the two guaranteed results. The default.
+    /// `raa` on every cell; on the cells where some channel's enclosure is at
+    /// least [`CASCADE_THRESHOLD`] wide (or the bake's threshold when
+    /// hierarchical), `interval` where the form's error term is a quarter of
+    /// that width or more (intervals carry no linearization error: on high
+    /// octaves of turbulence they are often the narrower), then `affine` where
+    /// some channel is still at least the threshold (or 5 times it) wide and the
+    /// sparse form may get it under that (its part along the inputs is not
+    /// already at the limit); per channel the intersection of the guaranteed
+    /// results. The default.
     ///
     /// Shaders whose derivatives are divided differences (`Deriv`, the default
-    /// of `calculatenormal`, `Du`, ...) go to `affine` directly: `f(u + du) - f(u)`
+    /// of `calculatenormal`, `Du`, ...) go to `affine` directly (then `interval`
+    /// where it is still too wide): `f(u + du) - f(u)`
     /// divides the *uncorrelated* error of two evaluations by `du`, and `raa` keeps
     /// every intermediate error uncorrelated. Measured at 512^2: `raa` alone gives
     /// `within_5` 0.57 on bump and 0.03 on eroded where `affine` gives 0.93 and
@@ -318,6 +323,8 @@ pub struct Stats {
     /// Of those, the cascade's second-stage evaluations on the sparse affine
     /// form (0 for the other methods).
     pub fallback_evaluations: u64,
+    /// Of those, the cascade's interval-stage evaluations (0 for the other methods).
+    pub interval_evaluations: u64,
     /// Of those, the evaluations of sub-cells (refinement; 0 without it).
     pub refine_evaluations: u64,
     /// Shader evaluations flat mode would do (cells x evaluations per cell).
@@ -495,28 +502,63 @@ impl Ctx<'_> {
         raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b)
     }
 
+    /// The cascade's interval stage: where some channel of `t` is not below the
+    /// cascade's threshold, the region on intervals as well, and per channel the
+    /// tighter of the two (both are sound). Intervals lose every correlation but
+    /// also carry none of the affine forms' linearization error, so on the
+    /// turbulence of high octaves they are often the narrower (measured at 128^2:
+    /// stripes `within_5` 0.388 on `interval` against 0.110 on the two affine
+    /// stages), at a fraction of an affine evaluation's cost.
+    fn with_interval(
+        &self,
+        t: Texel,
+        mut evals: Evals,
+        a: [f64; 2],
+        b: [f64; 2],
+    ) -> (Texel, Evals) {
+        let misses = (0..3).any(|c| {
+            let w = t.hi[c] - t.lo[c];
+            w >= self.cascade_threshold || w.is_nan()
+        });
+        if !misses {
+            return (t, evals);
+        }
+        evals.total += 1;
+        evals.interval += 1;
+        (
+            Texel::tighter(&t, &interval_texel(self.interval_at(a, b))),
+            evals,
+        )
+    }
+
     /// The region `a x b` (a cell or a part of one, with the bake's derivative
     /// step) on a guaranteed method, with the evaluations it took.
     pub(crate) fn region_counted(&self, a: [f64; 2], b: [f64; 2]) -> (Texel, Evals) {
         match self.method {
-            Method::Cascade if self.cascade_sparse_only => (
-                self.affine_region(a, b),
-                Evals {
+            Method::Cascade if self.cascade_sparse_only => {
+                let sparse = Evals {
                     total: 1,
                     fallback: 1,
-                    refine: 0,
-                },
-            ),
+                    ..Evals::default()
+                };
+                self.with_interval(self.affine_region(a, b), sparse, a, b)
+            }
             Method::Cascade => {
                 let (ci, su, sv) = self.raa_at(a, b);
                 let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
+                let (fast, mut evals) = if (0..3).any(|c| interval_may_help(&ci[c], &fast, c)) {
+                    self.with_interval(fast, Evals::cell(self.method, false), a, b)
+                } else {
+                    (fast, Evals::cell(self.method, false))
+                };
                 let worth =
                     (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
                 if !worth {
-                    return (fast, Evals::cell(self.method, false));
+                    return (fast, evals);
                 }
-                let both = Evals::cell(self.method, true);
-                (Texel::tighter(&fast, &self.affine_region(a, b)), both)
+                evals.total += 1;
+                evals.fallback += 1;
+                (Texel::tighter(&fast, &self.affine_region(a, b)), evals)
             }
             Method::Affine => (self.affine_region(a, b), Evals::cell(self.method, false)),
             Method::Raa => (self.raa_region(a, b), Evals::cell(self.method, false)),
@@ -592,6 +634,18 @@ fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, thr: f64) -> bool {
     [thr, 5.0 * thr].into_iter().any(|limit| {
         (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
     })
+}
+
+/// Whether the interval stage may narrow channel `c` of a `raa` texel: only
+/// where the form's error term is at least a quarter of its width. The rest of
+/// the width is the form's part along the inputs, `|xu| + |xv|`, which the true
+/// range spans but for the error (the form's centre line runs through it), so
+/// an interval evaluation, which can only come closer to the true range, cannot
+/// gain much there. Measured at 128^2 on matte: the interval stage on every
+/// failing cell ran on 72 % of the cells and changed no `within_*` figure.
+fn interval_may_help(x: &Raa, fast: &Texel, c: usize) -> bool {
+    let w = fast.hi[c] - fast.lo[c];
+    x.is_entire() || !w.is_finite() || 2.0 * x.err() >= 0.25 * w
 }
 
 /// One tile's cells `[i0, i1) x [j0, j1)`.
@@ -736,6 +790,8 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
 pub(crate) struct Evals {
     pub total: u64,
     pub fallback: u64,
+    /// The cascade's interval-stage ones.
+    pub interval: u64,
     /// Those of sub-cells (refinement).
     pub refine: u64,
 }
@@ -744,6 +800,7 @@ impl Evals {
     pub(crate) fn add(&mut self, o: Evals) {
         self.total += o.total;
         self.fallback += o.fallback;
+        self.interval += o.interval;
         self.refine += o.refine;
     }
 
@@ -752,7 +809,7 @@ impl Evals {
         Evals {
             total: method.evaluations_per_cell() + second as u64,
             fallback: second as u64,
-            refine: 0,
+            ..Evals::default()
         }
     }
 }
@@ -822,6 +879,7 @@ fn stats_of(
         unbounded,
         evaluations: evaluations.total,
         fallback_evaluations: evaluations.fallback,
+        interval_evaluations: evaluations.interval,
         refine_evaluations: evaluations.refine,
         estimate_samples: 0,
         flat_evaluations,
