@@ -4,7 +4,7 @@
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
 //! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine|raa|cascade]
 //!                            [--threshold E] [--rate R] [--refine R] [--check K] [--threads T]
-//!                            [--out DIR]
+//!                            [--mips] [--out DIR]
 //! affine-shaders compare SHADER|all [--size N] [--report FILE]
 //! affine-shaders list
 //! affine-shaders figures [--size N] [--refine R] [--out DIR]
@@ -59,6 +59,9 @@ enum Command {
         /// Worker threads (default: one per core).
         #[arg(long, allow_negative_numbers = true)]
         threads: Option<String>,
+        /// Also write the mip pyramid (every level down to 1 x 1, with guaranteed means): SHADER_mips.exr and SHADER_mipL.png per level (needs a power-of-two size).
+        #[arg(long)]
+        mips: bool,
         /// The output folder.
         #[arg(long, default_value = "out")]
         out: PathBuf,
@@ -208,6 +211,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             refine,
             check,
             threads,
+            mips,
             out,
         }) => {
             let entry = shader_entry(&shader)?;
@@ -230,6 +234,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
                 check_samples,
                 threads,
                 progress: true,
+                mips,
                 ..BakeOptions::default()
             };
             options.validate().map_err(bad)?;
@@ -258,6 +263,17 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
                 s.flat_evaluations,
                 s.seconds
             );
+            for l in s.levels.iter().flatten().filter(|l| l.level > 0) {
+                println!(
+                    "  mip level {} ({}x{}): within_5 {:.4}, within_1 {:.4}, sound {}",
+                    l.level,
+                    l.size,
+                    l.size,
+                    l.within_5,
+                    l.within_1,
+                    l.sound.map_or("-".to_string(), |x| format!("{x:.6}")),
+                );
+            }
             for f in files {
                 println!("wrote {}", f.display());
             }

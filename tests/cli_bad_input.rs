@@ -111,6 +111,17 @@ fn bad_refinements() {
 }
 
 #[test]
+fn mips_of_a_size_that_is_not_a_power_of_two() {
+    for n in ["48", "100", "3"] {
+        bad(
+            "mips",
+            &["bake", "matte", "--size", n, "--mips", "--out", "o"],
+            &["mips need a power-of-two size", n],
+        );
+    }
+}
+
+#[test]
 fn bad_thresholds() {
     for t in ["-1", "0", "abc", "inf", "NaN"] {
         bad(

@@ -32,6 +32,7 @@ mod check;
 pub mod estimate;
 pub mod floor;
 mod hier;
+pub mod mips;
 mod refine;
 pub mod rng;
 mod texel;
@@ -206,11 +207,15 @@ pub struct BakeOptions {
     /// its own derivative step, those that miss again likewise, down to this many
     /// per side (see `refine.rs` for the rule).
     pub refine: u32,
+    /// Also build the mip pyramid ([`mips`]): every level from the bake's
+    /// `size x size` down to `1 x 1`, each texel with its enclosure and the
+    /// guaranteed bound on its mean. Needs a power-of-two size.
+    pub mips: bool,
 }
 
 impl Default for BakeOptions {
     /// 64 x 64, cascade, flat, rate 1, 4 check samples per texel, seed 1, no
-    /// refinement.
+    /// refinement, no pyramid.
     fn default() -> BakeOptions {
         BakeOptions {
             size: 64,
@@ -222,6 +227,7 @@ impl Default for BakeOptions {
             progress: false,
             seed: 1,
             refine: 1,
+            mips: false,
         }
     }
 }
@@ -270,6 +276,12 @@ impl BakeOptions {
                     self.method
                 ));
             }
+        }
+        if self.mips && !mips::pyramid_size_ok(self.size) {
+            return Err(format!(
+                "mips need a power-of-two size (such as 256 or 512), not {}",
+                self.size
+            ));
         }
         if self.threads == Some(0) {
             return Err("threads must be at least 1".to_string());
@@ -342,6 +354,10 @@ pub struct Stats {
     pub check_seconds: f64,
     /// Worker threads used.
     pub threads: usize,
+    /// With [`BakeOptions::mips`], the statistics of every level of the pyramid,
+    /// finest first (absent from the file otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub levels: Option<Vec<mips::LevelStats>>,
 }
 
 /// A baked texture.
@@ -353,6 +369,9 @@ pub struct Bake {
     pub cells: Vec<Texel>,
     /// Its statistics.
     pub stats: Stats,
+    /// With [`BakeOptions::mips`], the pyramid's levels, finest (`size x size`)
+    /// first, `1 x 1` last; empty otherwise.
+    pub mips: Vec<mips::MipLevel>,
 }
 
 impl Bake {
@@ -777,11 +796,28 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
         (checked, inside, check_seconds),
     );
     stats.estimate_samples = estimate_samples;
-    Bake {
+    let mut b = Bake {
         options: options.clone(),
         cells,
         stats,
+        mips: Vec::new(),
+    };
+    if options.mips {
+        let finest = mips::MipLevel {
+            size: options.size,
+            texels: b.texels(),
+        };
+        let (levels, level_stats) = mips::pyramid(
+            &ctx,
+            finest,
+            (checked, inside),
+            evaluations.total,
+            options.check_samples,
+        );
+        b.mips = levels;
+        b.stats.levels = Some(level_stats);
     }
+    b
 }
 
 /// Shader evaluations of a tile or a bake: all of them, and the cascade's
@@ -835,26 +871,7 @@ fn stats_of(
     seconds: f64,
     (checked, inside, check_seconds): (u64, u64, f64),
 ) -> Stats {
-    let values = cells.len() as f64 * 3.0;
-    let (mut w5, mut w1, mut unbounded) = (0u64, 0u64, 0u64);
-    let (mut err_sum, mut mean_sum, mut bounded) = (0.0, 0.0, 0u64);
-    for t in cells {
-        for (e, mw) in t.error().into_iter().zip(t.mean_width()) {
-            if e < 0.05 {
-                w5 += 1;
-            }
-            if e < 0.01 {
-                w1 += 1;
-            }
-            if e.is_finite() && mw.is_finite() {
-                err_sum += e;
-                mean_sum += mw;
-                bounded += 1;
-            } else {
-                unbounded += 1;
-            }
-        }
-    }
+    let tally = Tally::of(cells);
     let flat_evaluations = cells.len() as u64 * o.method.evaluations_per_cell();
     Stats {
         shader: name.to_string(),
@@ -869,14 +886,14 @@ fn stats_of(
         rate: o.rate,
         refine: o.refine,
         threshold: o.threshold,
-        within_5: w5 as f64 / values,
-        within_1: w1 as f64 / values,
+        within_5: tally.within_5(),
+        within_1: tally.within_1(),
         sound: (checked > 0).then(|| inside as f64 / checked as f64),
         sound_precision: "f64".to_string(),
         checked,
-        mean_error: err_sum / bounded.max(1) as f64,
-        mean_bound_width: mean_sum / bounded.max(1) as f64,
-        unbounded,
+        mean_error: tally.mean_error(),
+        mean_bound_width: tally.mean_bound_width(),
+        unbounded: tally.unbounded,
         evaluations: evaluations.total,
         fallback_evaluations: evaluations.fallback,
         interval_evaluations: evaluations.interval,
@@ -888,6 +905,63 @@ fn stats_of(
         micros_per_cell: seconds * 1e6 / cells.len() as f64,
         check_seconds,
         threads: rayon::current_num_threads(),
+        levels: None,
+    }
+}
+
+/// The error counts of a set of texels (the definitions of [`Stats`]), summed in
+/// the texels' order.
+pub(crate) struct Tally {
+    values: u64,
+    w5: u64,
+    w1: u64,
+    pub unbounded: u64,
+    err_sum: f64,
+    mean_sum: f64,
+    bounded: u64,
+}
+
+impl Tally {
+    pub(crate) fn of(texels: &[Texel]) -> Tally {
+        let mut t = Tally {
+            values: texels.len() as u64 * 3,
+            w5: 0,
+            w1: 0,
+            unbounded: 0,
+            err_sum: 0.0,
+            mean_sum: 0.0,
+            bounded: 0,
+        };
+        for x in texels {
+            for (e, mw) in x.error().into_iter().zip(x.mean_width()) {
+                t.w5 += (e < 0.05) as u64;
+                t.w1 += (e < 0.01) as u64;
+                if e.is_finite() && mw.is_finite() {
+                    t.err_sum += e;
+                    t.mean_sum += mw;
+                    t.bounded += 1;
+                } else {
+                    t.unbounded += 1;
+                }
+            }
+        }
+        t
+    }
+
+    pub(crate) fn within_5(&self) -> f64 {
+        self.w5 as f64 / self.values as f64
+    }
+
+    pub(crate) fn within_1(&self) -> f64 {
+        self.w1 as f64 / self.values as f64
+    }
+
+    pub(crate) fn mean_error(&self) -> f64 {
+        self.err_sum / self.bounded.max(1) as f64
+    }
+
+    pub(crate) fn mean_bound_width(&self) -> f64 {
+        self.mean_sum / self.bounded.max(1) as f64
     }
 }
 

@@ -1,7 +1,8 @@
 //! The texture, the error plot with its legend, and the render on a sphere.
 
 use super::raster::{to_u8, Canvas};
-use crate::{Bake, Scene, Sphere};
+use crate::bake::mips::MipLevel;
+use crate::{Bake, Scene, Sphere, Texel};
 
 /// Image row of texel row `j` of `n`: the images show `t` upward (the north pole
 /// of the figures' sphere at the top), like a map.
@@ -12,9 +13,18 @@ pub fn row_of(j: u32, n: u32) -> u32 {
 /// The baked texture: each texel's mean, clamped to `[0, 1]`, 8 bits per channel
 /// (linear, no gamma), `t` upward.
 pub fn texture(bake: &Bake) -> Canvas {
-    let n = bake.size();
+    texture_of(bake.size(), &bake.texels())
+}
+
+/// One level of a bake's mip pyramid as [`texture`] draws the bake.
+pub fn mip_texture(level: &MipLevel) -> Canvas {
+    texture_of(level.size, &level.texels)
+}
+
+/// `n x n` texels (row-major, row `j` along `t`) as [`texture`] draws them.
+fn texture_of(n: u32, texels: &[Texel]) -> Canvas {
     let mut c = Canvas::new(n, n, [0; 3]);
-    for (k, t) in bake.texels().iter().enumerate() {
+    for (k, t) in texels.iter().enumerate() {
         let (i, j) = (k as u32 % n, k as u32 / n);
         c.set(i as i64, row_of(j, n) as i64, t.mean.map(to_u8));
     }

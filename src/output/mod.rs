@@ -2,7 +2,9 @@
 //!
 //! [`write_all`] writes `SHADER.png` (the texture), `SHADER_error.png` (the error
 //! plot with its legend), `SHADER_sphere.png` (the texture on the figures' sphere),
-//! `SHADER_bounds.exr` (the bounds) and `SHADER_stats.json` (the statistics). Every
+//! `SHADER_bounds.exr` (the bounds) and `SHADER_stats.json` (the statistics); a bake
+//! with a mip pyramid also `SHADER_mips.exr` (every level's bounds) and
+//! `SHADER_mipL.png` (level `L`'s texture, `L = 0` the finest). Every
 //! file is first written under a temporary name in the same folder and renamed
 //! once all of them are written, so a failure leaves no partial file behind.
 
@@ -13,8 +15,8 @@ mod raster;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-pub use self::exr::{bounds_exr, f32_down, f32_up};
-pub use images::{error_bin, error_plot, row_of, sphere_render, texture, ERROR_BINS};
+pub use self::exr::{bounds_exr, f32_down, f32_up, mips_exr};
+pub use images::{error_bin, error_plot, mip_texture, row_of, sphere_render, texture, ERROR_BINS};
 pub use raster::{to_u8, Canvas};
 
 use crate::{Bake, Scene};
@@ -84,7 +86,8 @@ pub fn render_size(n: u32) -> u32 {
 }
 
 /// Writes the five files of a bake into `dir` (created if missing), named after
-/// the shader; returns their paths.
+/// the shader, and with a mip pyramid its `SHADER_mips.exr` and one
+/// `SHADER_mipL.png` per level; returns their paths.
 ///
 /// ```
 /// use affine_shaders::output::write_all;
@@ -124,6 +127,15 @@ pub fn write_named(
     let render = sphere_render(scene, bake, render_size(bake.size()));
     s.add(&dir.join(format!("{name}_sphere.png")), &render.png()?)?;
     s.add(&dir.join(format!("{name}_bounds.exr")), &bounds_exr(bake)?)?;
+    if !bake.mips.is_empty() {
+        s.add(&dir.join(format!("{name}_mips.exr")), &mips_exr(bake)?)?;
+        for (l, level) in bake.mips.iter().enumerate() {
+            s.add(
+                &dir.join(format!("{name}_mip{l}.png")),
+                &mip_texture(level).png()?,
+            )?;
+        }
+    }
     s.add(&dir.join(format!("{name}_stats.json")), json.as_bytes())?;
     s.commit()
 }

@@ -14,9 +14,10 @@ use affine_core::{affine::Affine, Interval};
 use shaders_stdlib::shaders::find;
 
 use crate::bake::floor::{sampled_floor, Floor};
+use crate::bake::mips::pyramid_size_ok;
 use crate::bake::{bake, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
-use crate::paper::gallery::{write_gallery, Gallery};
+use crate::paper::gallery::{write_gallery, Gallery, Pyramid};
 use crate::paper::table::Table;
 use crate::Scene;
 
@@ -35,6 +36,9 @@ pub struct Figure {
     pub paper: (f64, f64),
     /// What the figure shows.
     pub remark: &'static str,
+    /// Whether its bake also builds the mip pyramid (at power-of-two sizes; the
+    /// gallery shows it level by level).
+    pub mips: bool,
 }
 
 /// The baked figures of the paper (figure 5 is the plot, [`section_plot`]).
@@ -46,6 +50,7 @@ pub const FIGURES: [Figure; 6] = [
         rate: 1,
         paper: (0.91, 0.90),
         remark: "screen, with illumination",
+        mips: false,
     },
     Figure {
         number: 3,
@@ -54,6 +59,7 @@ pub const FIGURES: [Figure; 6] = [
         rate: 1,
         paper: (0.98, 0.93),
         remark: "wood (noise at fixed frequency)",
+        mips: true,
     },
     Figure {
         number: 4,
@@ -62,6 +68,7 @@ pub const FIGURES: [Figure; 6] = [
         rate: 1,
         paper: (0.81, 0.59),
         remark: "blue marble (turbulence)",
+        mips: false,
     },
     Figure {
         number: 4,
@@ -70,6 +77,7 @@ pub const FIGURES: [Figure; 6] = [
         rate: 2,
         paper: (0.92, 0.82),
         remark: "blue marble, twice the rate",
+        mips: false,
     },
     Figure {
         number: 6,
@@ -78,6 +86,7 @@ pub const FIGURES: [Figure; 6] = [
         rate: 1,
         paper: (0.98, 0.94),
         remark: "sine-wave bump (calculatenormal)",
+        mips: false,
     },
     Figure {
         number: 7,
@@ -86,16 +95,19 @@ pub const FIGURES: [Figure; 6] = [
         rate: 1,
         paper: (0.77, 0.53),
         remark: "eroded (noise + derivatives)",
+        mips: false,
     },
 ];
 
-/// The options of a figure's bake at `size`.
+/// The options of a figure's bake at `size` (with its mip pyramid where the
+/// figure has one and `size` is a power of two).
 pub fn figure_options(fig: &Figure, size: u32, progress: bool) -> BakeOptions {
     BakeOptions {
         size,
         method: Method::Cascade,
         rate: fig.rate,
         progress,
+        mips: fig.mips && pyramid_size_ok(size),
         ..BakeOptions::default()
     }
 }
@@ -123,6 +135,7 @@ pub fn bake_figure(
         let o = BakeOptions {
             threshold: Some(e),
             check_samples: 0,
+            mips: false,
             ..options
         };
         bake(scene, shader.as_ref(), &o)
@@ -147,6 +160,7 @@ pub fn refine_figure(
     let o = BakeOptions {
         refine,
         check_samples: 0,
+        mips: false,
         ..figure_options(fig, size, progress)
     };
     Ok(bake(scene, shader.as_ref(), &o))
@@ -275,6 +289,13 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
     // repository's root, where the README runs this; elsewhere the page names the
     // command that makes them).
     let figs: Vec<_> = rows.iter().map(|r| r.fig).collect();
+    let pyramid = rows.iter().find_map(|r| {
+        r.flat.stats.levels.as_deref().map(|levels| Pyramid {
+            stem: r.fig.stem,
+            shader: r.fig.shader,
+            levels,
+        })
+    });
     write_gallery(&Gallery {
         out,
         size,
@@ -282,6 +303,7 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
         table: &t,
         note: &note,
         bench: Some(Path::new(BENCH_PLOTS)),
+        pyramid,
     })
 }
 

@@ -5,7 +5,8 @@
 //! table as `table.md`, rendered from the same value), then for every figure the
 //! error plot, the texture and the render on the sphere side by side (the paper's
 //! left, middle and right images) with the command that makes them, the figure 5
-//! cross-section, and the error-against-time plots of the compare harness.
+//! cross-section, the mip pyramid of one figure level by level with its error per
+//! level, and the error-against-time plots of the compare harness.
 //!
 //! The page is self-contained: inline CSS, no script, no fonts or images from the
 //! network, and it names only files inside the output folder. The error-against-time
@@ -23,7 +24,7 @@
 //! std::fs::create_dir_all(&dir).unwrap();
 //! std::fs::write(dir.join("wood.png"), b"").unwrap(); // pretend only this was baked
 //! let table = Table::from_markdown("| fig | shader | ours < 5 % |\n|---|---|---|\n| 3 | wood | 97.0 % |\n");
-//! let page = Gallery { out: &dir, size: 512, figures: &FIGURES[1..2], table: &table, note: "", bench: None };
+//! let page = Gallery { out: &dir, size: 512, figures: &FIGURES[1..2], table: &table, note: "", bench: None, pyramid: None };
 //! let html = render(&page, &[]);
 //! assert!(html.contains(r#"<img src="wood.png""#));
 //! // Only files that exist are referenced; the missing ones are named with their command.
@@ -35,6 +36,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::bake::mips::LevelStats;
 use crate::output::write_atomic;
 use crate::paper::figures::Figure;
 use crate::paper::table::Table;
@@ -64,6 +66,20 @@ pub struct Gallery<'a> {
     pub note: &'a str,
     /// The folder holding the error-against-time plots (`bench-plots/`), if any.
     pub bench: Option<&'a Path>,
+    /// The figure whose mip pyramid the page shows, if one was baked.
+    pub pyramid: Option<Pyramid<'a>>,
+}
+
+/// A figure's mip pyramid as the page shows it: its levels' images
+/// (`STEM_mipL.png`) and their statistics.
+#[derive(Clone, Copy, Debug)]
+pub struct Pyramid<'a> {
+    /// The figure's file stem.
+    pub stem: &'a str,
+    /// The shader's registry name.
+    pub shader: &'a str,
+    /// The statistics of every level, finest first.
+    pub levels: &'a [LevelStats],
 }
 
 /// Copies the plots, then writes `out/index.html` (under a temporary name, then
@@ -83,6 +99,7 @@ pub struct Gallery<'a> {
 ///     table: &table,
 ///     note: "",
 ///     bench: Some("bench-plots".as_ref()),
+///     pyramid: None,
 /// };
 /// assert_eq!(write_gallery(&page).unwrap(), std::path::Path::new("out/index.html"));
 /// ```
@@ -341,7 +358,11 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
             escape(fig.stem)
         );
     }
-    h += "<a href=\"#fig-section\">figure 5: cross-section</a><a href=\"#bench\">error against time</a></nav>\n";
+    h += "<a href=\"#fig-section\">figure 5: cross-section</a>";
+    if g.pyramid.is_some() {
+        h += "<a href=\"#mips\">mip pyramid</a>";
+    }
+    h += "<a href=\"#bench\">error against time</a></nav>\n";
 
     // The statistics table, cell for cell the one in table.md.
     h += "<h2 id=\"statistics\">Statistics beside the paper's</h2>\n";
@@ -492,6 +513,10 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
     }
     h += "</p>\n</section>\n";
 
+    if let Some(p) = &g.pyramid {
+        pyramid_section(&mut h, p, &exists);
+    }
+
     // The compare harness's plots.
     h += "<section id=\"bench\">\n<h2>Error against time</h2>\n";
     let _ = writeln!(
@@ -542,6 +567,63 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
     h
 }
 
+/// The mip pyramid's section: every level's texture (enlarged, each texel a sharp
+/// square) with its error figures, and the file holding every level's bounds.
+fn pyramid_section(h: &mut String, p: &Pyramid<'_>, exists: &dyn Fn(&str) -> bool) {
+    let stem = escape(p.stem);
+    let _ = writeln!(
+        h,
+        "<section id=\"mips\">\n<h2>Mip pyramid: {stem}</h2>\n\
+         <p>Every level from the bake's texels down to 1 x 1: a coarser texel's value is the average of \
+         its four children (the box filter a renderer uses to build mip levels), its enclosure their hull, \
+         and its guaranteed mean bound the average of theirs, rounded outward. No level above the finest \
+         takes a shader evaluation. <code>&lt; 5 %</code> and <code>&lt; 1 %</code> are the fractions of \
+         the level's colour values whose enclosure is narrower than 0.05 and 0.01 (a coarse texel spans \
+         more of the pattern); <code>sound</code> is checked with point samples of its own on every level.</p>\n\
+         <div class=\"plots\">"
+    );
+    for l in p.levels {
+        let name = format!("{}_mip{}.png", p.stem, l.level);
+        let figures = format!(
+            "level {}, {} x {}: &lt; 5 % <b>{:.1} %</b>, &lt; 1 % <b>{:.1} %</b>, sound <b>{}</b>, {} evaluations",
+            l.level,
+            l.size,
+            l.size,
+            100.0 * l.within_5,
+            100.0 * l.within_1,
+            l.sound.map_or("-".to_string(), |x| format!("{x:.4}")),
+            l.evaluations
+        );
+        if exists(&name) {
+            let _ = writeln!(
+                h,
+                "<figure><img src=\"{n}\" class=\"px\" alt=\"{n}\"><figcaption><code>{n}</code>: {figures}</figcaption></figure>",
+                n = escape(&name)
+            );
+        } else {
+            let _ = writeln!(
+                h,
+                "<figure class=\"missing\">missing: <code>{}</code> ({figures}).</figure>",
+                escape(&name)
+            );
+        }
+    }
+    h.push_str("</div>\n<p>");
+    let exr = format!("{}_mips.exr", p.stem);
+    if exists(&exr) {
+        let _ = write!(
+            h,
+            "Every level's bounds (lo / hi / mean / mean_lo / mean_hi, a mip-mapped OpenEXR): <a href=\"{n}\">{n}</a>. ",
+            n = escape(&exr)
+        );
+    }
+    let _ = writeln!(
+        h,
+        "Alone: <code class=\"cmd\">cargo run --release -- bake {} --mips</code> (into <code>out/</code>).</p>\n</section>",
+        escape(p.shader)
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -572,9 +654,23 @@ mod tests {
             "screen_error.png",
             "screen_stats.json",
             "table.md",
+            "wood_mip1.png",
         ] {
             std::fs::write(out.join(f), PNG).unwrap();
         }
+        let level = |level: u32, size: u32| LevelStats {
+            level,
+            size,
+            within_5: 0.5,
+            within_1: 0.25,
+            sound: Some(1.0),
+            checked: 12,
+            mean_error: 0.1,
+            mean_bound_width: 0.01,
+            unbounded: 0,
+            evaluations: 0,
+        };
+        let levels = [level(0, 2), level(1, 1)];
         let bench = scratch("refs-bench");
         std::fs::write(bench.join("wood.png"), PNG).unwrap();
         std::fs::write(bench.join("not a plot.png"), PNG).unwrap();
@@ -588,6 +684,11 @@ mod tests {
             table: &table,
             note: "Hier. = `--threshold 0.01`, *flat* mode.",
             bench: Some(&bench),
+            pyramid: Some(Pyramid {
+                stem: "wood",
+                shader: "wood",
+                levels: &levels,
+            }),
         };
         let page = write_gallery(&g).unwrap();
         assert_eq!(page, out.join(INDEX));
@@ -609,9 +710,12 @@ mod tests {
             "screen_stats.json",
             "table.md",
             "bench/wood.png",
+            "wood_mip1.png",
         ] {
             assert!(refs.iter().any(|x| x == r), "{r} not on the page");
         }
+        assert!(html.contains("level 1, 1 x 1: &lt; 5 % <b>50.0 %</b>"));
+        assert!(html.contains("cargo run --release -- bake wood --mips"));
         assert_eq!(
             copy_bench_plots(&bench, &out).unwrap(),
             ["wood"],
@@ -622,6 +726,7 @@ mod tests {
             "wood.png",
             "wood_error.png",
             "bluemarble_section.png",
+            "wood_mip0.png",
         ] {
             assert!(
                 html.contains(&format!("missing: <code>{missing}</code>")),
@@ -650,8 +755,10 @@ mod tests {
             table: &table,
             note: "",
             bench: None,
+            pyramid: None,
         };
         let html = render(&g, &[]);
+        assert!(!html.contains("id=\"mips\""), "no pyramid, no section");
         assert!(html.contains("<tr data-stem=\"screen\"><td data-col=\"fig\">2</td>"));
         assert!(html
             .contains("<td data-col=\"shader\">wood &lt;noise&gt; &amp; rings</td><td data-col=\"ours &lt; 5 %\">28.0 %</td><td data-col=\"paper &lt; 5 %\" class=\"paper\">98 %</td>"));
