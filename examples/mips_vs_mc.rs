@@ -93,15 +93,22 @@ fn main() -> ExitCode {
                 }
             }
             let values = 3 * g.texels.len() as u64;
-            misses.push((name.clone(), g.size, outside, values, worst));
+            let width = g
+                .texels
+                .iter()
+                .flat_map(|t| t.mean_width())
+                .filter(|w| w.is_finite());
+            let (sum, count) = width.fold((0.0, 0u64), |(s, k), w| (s + w, k + 1));
+            let width = sum / count.max(1) as f64;
+            misses.push((name.clone(), g.size, outside, values, worst, width));
         }
     }
     println!();
-    println!("| shader | level side | mc:256 box-filtered means outside our mean bound | worst distance |");
-    println!("|---|---|---|---|");
-    for (name, side, outside, values, worst) in misses {
+    println!("| shader | level side | mc:256 box-filtered means outside our mean bound | worst distance | our mean bound, mean width |");
+    println!("|---|---|---|---|---|");
+    for (name, side, outside, values, worst, width) in misses {
         println!(
-            "| {name} | {side} | {outside} / {values} ({:.2} %) | {worst:.2e} |",
+            "| {name} | {side} | {outside} / {values} ({:.2} %) | {worst:.2e} | {width:.2e} |",
             100.0 * outside as f64 / values as f64
         );
     }

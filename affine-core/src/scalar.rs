@@ -65,6 +65,13 @@ pub trait Scalar:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// Whether values share error symbols, so that a difference of two values
+    /// computed from the same inputs cancels their common errors (the sparse
+    /// affine form; not points, intervals or the fixed-size form, whose error is
+    /// one uncorrelated term). [`Deriv`](crate::Deriv) then computes its shifted
+    /// components by difference identities (`deriv/shift.rs`).
+    const CORRELATED: bool = false;
+
     /// An exact constant: no noise symbols, no width, zero derivatives.
     fn cst(x: f32) -> Self;
 

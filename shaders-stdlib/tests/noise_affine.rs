@@ -238,6 +238,16 @@ fn vector_and_carriers_over_affine_are_sound() {
             20,
             "deriv fu",
         );
+        // The difference the divided difference is made of, jointly with the main
+        // value (the mean-value form shares its symbols).
+        let shifted = |p: &[f64; 3]| -> [f64; 3] { core::array::from_fn(|k| p[k] + shift as f64) };
+        inp.check(
+            &(d.fu.clone() - d.f.clone()),
+            |p| f64::snoise_on(&shifted(p), &Lattice::PLAIN) - f64::snoise_on(p, &Lattice::PLAIN),
+            &mut rng,
+            20,
+            "deriv fu - f",
+        );
         // Grad<Affine> with x_k = u (du = 1, dv = 0) on every axis: du = sum of partials.
         let gs: [Grad<Affine>; 3] = core::array::from_fn(|k| {
             Grad::new(

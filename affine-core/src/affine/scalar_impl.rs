@@ -14,8 +14,10 @@ use super::Affine;
 /// by both carriers and counts one op. Used for [`Affine`] here and for
 /// [`Raa`](crate::Raa).
 macro_rules! scalar_via_form {
-    ($t:ident) => {
+    ($t:ident, correlated: $c:expr) => {
         impl $crate::Scalar for $t {
+            const CORRELATED: bool = $c;
+
             /// The exact constant: the f64 value of `x`.
             #[inline]
             fn cst(x: f32) -> $t {
@@ -192,7 +194,7 @@ macro_rules! scalar_via_form {
 }
 pub(crate) use scalar_via_form;
 
-scalar_via_form!(Affine);
+scalar_via_form!(Affine, correlated: true);
 
 #[cfg(test)]
 mod tests {

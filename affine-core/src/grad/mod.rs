@@ -229,6 +229,8 @@ fn is_zero<S: Scalar>(x: &S) -> bool {
 }
 
 impl<S: Scalar> Scalar for Grad<S> {
+    const CORRELATED: bool = S::CORRELATED;
+
     #[inline]
     fn cst(x: f32) -> Self {
         Grad::constant(S::cst(x))

@@ -3,4 +3,4 @@
 
 use super::Raa;
 
-crate::affine::scalar_impl::scalar_via_form!(Raa);
+crate::affine::scalar_impl::scalar_via_form!(Raa, correlated: false);

@@ -19,6 +19,8 @@
 //! assert_eq!(f.dv(&0.5), 0.0);
 //! ```
 
+mod shift;
+
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::counter::{count, Op};
@@ -107,6 +109,28 @@ impl<S: Scalar> Deriv<S> {
     }
 }
 
+impl<S: Scalar> Deriv<S> {
+    /// `g` of each component, the shifted ones `y + correction(x, xs, y, d, r)`
+    /// (see `shift.rs`; `d = xs - x`, `r()` the direct `g(xs)`).
+    #[inline]
+    fn lift(
+        &self,
+        g: impl Fn(&S) -> S,
+        correction: impl Fn(&S, &S, &S, &S, &dyn Fn() -> S) -> S,
+    ) -> Self {
+        count(Op::Deriv);
+        let y = g(&self.f);
+        let at = |xs: &S| {
+            shift::shifted(&self.f, xs, &y, &g, |d, r| {
+                y.clone() + correction(&self.f, xs, &y, d, r)
+            })
+        };
+        let fu = at(&self.fu);
+        let fv = at(&self.fv);
+        Deriv { f: y, fu, fv }
+    }
+}
+
 impl<S: Scalar> Differential<S> for Deriv<S> {
     #[inline]
     fn constant(x: S) -> Self {
@@ -140,8 +164,34 @@ macro_rules! deriv_binop {
 }
 deriv_binop!(Add, add, +);
 deriv_binop!(Sub, sub, -);
-deriv_binop!(Mul, mul, *);
-deriv_binop!(Div, div, /);
+
+impl<S: Scalar> Mul for Deriv<S> {
+    type Output = Deriv<S>;
+    /// The product per component, the shifted ones by difference identity on
+    /// correlated carriers (`deriv/shift.rs`).
+    #[inline]
+    fn mul(self, o: Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        let y = self.f.clone() * o.f.clone();
+        let fu = shift::product(&self.f, &o.f, &self.fu, &o.fu, &y);
+        let fv = shift::product(&self.f, &o.f, &self.fv, &o.fv, &y);
+        Deriv { f: y, fu, fv }
+    }
+}
+
+impl<S: Scalar> Div for Deriv<S> {
+    type Output = Deriv<S>;
+    /// The quotient per component, the shifted ones by difference identity on
+    /// correlated carriers (`deriv/shift.rs`).
+    #[inline]
+    fn div(self, o: Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        let y = self.f.clone() / o.f.clone();
+        let fu = shift::quotient(&self.f, &o.f, &self.fu, &o.fu, &y);
+        let fv = shift::quotient(&self.f, &o.f, &self.fv, &o.fv, &y);
+        Deriv { f: y, fu, fv }
+    }
+}
 
 impl<S: Scalar> Neg for Deriv<S> {
     type Output = Deriv<S>;
@@ -214,6 +264,8 @@ macro_rules! binary {
 }
 
 impl<S: Scalar> Scalar for Deriv<S> {
+    const CORRELATED: bool = S::CORRELATED;
+
     #[inline]
     fn cst(x: f32) -> Self {
         Deriv::constant(S::cst(x))
@@ -239,26 +291,70 @@ impl<S: Scalar> Scalar for Deriv<S> {
         self.map(|x| x.powi(n))
     }
 
-    unary!(
-        sqr,
-        recip,
-        sqrt,
-        inversesqrt,
-        exp,
-        ln,
-        sin,
-        cos,
-        tan,
-        asin,
-        acos,
-        atan,
-        abs,
-        sign,
-        floor,
-        ceil,
-        round,
-        fract,
-    );
+    /// `xs^2 = y + d (x + xs)`.
+    #[inline]
+    fn sqr(&self) -> Self {
+        self.lift(S::sqr, |x, xs, _, d, _| {
+            d.clone() * (x.clone() + xs.clone())
+        })
+    }
+
+    /// `1/xs = y - d y r`.
+    #[inline]
+    fn recip(&self) -> Self {
+        self.lift(S::recip, |_, _, y, d, r| -(d.clone() * y.clone() * r()))
+    }
+
+    /// `sqrt(xs) = y + d / (y + r)`.
+    #[inline]
+    fn sqrt(&self) -> Self {
+        self.lift(S::sqrt, |_, _, y, d, r| d.clone() / (y.clone() + r()))
+    }
+
+    /// `1/sqrt(xs) = y - d (y r)^2 / (y + r)`.
+    #[inline]
+    fn inversesqrt(&self) -> Self {
+        self.lift(S::inversesqrt, |_, _, y, d, r| {
+            let r = r();
+            -(d.clone() * (y.clone() * r.clone()).sqr() / (y.clone() + r))
+        })
+    }
+
+    /// `exp(xs) = y exp(d)`, written `y + y (exp(d) - 1)`.
+    #[inline]
+    fn exp(&self) -> Self {
+        self.lift(S::exp, |_, _, y, d, _| y.clone() * d.exp().sub_f32(1.0))
+    }
+
+    /// `ln(xs) = y + ln(1 + d / x)`.
+    #[inline]
+    fn ln(&self) -> Self {
+        self.lift(S::ln, |x, _, _, d, _| {
+            (d.clone() * x.recip()).add_f32(1.0).ln()
+        })
+    }
+
+    /// `sin(xs) = y cos(d) + cos(x) sin(d)`.
+    #[inline]
+    fn sin(&self) -> Self {
+        let c = S::CORRELATED.then(|| self.f.cos());
+        self.lift(S::sin, |_, _, y, d, _| {
+            let c = c.clone().unwrap_or_else(|| self.f.cos());
+            y.clone() * d.cos().sub_f32(1.0) + c * d.sin()
+        })
+    }
+
+    /// `cos(xs) = y cos(d) - sin(x) sin(d)`.
+    #[inline]
+    fn cos(&self) -> Self {
+        let s = S::CORRELATED.then(|| self.f.sin());
+        self.lift(S::cos, |_, _, y, d, _| {
+            let s = s.clone().unwrap_or_else(|| self.f.sin());
+            y.clone() * d.cos().sub_f32(1.0) - s * d.sin()
+        })
+    }
+
+    unary!(tan, asin, acos, atan, abs, sign, floor, ceil, round, fract,);
 
     binary!(pow, atan2, min, max);
 
