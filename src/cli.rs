@@ -4,7 +4,8 @@
 //! affine-shaders                      every paper figure into ./out at 512 x 512, and the table
 //! affine-shaders bake SHADER [--size N] [--method point|mc:K|interval|affine|raa|cascade]
 //!                            [--threshold E] [--rate R] [--refine R] [--check K] [--threads T]
-//!                            [--out DIR]
+//!                            [--shard I/N] [--out DIR]
+//! affine-shaders merge DIR [--out OUT]
 //! affine-shaders compare SHADER|all [--size N] [--report FILE]
 //! affine-shaders list
 //! affine-shaders figures [--size N] [--refine R] [--out DIR]
@@ -13,6 +14,14 @@
 //! Bad input (an unknown shader, a size of 0 or above the maximum, a bad method or
 //! threshold, an output folder that cannot be written) prints one line naming the
 //! problem and the valid choices and exits with code 2 before anything is written.
+//!
+//! `bake --shard I/N` bakes shard `I` of `N` (0-based) of the bake into
+//! `DIR/shards/SHADER/part-I-of-N` (and does nothing when that part is already
+//! there); `merge DIR` assembles the parts into the five files the whole bake
+//! writes, the same bytes but for the timings of `SHADER_stats.json`. An unknown
+//! shard, parts of another bake in the folder or a missing part are bad input.
+
+mod shard;
 
 use std::path::{Path, PathBuf};
 
@@ -59,9 +68,20 @@ enum Command {
         /// Worker threads (default: one per core).
         #[arg(long, allow_negative_numbers = true)]
         threads: Option<String>,
+        /// Bake only shard I of N (0-based) into DIR/shards/SHADER/part-I-of-N, for `merge` (skipped when that part is already there).
+        #[arg(long, value_name = "I/N", allow_hyphen_values = true)]
+        shard: Option<String>,
         /// The output folder.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+    },
+    /// Assemble the shards of `bake --shard I/N --out DIR` into the five files of the whole bake.
+    Merge {
+        /// The folder the shards were baked into (`--out` of `bake --shard`).
+        dir: PathBuf,
+        /// The output folder (default: DIR).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Point, Monte Carlo, interval and affine side by side: time, error, soundness.
     Compare {
@@ -208,6 +228,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             refine,
             check,
             threads,
+            shard,
             out,
         }) => {
             let entry = shader_entry(&shader)?;
@@ -233,6 +254,9 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
                 ..BakeOptions::default()
             };
             options.validate().map_err(bad)?;
+            if let Some(spec) = &shard {
+                return shard::bake(entry, &options, spec, &out);
+            }
             writable(&out)?;
             let scene = Scene::default();
             let shader = (entry.make)();
@@ -263,6 +287,7 @@ pub fn run<I: IntoIterator<Item = String>>(args: I) -> Result<(), Failure> {
             }
             Ok(())
         }
+        Some(Command::Merge { dir, out }) => shard::merge(&dir, out.as_deref().unwrap_or(&dir)),
         Some(Command::Compare {
             shader,
             size,
@@ -306,7 +331,7 @@ fn clap_line(rendered: &str, kind: ErrorKind) -> String {
         line = rest.to_string();
     }
     if kind == ErrorKind::InvalidSubcommand {
-        line += " (valid commands: bake, compare, list, figures)";
+        line += " (valid commands: bake, compare, list, figures, merge)";
     }
     line
 }

@@ -1,8 +1,10 @@
 //! Determinism across thread counts: bakes of every classic shader with 1, 2 and 8
 //! worker threads (rayon pools built by `BakeOptions::threads`) give the same cells
 //! bit for bit, the same evaluation counts and the same soundness check, in
-//! interval and affine, flat and hierarchical; and the EXR file of a bake has the
-//! same bytes every time it is written.
+//! interval and affine, flat and hierarchical; the EXR file of a bake has the
+//! same bytes every time it is written; and a bake on 1 and on 2 threads writes the
+//! same bytes in every file (the stats file but for its timings and thread count),
+//! which the merge of a sharded bake relies on (`tests/shards.rs`).
 //!
 //! The size is 33 texels at rate 1: 9 tiles (16 x 16, the unit of parallel work, and
 //! the slivers of the last row and column; in hierarchical mode each tile is a root
@@ -127,4 +129,85 @@ fn the_exr_file_has_the_same_bytes_every_time() {
             "write {k} differs from the first"
         );
     }
+}
+
+/// The stats file's JSON without the fields that are the run's own (README.md,
+/// *Baking*): the timings and the thread count.
+fn stats_without_run_fields(bytes: &[u8]) -> serde_json::Value {
+    let mut v: serde_json::Value = serde_json::from_slice(bytes).expect("stats JSON");
+    let map = v.as_object_mut().expect("an object");
+    for k in ["seconds", "micros_per_cell", "check_seconds", "threads"] {
+        assert!(map.remove(k).is_some(), "the stats file has {k}");
+    }
+    v
+}
+
+/// Every file a bake writes is the same bytes on 1 and on 2 threads: the three
+/// PNGs and the EXR file byte for byte, the stats file but for its run fields
+/// (which do differ: `threads` is 1 and 2).
+#[test]
+fn one_and_two_threads_write_the_same_files() {
+    let scene = Scene::default();
+    let cases = [
+        (
+            "wood",
+            BakeOptions {
+                size: 48,
+                ..BakeOptions::default()
+            },
+        ),
+        (
+            "bump",
+            BakeOptions {
+                size: 40,
+                threshold: Some(0.05),
+                ..BakeOptions::default()
+            },
+        ),
+        (
+            "matte",
+            BakeOptions {
+                size: 20,
+                rate: 2,
+                refine: 2,
+                ..BakeOptions::default()
+            },
+        ),
+    ];
+    let root = std::env::temp_dir().join(format!("bake-threads-files-{}", std::process::id()));
+    for (name, o) in cases {
+        let e = registry()
+            .iter()
+            .find(|e| e.name == name)
+            .expect("in the registry");
+        let shader = (e.make)();
+        let write = |threads: usize| {
+            let b = bake(
+                &scene,
+                shader.as_ref(),
+                &BakeOptions {
+                    threads: Some(threads),
+                    ..o.clone()
+                },
+            );
+            let dir = root.join(format!("{name}-{threads}"));
+            affine_shaders::output::write_all(&scene, &b, &dir).unwrap()
+        };
+        let (one, two) = (write(1), write(2));
+        assert_eq!(one.len(), 5);
+        for (a, b) in one.iter().zip(&two) {
+            let (x, y) = (std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+            if a.extension().is_some_and(|e| e == "json") {
+                assert_eq!(
+                    stats_without_run_fields(&x),
+                    stats_without_run_fields(&y),
+                    "{a:?}"
+                );
+                assert_ne!(x, y, "{a:?}: the thread counts are in it");
+            } else {
+                assert!(x == y, "{name}: {a:?} and {b:?} differ");
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&root);
 }

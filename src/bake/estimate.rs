@@ -9,9 +9,7 @@
 //! cell of an `ESTIMATE_SIDE x ESTIMATE_SIDE` grid over the cell), clamped into the
 //! guaranteed mean bound. The bounds are untouched: only `Texel::mean` changes.
 
-use rayon::prelude::*;
-
-use super::{edge, rng::SplitMix, tiles, Ctx, Texel};
+use super::{edge, rng::SplitMix, Ctx, Texel, Tile};
 
 /// The width of the mean bound from which a channel's value comes from point
 /// samples instead of the centre: one 8-bit display step (the centre lies in
@@ -22,40 +20,30 @@ pub const ESTIMATE_WIDTH: f64 = 1.0 / 256.0;
 pub const ESTIMATE_SIDE: u32 = 4;
 
 /// Replaces the mean of every channel whose mean bound is at least
-/// [`ESTIMATE_WIDTH`] wide (or unbounded) by the clamped stratified estimate;
-/// returns the point samples taken.
-pub(crate) fn refine_means(ctx: &Ctx<'_>, cells: &mut [Texel]) -> u64 {
-    let m = ctx.m;
-    let updates: Vec<(usize, Texel, u64)> = tiles(m)
-        .par_iter()
-        .flat_map_iter(|tile| {
-            let mut out = Vec::new();
-            for j in tile.j[0]..tile.j[1] {
-                for i in tile.i[0]..tile.i[1] {
-                    let k = (j * m + i) as usize;
-                    let t = cells[k];
-                    let wide = |c: usize| {
-                        let w = t.mean_hi[c] - t.mean_lo[c];
-                        w >= ESTIMATE_WIDTH || w.is_nan()
-                    };
-                    if !(0..3).any(wide) {
-                        continue;
-                    }
-                    let avg = stratified(ctx, i, j);
-                    let mut u = t;
-                    for c in (0..3).filter(|&c| wide(c)) {
-                        u.mean[c] = clamp_into(avg[c], t.mean_lo[c], t.mean_hi[c]);
-                    }
-                    out.push((k, u, (ESTIMATE_SIDE * ESTIMATE_SIDE) as u64));
-                }
-            }
-            out
-        })
-        .collect();
+/// [`ESTIMATE_WIDTH`] wide (or unbounded) by the clamped stratified estimate,
+/// in the cells of `tile` (row-major over the tile); returns the point samples
+/// taken. Each cell's samples are seeded by the cell's coordinates alone, so a
+/// tile gives the same values in a whole bake and in a shard.
+pub(crate) fn refine_means(ctx: &Ctx<'_>, tile: &Tile, cells: &mut [Texel]) -> u64 {
     let mut samples = 0;
-    for (k, t, n) in updates {
-        cells[k] = t;
-        samples += n;
+    let mut k = 0;
+    for j in tile.j[0]..tile.j[1] {
+        for i in tile.i[0]..tile.i[1] {
+            let t = &mut cells[k];
+            k += 1;
+            let wide = [0, 1, 2].map(|c| {
+                let w = t.mean_hi[c] - t.mean_lo[c];
+                w >= ESTIMATE_WIDTH || w.is_nan()
+            });
+            if !wide.contains(&true) {
+                continue;
+            }
+            let avg = stratified(ctx, i, j);
+            for c in (0..3).filter(|&c| wide[c]) {
+                t.mean[c] = clamp_into(avg[c], t.mean_lo[c], t.mean_hi[c]);
+            }
+            samples += (ESTIMATE_SIDE * ESTIMATE_SIDE) as u64;
+        }
     }
     samples
 }

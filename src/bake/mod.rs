@@ -22,6 +22,9 @@
 //! - Tiles of `16 x 16` sample cells run in parallel (rayon); every value depends
 //!   only on its cell's coordinates and the seed, so 1 and N threads give the same
 //!   bake bit for bit. A progress bar shows on a terminal when asked for.
+//! - **Shards** ([`shard`]): the same tiles dealt to `N` processes or machines in
+//!   contiguous ranges, each baked on its own, then merged into the same bake bit
+//!   for bit ([`fingerprint`] tells the shards of one bake from another's).
 //! - The **soundness check** takes `check_samples` random `f64` point samples per
 //!   sample cell (with the bake's `du`, `dv`) and counts the colour values inside the
 //!   cell's enclosure, widened by `1e-9 * (1 + |x|)` for the `f64` evaluation's own
@@ -30,19 +33,20 @@
 
 mod check;
 pub mod estimate;
+pub mod fingerprint;
 pub mod floor;
 mod hier;
 mod refine;
 pub mod rng;
+mod run;
+pub mod shard;
 mod texel;
 
 use std::fmt;
 use std::io::IsTerminal;
 use std::str::FromStr;
-use std::time::Instant;
 
 use affine_core::{affine::Affine, Interval, Raa};
-use rayon::prelude::*;
 use serde::Serialize;
 use shaders_stdlib::DynShader;
 
@@ -334,13 +338,16 @@ pub struct Stats {
     pub estimate_samples: u64,
     /// `flat_evaluations - evaluations` (negative when subdivision cost more).
     pub evaluations_saved: i64,
-    /// Wall time of the bake (not the check), seconds.
+    /// Wall time of the bake (not the check), seconds; for a merged sharded bake
+    /// ([`shard::merge`]) the sum over its shards. This and the next three fields
+    /// are the run's own: the only ones that differ between two runs of a bake.
     pub seconds: f64,
-    /// `seconds` per sample cell, in microseconds.
+    /// `seconds` per sample cell, in microseconds (the run's own).
     pub micros_per_cell: f64,
-    /// Wall time of the soundness check, seconds.
+    /// Wall time of the soundness check, seconds; for a merged bake the sum over
+    /// its shards (the run's own).
     pub check_seconds: f64,
-    /// Worker threads used.
+    /// Worker threads used; for a merged bake the most any shard used (the run's own).
     pub threads: usize,
 }
 
@@ -412,6 +419,31 @@ pub(crate) struct Ctx<'a> {
 /// (flat and hierarchical cells share their edges bit for bit).
 pub(crate) fn edge(k: u32, m: u32) -> f64 {
     k as f64 / m as f64
+}
+
+impl<'a> Ctx<'a> {
+    /// The context of a bake of `shader` in `scene` with `options`.
+    pub(crate) fn new(
+        scene: &'a Scene,
+        shader: &'a dyn DynShader,
+        options: &BakeOptions,
+    ) -> Ctx<'a> {
+        Ctx {
+            scene,
+            shader,
+            m: options.size * options.rate,
+            du: 1.0 / options.size as f32,
+            method: options.method,
+            seed: options.seed,
+            cascade_threshold: options.threshold.unwrap_or(CASCADE_THRESHOLD),
+            cascade_sparse_only: {
+                let needs = shader.needs();
+                needs.kind == shaders_stdlib::DerivKind::Deriv && !needs.deriv.is_empty()
+            },
+            refine: options.refine,
+            refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
+        }
+    }
 }
 
 impl Ctx<'_> {
@@ -703,85 +735,25 @@ pub fn bake(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Bak
     if let Err(e) = options.validate() {
         panic!("bake: {e}");
     }
-    match options.threads {
+    in_pool(options.threads, || bake_here(scene, shader, options))
+}
+
+/// Runs `f` on a pool of `threads` workers (`None`: rayon's default pool).
+pub(crate) fn in_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Send) -> R {
+    match threads {
         Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
-            Ok(pool) => pool.install(|| bake_here(scene, shader, options)),
-            Err(_) => bake_here(scene, shader, options),
+            Ok(pool) => pool.install(f),
+            Err(_) => f(),
         },
-        None => bake_here(scene, shader, options),
+        None => f(),
     }
 }
 
 fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Bake {
-    let m = options.size * options.rate;
-    let ctx = Ctx {
-        scene,
-        shader,
-        m,
-        du: 1.0 / options.size as f32,
-        method: options.method,
-        seed: options.seed,
-        cascade_threshold: options.threshold.unwrap_or(CASCADE_THRESHOLD),
-        cascade_sparse_only: {
-            let needs = shader.needs();
-            needs.kind == shaders_stdlib::DerivKind::Deriv && !needs.deriv.is_empty()
-        },
-        refine: options.refine,
-        refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
-    };
-    let tiles = tiles(m);
-    let bar = progress_bar(options.progress, tiles.len(), shader.name());
-    let start = Instant::now();
-    let results: Vec<(Vec<Texel>, Evals)> = tiles
-        .par_iter()
-        .map(|tile| {
-            let out = match options.threshold {
-                Some(e) => hier::tile(&ctx, tile, e),
-                None => flat_tile(&ctx, tile),
-            };
-            bar.inc(1);
-            out
-        })
-        .collect();
-    bar.finish_and_clear();
-
-    let mut cells = vec![Texel::exact([0.0; 3]); (m * m) as usize];
-    let mut evaluations = Evals::default();
-    for (tile, (texels, evals)) in tiles.iter().zip(results) {
-        evaluations.add(evals);
-        let w = tile.i[1] - tile.i[0];
-        for (k, t) in texels.into_iter().enumerate() {
-            let (i, j) = (tile.i[0] + k as u32 % w, tile.j[0] + k as u32 / w);
-            cells[(j * m + i) as usize] = t;
-        }
-    }
-
-    // The value a user sees: point samples where the mean bound is wide.
-    let estimate_samples = if options.method.guaranteed() {
-        estimate::refine_means(&ctx, &mut cells)
-    } else {
-        0
-    };
-    let seconds = start.elapsed().as_secs_f64();
-
-    let check_start = Instant::now();
-    let (checked, inside) = check::check(&ctx, &cells, options.check_samples);
-    let check_seconds = check_start.elapsed().as_secs_f64();
-
-    let mut stats = stats_of(
-        shader.name(),
-        options,
-        &cells,
-        evaluations,
-        seconds,
-        (checked, inside, check_seconds),
-    );
-    stats.estimate_samples = estimate_samples;
-    Bake {
-        options: options.clone(),
-        cells,
-        stats,
-    }
+    let ctx = Ctx::new(scene, shader, options);
+    let tiles = tiles(ctx.m);
+    let cells = run::run_tiles(&ctx, options, &tiles);
+    run::assemble(shader.name(), options, &tiles, cells)
 }
 
 /// Shader evaluations of a tile or a bake: all of them, and the cascade's

@@ -5,10 +5,16 @@
 //! `SHADER_bounds.exr` (the bounds) and `SHADER_stats.json` (the statistics). Every
 //! file is first written under a temporary name in the same folder and renamed
 //! once all of them are written, so a failure leaves no partial file behind.
+//!
+//! A sharded bake ([`bake::shard`](crate::bake::shard)) writes one file per shard
+//! instead: [`shard_file`] is its format, [`shard_dir`] the folder of the parts and
+//! the checks of a merge, which then writes the five files with [`write_all`].
 
 mod exr;
 mod images;
 mod raster;
+pub mod shard_dir;
+pub mod shard_file;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
