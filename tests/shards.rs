@@ -355,3 +355,40 @@ fn a_missing_or_damaged_part_is_refused_at_merge() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn two_runs_of_one_shard_at_once_leave_one_whole_part() {
+    let dir = scratch("twice");
+    let start = || {
+        Command::new(env!("CARGO_BIN_EXE_affine-shaders"))
+            .current_dir(&dir)
+            .args([
+                "bake", "matte", "--size", "48", "--shard", "1/3", "--out", "out",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("the binary starts")
+    };
+    let (a, b) = (start(), start());
+    for child in [a, b] {
+        let out = child.wait_with_output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let files: Vec<PathBuf> = snapshot(&dir.join("out")).into_keys().collect();
+    assert_eq!(
+        files,
+        [PathBuf::from("shards/matte/part-1-of-3")],
+        "one part, no temporary"
+    );
+    for spec in ["0/3", "2/3"] {
+        assert_eq!(shard(&dir, spec, &[]).0, 0);
+    }
+    let (code, stdout, stderr) = run(&dir, &["merge", "out"]);
+    assert_eq!(code, 0, "{stdout} {stderr}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

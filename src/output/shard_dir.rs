@@ -1,10 +1,10 @@
 //! The folder of a sharded bake: shard `I` of `N` of a bake of `SHADER` into `DIR`
 //! is the one file `DIR/shards/SHADER/part-I-of-N` ([`shard_file`](super::shard_file)).
 //!
-//! A part is written under a temporary name and renamed ([`write_atomic`]), so a
+//! A part is written under a temporary name and renamed ([`write_part`]), so a
 //! part file is whole or absent: a shard killed while it ran leaves at most a
-//! hidden temporary (`.part-I-of-N.PID.tmp`), which nothing here reads, and is
-//! redone whole. [`status`] tells a shard about to run whether its part is
+//! hidden temporary (`.part-I-of-N.HOST.PID.NANOS.tmp`), which nothing here
+//! reads, and is redone whole. [`status`] tells a shard about to run whether its part is
 //! already there (and refuses a folder holding parts of another bake);
 //! [`find_parts`] finds and checks every sharded bake under `DIR` for a merge.
 //!
@@ -32,11 +32,10 @@
 //! # std::fs::remove_dir_all(&dir).unwrap();
 //! ```
 
-use std::io::Read;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use super::shard_file::{decode, decode_header, encode, Header, MAX_HEADER};
-use super::write_atomic;
 use crate::bake::fingerprint::Fingerprint;
 use crate::bake::shard::{merge, Shard, ShardSpec};
 use crate::Bake;
@@ -74,10 +73,60 @@ pub fn part_of_name(name: &str) -> Option<(u32, u32)> {
 
 /// Writes the part file of `shard` into its folder under `dir` (created if
 /// missing), whole or not at all; returns its path.
+///
+/// The temporary is named for the host, the process and the time and created
+/// only if no such file exists: two runs of one shard at once (a scheduler may
+/// start a second before it knows the first is lost), even in containers whose
+/// processes all have the same id, never write into one file. Whichever
+/// renames last leaves its part, the same cells either way.
 pub fn write_part(dir: &Path, shard: &Shard) -> std::io::Result<PathBuf> {
     let f = folder(dir, shard.fingerprint.shader());
     std::fs::create_dir_all(&f)?;
-    write_atomic(&f.join(part_name(shard.spec)), &encode(shard))
+    let path = f.join(part_name(shard.spec));
+    let tmp = f.join(format!(".{}.{}.tmp", part_name(shard.spec), unique()));
+    let written = (|| {
+        let mut file = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
+        file.write_all(&encode(shard))?;
+        file.sync_all()?;
+        std::fs::rename(&tmp, &path)
+    })();
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written?;
+    // The rename itself on disk, where the file system allows it.
+    if let Ok(d) = std::fs::File::open(&f) {
+        let _ = d.sync_all();
+    }
+    Ok(path)
+}
+
+/// `HOST.PID.NANOS`: a name no other process writes at the same time.
+fn unique() -> String {
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .ok()
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .map(|h| {
+            h.trim()
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '-' {
+                        c
+                    } else {
+                        '_'
+                    }
+                })
+                .collect::<String>()
+        })
+        .filter(|h| !h.is_empty())
+        .unwrap_or_else(|| "host".to_string());
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    format!("{host}.{}.{nanos}", std::process::id())
 }
 
 /// Reads and checks the whole part file `path` (a shard file named for the shard
@@ -96,7 +145,7 @@ pub fn read_header(path: &Path) -> Result<Header, String> {
     let mut f = std::fs::File::open(path).map_err(cannot)?;
     let len = f.metadata().map_err(cannot)?.len();
     let mut prefix = Vec::with_capacity(MAX_HEADER);
-    f.by_ref()
+    Read::by_ref(&mut f)
         .take(MAX_HEADER as u64)
         .read_to_end(&mut prefix)
         .map_err(cannot)?;
