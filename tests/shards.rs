@@ -299,8 +299,7 @@ fn parts_of_another_bake_in_the_folder_are_refused() {
         &["merge", "out"],
         &[
             "shards of different bakes",
-            "part-1-of-3 has size=40",
-            "size=48",
+            "part-1-of-3 has size=40 where part-0-of-3 has size=48",
         ],
     );
     let _ = std::fs::remove_dir_all(&dir);

@@ -192,24 +192,24 @@ fn short(path: &Path) -> String {
 }
 
 /// Whether `h` (of the part file `path`) is of the bake `fp` split into `count`
-/// shards; the error names the difference.
+/// shards, the bake of `reference` (`this bake`, or a part's name); the error
+/// names the difference.
 fn same_bake(
     h: &Header,
     path: &Path,
-    fp: &Fingerprint,
-    count: u32,
+    (fp, count, reference): (&Fingerprint, u32, &str),
     folder: &Path,
 ) -> Result<(), String> {
     if let Some((ours, theirs)) = fp.first_difference(&h.fingerprint) {
         return Err(format!(
-            "shards of different bakes in {}: {} has {theirs} where this bake has {ours}",
+            "shards of different bakes in {}: {} has {theirs} where {reference} has {ours}",
             folder.display(),
             short(path)
         ));
     }
     if h.spec.count != count {
         return Err(format!(
-            "shards of different splits in {}: {} is a shard of {} where this bake is split into {count}",
+            "shards of different splits in {}: {} is a shard of {} where {reference} is split into {count}",
             folder.display(),
             short(path),
             h.spec.count
@@ -235,7 +235,7 @@ pub fn status(dir: &Path, fp: &Fingerprint, spec: ShardSpec) -> Result<Status, S
     let f = folder(dir, fp.shader());
     for (_, _, path) in parts_in(&f)? {
         let h = read_header(&path)?;
-        same_bake(&h, &path, fp, spec.count, &f)?;
+        same_bake(&h, &path, (fp, spec.count, "this bake"), &f)?;
     }
     let own = f.join(part_name(spec));
     if !own.exists() {
@@ -308,8 +308,9 @@ pub fn find_parts(dir: &Path) -> Result<Vec<Parts>, String> {
             ));
         }
         let mut paths = Vec::new();
+        let reference = short(first);
         for (_, _, path) in &parts {
-            same_bake(&read_header(path)?, path, &fp, *count, &f)?;
+            same_bake(&read_header(path)?, path, (&fp, *count, &reference), &f)?;
         }
         for index in 0..*count {
             let spec = ShardSpec {
