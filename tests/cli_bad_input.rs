@@ -122,6 +122,17 @@ fn mips_of_a_size_that_is_not_a_power_of_two() {
 }
 
 #[test]
+fn mips_with_a_shard() {
+    bad(
+        "mipsshard",
+        &[
+            "bake", "matte", "--size", "32", "--mips", "--shard", "0/2", "--out", "o",
+        ],
+        &["--mips and --shard do not go together"],
+    );
+}
+
+#[test]
 fn bad_thresholds() {
     for t in ["-1", "0", "abc", "inf", "NaN"] {
         bad(
