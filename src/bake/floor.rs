@@ -13,6 +13,22 @@
 //! The floor is estimated on a random subset of cells (the same subset for every
 //! run with the same seed); ours is counted on the same subset, so
 //! `ours <= floor` holds up to the sampling's underestimate.
+//!
+//! The floor needs only point samples: [`variation_floor`] computes it for a
+//! shader, a size and a rate without a bake (the sweeps of
+//! `examples/floor_sensitivity.rs`); [`sampled_floor`] computes the same numbers
+//! for a bake's own size, rate and seed and counts the bake's enclosures on the
+//! same cells.
+//!
+//! ```
+//! use affine_shaders::bake::floor::variation_floor;
+//! use affine_shaders::Scene;
+//! use shaders_stdlib::shaders::find;
+//!
+//! let matte = (find("matte").unwrap().make)();
+//! let (f5, f1) = variation_floor(&Scene::default(), matte.as_ref(), 64, 1, 1, 32, 3);
+//! assert!((0.0..=1.0).contains(&f1) && f1 <= f5 && f5 <= 1.0);
+//! ```
 
 use shaders_stdlib::DynShader;
 
@@ -37,22 +53,23 @@ pub struct Floor {
     pub ours_1: f64,
 }
 
-/// Samples `cells` random cells of `bake` (drawn with the bake's seed) on a
-/// `k x k` grid of `f64` point samples each (corners included, `k >= 2`), with the
-/// bake's derivative step, and compares their sampled variation with the baked
-/// enclosures of the same cells.
-pub fn sampled_floor(
+/// Calls `visit(i, j, widths)` for each of `cells` random sample cells `(i, j)` of
+/// a `size x size` texture at `rate` sample cells per texel side (drawn from
+/// `seed`, the same cells for the same arguments), with `widths` the sampled
+/// variation (max - min) of each colour channel on a `k x k` grid of `f64` point
+/// samples (corners included, `k >= 2`) and the derivative step `1 / size`.
+fn sample_cells(
     scene: &Scene,
     shader: &dyn DynShader,
-    bake: &Bake,
+    (size, rate, seed): (u32, u32, u64),
     cells: u32,
     k: u32,
-) -> Floor {
+    mut visit: impl FnMut(u32, u32, [f64; 3]),
+) {
     let k = k.max(2);
-    let m = bake.cells_per_side();
-    let du = 1.0 / bake.options.size as f32;
-    let mut rng = SplitMix::new(bake.options.seed, 0, 0xf1004);
-    let (mut f5, mut f1, mut o5, mut o1) = (0u64, 0u64, 0u64, 0u64);
+    let m = size * rate;
+    let du = 1.0 / size as f32;
+    let mut rng = SplitMix::new(seed, 0, 0xf1004);
     for _ in 0..cells {
         let (i, j) = (
             (rng.unit() * m as f64) as u32 % m,
@@ -73,19 +90,70 @@ pub fn sampled_floor(
                 }
             }
         }
-        let ours = bake.cell(i, j).error();
-        for c in 0..3 {
-            let w = hi[c] - lo[c];
+        visit(i, j, [0, 1, 2].map(|c| hi[c] - lo[c]));
+    }
+}
+
+/// The floor alone, without a bake: of the colour values of `cells` random sample
+/// cells of a `size x size` texture of `shader` at `rate` sample cells per texel
+/// side (the cells [`sampled_floor`] draws for a bake with this size, rate and
+/// seed), the fractions `(below 5 %, below 1 %)` whose sampled variation on a
+/// `k x k` grid of `f64` point samples (corners included, `k >= 2`) is below the
+/// limit. Equal, bit for bit, to the `floor_5`, `floor_1` of [`sampled_floor`] on
+/// such a bake.
+pub fn variation_floor(
+    scene: &Scene,
+    shader: &dyn DynShader,
+    size: u32,
+    rate: u32,
+    seed: u64,
+    cells: u32,
+    k: u32,
+) -> (f64, f64) {
+    let (mut f5, mut f1) = (0u64, 0u64);
+    sample_cells(scene, shader, (size, rate, seed), cells, k, |_, _, w| {
+        for w in w {
             f5 += (w < 0.05) as u64;
             f1 += (w < 0.01) as u64;
-            o5 += (ours[c] < 0.05) as u64;
-            o1 += (ours[c] < 0.01) as u64;
         }
-    }
+    });
+    let n = (3 * cells.max(1)) as f64;
+    (f5 as f64 / n, f1 as f64 / n)
+}
+
+/// Samples `cells` random cells of `bake` (drawn with the bake's seed) on a
+/// `k x k` grid of `f64` point samples each (corners included, `k >= 2`), with the
+/// bake's derivative step, and compares their sampled variation with the baked
+/// enclosures of the same cells.
+pub fn sampled_floor(
+    scene: &Scene,
+    shader: &dyn DynShader,
+    bake: &Bake,
+    cells: u32,
+    k: u32,
+) -> Floor {
+    let o = &bake.options;
+    let (mut f5, mut f1, mut o5, mut o1) = (0u64, 0u64, 0u64, 0u64);
+    sample_cells(
+        scene,
+        shader,
+        (o.size, o.rate, o.seed),
+        cells,
+        k,
+        |i, j, w| {
+            let ours = bake.cell(i, j).error();
+            for c in 0..3 {
+                f5 += (w[c] < 0.05) as u64;
+                f1 += (w[c] < 0.01) as u64;
+                o5 += (ours[c] < 0.05) as u64;
+                o1 += (ours[c] < 0.01) as u64;
+            }
+        },
+    );
     let n = (3 * cells.max(1)) as f64;
     Floor {
         cells,
-        samples_per_cell: k * k,
+        samples_per_cell: k.max(2) * k.max(2),
         floor_5: f5 as f64 / n,
         floor_1: f1 as f64 / n,
         ours_5: o5 as f64 / n,
