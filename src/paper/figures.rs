@@ -5,6 +5,14 @@
 //! sizes the paper reports). Figure 4 is baked at 1x and at 2x rate (each texel
 //! split into 2 x 2 sample cells, the statistics over the sample cells); figure 5
 //! is the blue-marble cross-section plot ([`section_plot`]).
+//!
+//! After the paper's six baked figures come the *paper-scale variants*: where the
+//! paper's numbers lie above our sampled floor (no sound enclosure can reach them
+//! on our scene), the figure again with one parameter of its shader set to the
+//! value nearest the default at which the floor reaches both of the paper's
+//! numbers ([`Figure::variant`], chosen from the sweeps of
+//! [`crate::paper::sensitivity`]). A variant is baked like a figure (flat, the
+//! default method; no hierarchical bake) and gets its own row and files.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,12 +20,14 @@ use std::time::Instant;
 
 use affine_core::{affine::Affine, Interval};
 use shaders_stdlib::shaders::find;
+use shaders_stdlib::DynShader;
 
 use crate::bake::floor::{sampled_floor, Floor};
 use crate::bake::mips::pyramid_size_ok;
 use crate::bake::{bake, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
 use crate::paper::gallery::{write_gallery, Gallery, Pyramid};
+use crate::paper::sensitivity::{Param, ERODED_SCALE, SCREEN_FREQUENCY, WOOD_RINGSCALE};
 use crate::paper::table::Table;
 use crate::Scene;
 
@@ -39,10 +49,59 @@ pub struct Figure {
     /// Whether its bake also builds the mip pyramid (at power-of-two sizes; the
     /// gallery shows it level by level).
     pub mips: bool,
+    /// A paper-scale variant's parameter: the registry's shader with this one
+    /// parameter set (`None`: the shader with its defaults, the paper's figures).
+    pub variant: Option<Variant>,
 }
 
-/// The baked figures of the paper (figure 5 is the plot, [`section_plot`]).
-pub const FIGURES: [Figure; 6] = [
+/// A paper-scale variant: the figure's shader with `param` set to `value`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variant {
+    /// The parameter (its shader is the figure's).
+    pub param: Param,
+    /// Its value.
+    pub value: f32,
+}
+
+impl Figure {
+    /// The shader the figure bakes: the registry's with its defaults, or with the
+    /// variant's parameter set.
+    pub fn make_shader(&self) -> std::io::Result<Box<dyn DynShader>> {
+        let entry = find(self.shader).ok_or_else(|| {
+            std::io::Error::other(format!("the registry has no shader '{}'", self.shader))
+        })?;
+        Ok(match self.variant {
+            Some(v) => (v.param.with)(v.value),
+            None => (entry.make)(),
+        })
+    }
+}
+
+/// Screen's frequency at paper scale: the value nearest the default (20) whose
+/// floor reaches the paper's 91 % / 90 %. `cargo run --release --example
+/// floor_sensitivity` at 512^2 (BENCHMARKS.md, "The floor's sensitivity"): floor
+/// 95.1 / 90.5 % at 11.25 (0.5625x); 94.7 / 89.7 % at 12.5, 92.0 / 85.3 % at 20.
+pub const SCREEN_PAPER_FREQUENCY: f32 = 11.25;
+
+/// Wood's ringscale at paper scale: the value nearest the default (10) whose
+/// floor reaches the paper's 98 % / 93 %. The same sweep: 100.0 / 94.5 % at 2.5
+/// (0.25x, the sweep's lowest); from 3.125 to 4.375 the 1 % floor is 92.4 to
+/// 92.8 %, 87.0 % at 10.
+pub const WOOD_PAPER_RINGSCALE: f32 = 2.5;
+
+/// Eroded's first noise size at paper scale: the value nearest the default (4)
+/// whose floor reaches the paper's 77 % / 53 %. The same sweep: 81.0 / 56.2 % at 5
+/// (1.25x); 72.9 / 44.1 % at 4, and at most 67.2 / 41.9 % from 1 to 3.75. A larger
+/// first size makes the magnitude (a sum of `noise / size`, cubed) smaller, so
+/// more of the sphere is eaten away (transparent, black, no variation): the floor
+/// rises with the noise's frequency here, not against it.
+pub const ERODED_PAPER_SCALE: f32 = 5.0;
+
+/// The baked figures of the paper (figure 5 is the plot, [`section_plot`]), then
+/// the paper-scale variants of those whose floor lies below the paper's numbers
+/// (screen, wood, eroded; bump has none: the floor of the unbumped sphere in its
+/// light, 99.4 / 92.6 %, is already below the paper's 94 % at 1 %).
+pub const FIGURES: [Figure; 9] = [
     Figure {
         number: 2,
         stem: "screen",
@@ -51,6 +110,7 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.91, 0.90),
         remark: "screen, with illumination",
         mips: false,
+        variant: None,
     },
     Figure {
         number: 3,
@@ -60,6 +120,7 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.98, 0.93),
         remark: "wood (noise at fixed frequency)",
         mips: true,
+        variant: None,
     },
     Figure {
         number: 4,
@@ -69,6 +130,7 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.81, 0.59),
         remark: "blue marble (turbulence)",
         mips: false,
+        variant: None,
     },
     Figure {
         number: 4,
@@ -78,6 +140,7 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.92, 0.82),
         remark: "blue marble, twice the rate",
         mips: false,
+        variant: None,
     },
     Figure {
         number: 6,
@@ -87,6 +150,7 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.98, 0.94),
         remark: "sine-wave bump (calculatenormal)",
         mips: false,
+        variant: None,
     },
     Figure {
         number: 7,
@@ -96,6 +160,46 @@ pub const FIGURES: [Figure; 6] = [
         paper: (0.77, 0.53),
         remark: "eroded (noise + derivatives)",
         mips: false,
+        variant: None,
+    },
+    Figure {
+        number: 2,
+        stem: "screen_paper",
+        shader: "screen",
+        rate: 1,
+        paper: (0.91, 0.90),
+        remark: "screen at frequency 11.25 (paper scale)",
+        mips: false,
+        variant: Some(Variant {
+            param: SCREEN_FREQUENCY,
+            value: SCREEN_PAPER_FREQUENCY,
+        }),
+    },
+    Figure {
+        number: 3,
+        stem: "wood_paper",
+        shader: "wood",
+        rate: 1,
+        paper: (0.98, 0.93),
+        remark: "wood at ringscale 2.5 (paper scale)",
+        mips: false,
+        variant: Some(Variant {
+            param: WOOD_RINGSCALE,
+            value: WOOD_PAPER_RINGSCALE,
+        }),
+    },
+    Figure {
+        number: 7,
+        stem: "eroded_paper",
+        shader: "eroded",
+        rate: 1,
+        paper: (0.77, 0.53),
+        remark: "eroded at scale 5 (paper scale)",
+        mips: false,
+        variant: Some(Variant {
+            param: ERODED_SCALE,
+            value: ERODED_PAPER_SCALE,
+        }),
     },
 ];
 
@@ -124,10 +228,7 @@ pub fn bake_figure(
     threshold: Option<f64>,
     progress: bool,
 ) -> std::io::Result<(Bake, Option<Bake>, Vec<PathBuf>)> {
-    let entry = find(fig.shader).ok_or_else(|| {
-        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
-    })?;
-    let shader = (entry.make)();
+    let shader = fig.make_shader()?;
     let options = figure_options(fig, size, progress);
     let flat = bake(scene, shader.as_ref(), &options);
     let files = write_named(scene, &flat, out, fig.stem)?;
@@ -153,10 +254,7 @@ pub fn refine_figure(
     refine: u32,
     progress: bool,
 ) -> std::io::Result<Bake> {
-    let entry = find(fig.shader).ok_or_else(|| {
-        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
-    })?;
-    let shader = (entry.make)();
+    let shader = fig.make_shader()?;
     let o = BakeOptions {
         refine,
         check_samples: 0,
@@ -241,7 +339,9 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
             "figure {}: {} at {size}x{size}, rate {}",
             fig.number, fig.stem, fig.rate
         );
-        let (flat, hier, files) = bake_figure(&scene, &fig, size, out, Some(0.01), true)?;
+        // The paper-scale variants are compared on their flat bakes only.
+        let threshold = fig.variant.is_none().then_some(0.01);
+        let (flat, hier, files) = bake_figure(&scene, &fig, size, out, threshold, true)?;
         for f in files {
             println!("wrote {}", f.display());
         }
@@ -268,7 +368,8 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
          Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
          no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
          Ours / floor = our fractions below 5 % and 1 % over the floor's, on the floor's cells.\n\
-         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode).{refined_note}\n\
+         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode; not made for the paper-scale variants).\n\
+         Paper scale = the figure with one parameter of its shader set to the value nearest the default whose floor reaches both of the paper's numbers at 512x512 (BENCHMARKS.md, \"The floor's sensitivity\"); bump has none (the unbumped sphere's floor is below the paper's 1 %).{refined_note}\n\
          Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
          Total {:.1} s.\n",
         out.join("bluemarble_section.png").display(),
@@ -483,13 +584,11 @@ pub const FLOOR_CELLS: u32 = 1024;
 /// Points per side of each floor cell's sampling grid.
 pub const FLOOR_GRID: u32 = 9;
 
-/// The sampled floor of a figure's flat bake ([`sampled_floor`] on
-/// [`FLOOR_CELLS`] cells, a [`FLOOR_GRID`]-point grid per side).
+/// The sampled floor of a figure's flat bake ([`sampled_floor`] of the figure's
+/// shader, its variant's where it has one, on [`FLOOR_CELLS`] cells, a
+/// [`FLOOR_GRID`]-point grid per side).
 pub fn figure_floor(scene: &Scene, fig: &Figure, flat: &Bake) -> std::io::Result<Floor> {
-    let entry = find(fig.shader).ok_or_else(|| {
-        std::io::Error::other(format!("the registry has no shader '{}'", fig.shader))
-    })?;
-    let shader = (entry.make)();
+    let shader = fig.make_shader()?;
     Ok(sampled_floor(
         scene,
         shader.as_ref(),
@@ -610,6 +709,121 @@ pub fn table(rows: &[Row]) -> Table {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::paper::sensitivity::PARAMS;
+
+    #[test]
+    fn the_variants_follow_their_figures() {
+        let originals: Vec<&Figure> = FIGURES.iter().filter(|f| f.variant.is_none()).collect();
+        assert_eq!(
+            originals.len(),
+            6,
+            "the paper's six baked figures come first"
+        );
+        assert!(FIGURES[..6].iter().all(|f| f.variant.is_none()));
+        let mut stems: Vec<&str> = FIGURES.iter().map(|f| f.stem).collect();
+        stems.sort_unstable();
+        stems.dedup();
+        assert_eq!(stems.len(), FIGURES.len(), "every stem is its own");
+        for fig in FIGURES.iter().filter(|f| f.variant.is_some()) {
+            let v = fig.variant.unwrap();
+            let of = originals
+                .iter()
+                .find(|o| o.stem == v.param.figure)
+                .expect("the variant's figure");
+            assert_eq!(
+                (fig.number, fig.shader, fig.rate, fig.paper),
+                (of.number, of.shader, of.rate, of.paper),
+                "{}",
+                fig.stem
+            );
+            assert_eq!(v.param.shader, fig.shader);
+            assert!(PARAMS.contains(&v.param));
+            assert_ne!(v.value, v.param.default);
+            assert_eq!(fig.stem, format!("{}_paper", of.stem));
+            assert_eq!(
+                fig.remark,
+                format!(
+                    "{} at {} {} (paper scale)",
+                    fig.shader, v.param.name, v.value
+                )
+            );
+            assert_eq!(fig.make_shader().unwrap().name(), fig.shader);
+        }
+    }
+
+    /// The figures' rows at `size` (flat bakes, no hierarchical one), as `run_all`
+    /// makes them.
+    fn rows(size: u32) -> Vec<Row> {
+        let scene = Scene::default();
+        FIGURES
+            .iter()
+            .map(|fig| {
+                let shader = fig.make_shader().unwrap();
+                let flat = bake(&scene, shader.as_ref(), &figure_options(fig, size, false));
+                let floor = figure_floor(&scene, fig, &flat).unwrap();
+                Row {
+                    fig: *fig,
+                    flat,
+                    hier: None,
+                    refined: None,
+                    floor,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_table_has_a_row_per_figure_and_variant() {
+        let rows = rows(8);
+        let t = table(&rows);
+        assert_eq!(t.rows.len(), FIGURES.len());
+        let (shader, paper, ratio) = (
+            t.column("shader").unwrap(),
+            t.column("paper < 1 %").unwrap(),
+            t.column("ours / floor").unwrap(),
+        );
+        for (fig, row) in FIGURES.iter().zip(&t.rows) {
+            assert_eq!(row[shader], fig.remark);
+            assert_eq!(row[paper], format!("{:.0} %", 100.0 * fig.paper.1));
+            assert!(row[ratio].contains(" / "), "{row:?}");
+        }
+        for stem in ["screen_paper", "wood_paper", "eroded_paper"] {
+            let k = FIGURES.iter().position(|f| f.stem == stem).unwrap();
+            assert!(t.rows[k][shader].ends_with("(paper scale)"), "{stem}");
+        }
+    }
+
+    #[test]
+    fn a_variants_floor_is_its_own_shaders() {
+        let scene = Scene::default();
+        let (fig, of) = (
+            FIGURES.iter().find(|f| f.stem == "screen_paper").unwrap(),
+            &FIGURES[0],
+        );
+        let shader = fig.make_shader().unwrap();
+        let default = of.make_shader().unwrap();
+        let b = bake(&scene, shader.as_ref(), &figure_options(fig, 16, false));
+        let got = figure_floor(&scene, fig, &b).unwrap();
+        let theirs = sampled_floor(&scene, shader.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
+        let defaults = sampled_floor(&scene, default.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
+        assert_eq!(got, theirs);
+        assert_ne!(
+            (got.floor_5, got.floor_1),
+            (defaults.floor_5, defaults.floor_1),
+            "the default shader gives the same floor: the test cannot tell them apart"
+        );
+        // And the bake itself is the variant's: the default shader bakes another texture.
+        let d = bake(&scene, default.as_ref(), &figure_options(of, 16, false));
+        let changed = b
+            .cells
+            .iter()
+            .zip(&d.cells)
+            .filter(|(x, y)| x.mean != y.mean);
+        assert!(
+            changed.count() > 16,
+            "the variant bakes the default's texture"
+        );
+    }
 
     #[test]
     fn an_example_size_is_checked_not_guessed() {

@@ -153,7 +153,9 @@ pub fn copy_bench_plots(bench: &Path, out: &Path) -> std::io::Result<Vec<String>
 ///
 /// `bake` names its files after the shader, so a figure whose stem is not the
 /// shader's name (`bluemarble_2x`) goes into a folder of its own, so as not to
-/// overwrite the other figure of the same shader:
+/// overwrite the other figure of the same shader. A paper-scale variant
+/// ([`Figure::variant`]) has no such command (`bake` sets no shader parameters):
+/// the page names the figures job for it instead.
 ///
 /// ```
 /// use affine_shaders::paper::figures::FIGURES;
@@ -413,7 +415,6 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
     // One section per figure: error plot, texture, sphere.
     for (k, fig) in g.figures.iter().enumerate() {
         let stem = escape(fig.stem);
-        let (cmd, file) = figure_command(fig, g.size, g.out);
         let _ = writeln!(
             h,
             "<section id=\"fig-{stem}\">\n<h2>Figure {}: {}</h2>\n<div class=\"triple\">",
@@ -462,17 +463,38 @@ pub fn render(g: &Gallery<'_>, plots: &[String]) -> String {
             }
             h += "</p>\n";
         }
-        let _ = write!(
-            h,
-            "<p>This figure alone: <code class=\"cmd\" data-stem=\"{stem}\">{}</code> \
-             (writes <code>{}</code> and its <code>_error</code>, <code>_sphere</code>, <code>_bounds.exr</code>, \
-             <code>_stats.json</code> files; or <code class=\"cmd\">cargo run --release --example fig{}_{stem} -- {}</code> \
-             into <code>out/</code>).",
-            escape(&cmd),
-            escape(&file),
-            fig.number,
-            g.size
-        );
+        match fig.variant {
+            // `bake` sets no shader parameters: a variant is made by the figures job.
+            Some(v) => {
+                let _ = write!(
+                    h,
+                    "<p>The paper-scale variant of figure {}: <code>{}</code> with <code>{} = {}</code> \
+                     (default {}), the value nearest the default at which the sampled floor reaches the paper's \
+                     numbers (<code>BENCHMARKS.md</code>, \"The floor's sensitivity\"). Made by the figures job \
+                     only (<code>bake</code> sets no shader parameters): <code class=\"cmd\">{}</code>.",
+                    fig.number,
+                    escape(fig.shader),
+                    escape(v.param.name),
+                    v.value,
+                    v.param.default,
+                    escape(&all)
+                );
+            }
+            None => {
+                let (cmd, file) = figure_command(fig, g.size, g.out);
+                let _ = write!(
+                    h,
+                    "<p>This figure alone: <code class=\"cmd\" data-stem=\"{stem}\">{}</code> \
+                     (writes <code>{}</code> and its <code>_error</code>, <code>_sphere</code>, <code>_bounds.exr</code>, \
+                     <code>_stats.json</code> files; or <code class=\"cmd\">cargo run --release --example fig{}_{stem} -- {}</code> \
+                     into <code>out/</code>).",
+                    escape(&cmd),
+                    escape(&file),
+                    fig.number,
+                    g.size
+                );
+            }
+        }
         for (suffix, label) in [
             ("_stats.json", "statistics (JSON)"),
             ("_bounds.exr", "bounds lo / hi / mean (OpenEXR)"),
@@ -773,6 +795,46 @@ mod tests {
             ..g
         };
         assert!(!render(&g2, &[]).contains("data-stem=\"screen\"><td"));
+        let _ = std::fs::remove_dir_all(&out);
+    }
+
+    #[test]
+    fn a_variant_names_its_parameter_and_the_figures_job() {
+        let out = scratch("variant");
+        let variants: Vec<Figure> = FIGURES
+            .iter()
+            .filter(|f| f.variant.is_some())
+            .copied()
+            .collect();
+        assert!(!variants.is_empty());
+        let table = Table::default();
+        let g = Gallery {
+            out: &out,
+            size: 64,
+            figures: &variants,
+            table: &table,
+            note: "",
+            bench: None,
+            pyramid: None,
+        };
+        let html = render(&g, &[]);
+        for fig in &variants {
+            let v = fig.variant.unwrap();
+            assert!(html.contains(&format!("<section id=\"fig-{}\">", fig.stem)));
+            assert!(html.contains(&format!(
+                "<code>{}</code> with <code>{} = {}</code> (default {})",
+                fig.shader, v.param.name, v.value, v.param.default
+            )));
+            // No bake command (it could not set the parameter), no per-figure example.
+            assert!(!html.contains(&format!("data-stem=\"{}\">cargo", fig.stem)));
+            assert!(!html.contains(&format!("_{} -- 64", fig.stem)));
+            assert!(html.contains(&format!("missing: <code>{}.png</code>", fig.stem)));
+        }
+        assert!(!html.contains("-- bake "));
+        assert!(html.contains(&format!(
+            "<code class=\"cmd\">{}</code>.",
+            escape(&figures_command(64, &out))
+        )));
         let _ = std::fs::remove_dir_all(&out);
     }
 
