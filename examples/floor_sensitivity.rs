@@ -7,48 +7,108 @@
 //! alone).
 //!
 //! ```text
-//! cargo run --release --example floor_sensitivity -- [--size N]
+//! cargo run --release --example floor_sensitivity -- [--size N] [--bake SHADER.PARAM=VALUE ...]
 //! ```
 //!
-//! `--size` is the texture's side (default 512, the figures'). A bad argument is
-//! one line and exit code 2.
+//! `--size` is the texture's side (default 512, the figures'). With `--bake`
+//! (repeatable; the parameter one of the swept ones, e.g. `screen.frequency=10`)
+//! it prints no sweep but bakes the figure's shader with that value the way the
+//! figures job bakes a figure (`figure_options`: the default cascade method,
+//! flat) and prints its within_5 / within_1, the floor on the floor's cells and
+//! the bake's seconds. A bad argument is one line and exit code 2.
 
 use std::process::ExitCode;
 use std::time::Instant;
 
-use affine_shaders::paper::figures::{size_argument, FIGURES, FLOOR_CELLS};
+use affine_shaders::bake::bake;
+use affine_shaders::bake::floor::sampled_floor;
+use affine_shaders::paper::figures::{
+    figure_options, size_argument, Figure, FIGURES, FLOOR_CELLS, FLOOR_GRID,
+};
 use affine_shaders::paper::sensitivity::{
-    closest_reaching, sweep, BUMP_AMPLITUDE, FACTORS, PARAMS,
+    closest_reaching, sweep, Param, BUMP_AMPLITUDE, FACTORS, PARAMS,
 };
 use affine_shaders::Scene;
 
+/// The figure a parameter belongs to.
+fn figure_of(p: &Param) -> &'static Figure {
+    FIGURES
+        .iter()
+        .find(|f| f.stem == p.figure)
+        .expect("every parameter names a figure")
+}
+
+/// `SHADER.PARAM=VALUE` as a swept parameter and a finite value.
+fn bake_argument(a: &str) -> Result<(Param, f32), String> {
+    let names = || {
+        PARAMS
+            .iter()
+            .map(|p| format!("{}.{}", p.shader, p.name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (key, value) = a
+        .split_once('=')
+        .ok_or_else(|| format!("--bake needs SHADER.PARAM=VALUE, not '{a}'"))?;
+    let p = PARAMS
+        .iter()
+        .find(|p| format!("{}.{}", p.shader, p.name) == key)
+        .ok_or_else(|| format!("--bake: no swept parameter '{key}' (one of {})", names()))?;
+    match value.parse::<f32>() {
+        Ok(x) if x.is_finite() => Ok((*p, x)),
+        _ => Err(format!("--bake: '{value}' is not a number")),
+    }
+}
+
 fn main() -> ExitCode {
     let mut size = None;
+    let mut bakes = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let parsed = match a.as_str() {
-            "--size" if size.is_none() => size_argument(Some(args.next().unwrap_or_default())),
+            "--size" if size.is_none() => {
+                size_argument(Some(args.next().unwrap_or_default())).map(|n| size = Some(n))
+            }
             "--size" => Err("--size given twice".to_string()),
+            "--bake" => bake_argument(&args.next().unwrap_or_default()).map(|b| bakes.push(b)),
             _ => Err(format!(
-                "unexpected argument '{a}' (usage: floor_sensitivity [--size N])"
+                "unexpected argument '{a}' (usage: floor_sensitivity [--size N] [--bake SHADER.PARAM=VALUE ...])"
             )),
         };
-        match parsed {
-            Ok(n) => size = Some(n),
-            Err(e) => {
-                eprintln!("error: {e}");
-                return ExitCode::from(2);
-            }
+        if let Err(e) = parsed {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
         }
     }
     let size = size.unwrap_or(512);
     let scene = Scene::default();
+    if !bakes.is_empty() {
+        println!("| shader | parameter | ours < 5 % | ours < 1 % | floor < 5 % | floor < 1 % | paper | bake (s) |");
+        println!("|---|---|---|---|---|---|---|---|");
+        for (p, value) in bakes {
+            let fig = figure_of(&p);
+            let shader = (p.with)(value);
+            let b = bake(&scene, shader.as_ref(), &figure_options(fig, size, false));
+            let f = sampled_floor(&scene, shader.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
+            let s = &b.stats;
+            println!(
+                "| {} | {} {value} | {:.2} % | {:.2} % | {:.1} % | {:.1} % | {:.0} / {:.0} % | {:.1} |",
+                p.shader,
+                p.name,
+                100.0 * s.within_5,
+                100.0 * s.within_1,
+                100.0 * f.floor_5,
+                100.0 * f.floor_1,
+                100.0 * fig.paper.0,
+                100.0 * fig.paper.1,
+                s.seconds
+            );
+        }
+        return ExitCode::SUCCESS;
+    }
     let start = Instant::now();
     for p in PARAMS {
-        let fig = FIGURES
-            .iter()
-            .find(|f| f.stem == p.figure)
-            .expect("every parameter names a figure");
+        let fig = figure_of(&p);
         let (p5, p1) = fig.paper;
         let rows = sweep(&scene, &p, &FACTORS, size, FLOOR_CELLS);
         println!(
