@@ -344,9 +344,15 @@ fn the_page_renders_in_headless_chromium() {
     // Every image loaded, with the natural size of its file.
     let images = r["images"].as_array().unwrap();
     assert_eq!(images.len(), html.matches("<img ").count());
-    // Three per figure, the cross-section, and the plots copied into o/bench/.
+    // Three per figure, the cross-section, a figure's mip pyramid level by level,
+    // and the plots copied into o/bench/.
     let plots = std::fs::read_dir(out().join("bench")).map_or(0, |d| d.count());
-    assert_eq!(images.len(), 3 * FIGURES.len() + 1 + plots);
+    let levels: usize = FIGURES
+        .iter()
+        .filter_map(|f| stats(f.stem)["levels"].as_array().map(Vec::len))
+        .sum();
+    assert!(levels > 0, "wood's pyramid at 16 x 16");
+    assert_eq!(images.len(), 3 * FIGURES.len() + 1 + levels + plots);
     for im in images {
         let src = im["src"].as_str().unwrap();
         let (w, h) = image::image_dimensions(out().join(src)).expect(src);
