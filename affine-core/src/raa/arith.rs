@@ -16,6 +16,7 @@ use crate::affine::terms::{is_pow2, underflow_floor};
 use crate::interval::Decoration;
 use crate::round::UNIT_ROUNDOFF;
 
+use super::range::Range;
 use super::Raa;
 
 /// `1 + 2^-46`: covers the round-to-nearest evaluation of [`Acc`]'s sum.
@@ -93,10 +94,11 @@ fn prod(c: f64, a: f64, exact: bool, acc: &mut Acc) -> f64 {
 }
 
 impl Raa {
-    /// The form `(x0, u, v)` with error `acc.total()`.
+    /// The form `(x0, u, v)` with error `acc.total()`, known to lie in `known`
+    /// (the operation on the operands' ranges, `range.rs`).
     #[inline(always)]
-    fn finish(x0: f64, u: f64, v: f64, acc: &Acc, dec: Decoration) -> Raa {
-        Raa::parts(x0, u, v, acc.total(), dec)
+    fn finish(x0: f64, u: f64, v: f64, acc: &Acc, dec: Decoration, known: Range) -> Raa {
+        Raa::parts_within(x0, u, v, acc.total(), dec, known)
     }
 }
 
@@ -148,6 +150,7 @@ impl Form for Raa {
             x0: -x.x0,
             u: -x.u,
             v: -x.v,
+            range: x.range.neg(),
             ..*x
         }
     }
@@ -166,7 +169,18 @@ impl Form for Raa {
         let v = sum(x.v, y.v, &mut acc);
         acc.bound(x.err);
         acc.bound(y.err);
-        Raa::finish(x0, u, v, &acc, dec)
+        Raa::finish(
+            x0,
+            u,
+            v,
+            &acc,
+            dec,
+            if x.clipped() || y.clipped() {
+                x.known().add(y.known())
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     #[inline]
@@ -186,7 +200,18 @@ impl Form for Raa {
         let mut acc = Acc::default();
         let x0 = sum(x.x0, c, &mut acc);
         acc.bound(x.err);
-        Raa::finish(x0, x.u, x.v, &acc, x.dec)
+        Raa::finish(
+            x0,
+            x.u,
+            x.v,
+            &acc,
+            x.dec,
+            if x.clipped() {
+                x.known().shift(c, c)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `x + [lo, hi]`: the constant's midpoint into the centre, its radius into the error.
@@ -201,7 +226,18 @@ impl Form for Raa {
         let x0 = sum(x.x0, mid, &mut acc);
         acc.bound(x.err);
         acc.bound(rad);
-        Raa::finish(x0, x.u, x.v, &acc, x.dec)
+        Raa::finish(
+            x0,
+            x.u,
+            x.v,
+            &acc,
+            x.dec,
+            if x.clipped() {
+                x.known().shift(lo, hi)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `c x`: every coefficient scaled, the error by `|c|`.
@@ -223,7 +259,18 @@ impl Form for Raa {
         let u = prod(c, x.u, exact, &mut acc);
         let v = prod(c, x.v, exact, &mut acc);
         acc.product(c.abs(), x.err);
-        Raa::finish(x0, u, v, &acc, x.dec)
+        Raa::finish(
+            x0,
+            u,
+            v,
+            &acc,
+            x.dec,
+            if x.clipped() {
+                x.known().scale(c)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `x / c` (zero or non-finite `c`: entire, `OutsideDomain`).
@@ -256,7 +303,18 @@ impl Form for Raa {
             acc.bound(q);
             acc.rounded(q);
         }
-        Raa::finish(x0, u, v, &acc, x.dec)
+        Raa::finish(
+            x0,
+            u,
+            v,
+            &acc,
+            x.dec,
+            if x.clipped() {
+                x.known().div_scalar(c)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `x y`. With `x = x0 + L_x`, `y = y0 + L_y` (`L` the noise parts):
@@ -310,7 +368,18 @@ impl Form for Raa {
         acc.product(xv, yu);
         acc.product(x.err, yu + yv + y.err);
         acc.product(y.err, xu + xv);
-        Raa::finish(x0, u, v, &acc, dec)
+        // Mixed mode: the interval product beats the form's by about its
+        // quadratic term `rx ry` (of a width `2 (|x0| ry + |y0| rx + rx ry)`):
+        // worth computing where that is an eighth of the linear part or more,
+        // or where an operand's range cuts into its form.
+        let (rx, ry) = (xu + xv + x.err, yu + yv + y.err);
+        let known =
+            if x.clipped() || y.clipped() || 8.0 * rx * ry >= x.x0.abs() * ry + y.x0.abs() * rx {
+                x.known().mul(y.known())
+            } else {
+                Range::ENTIRE
+            };
+        Raa::finish(x0, u, v, &acc, dec, known)
     }
 
     /// `x^2 = x0^2 + 2 x0 L + L^2` with `L^2` in `[0, r^2]`, `r = |xu| + |xv| + err`:
@@ -337,7 +406,15 @@ impl Form for Raa {
         // `half` and `r` as computed are within three roundings of the exact
         // values: bound it as a product (covered by the slack) once more.
         acc.product(0.5 * r, r);
-        Raa::finish(x0, u, v, &acc, x.dec)
+        // Mixed mode: the interval square's lower end beats the form's by
+        // `r^2` (of `4 |x0| r`): worth it from `r >= |x0| / 8`, or where the
+        // range cuts into the form.
+        let known = if x.clipped() || 8.0 * r >= x.x0.abs() {
+            x.known().sqr()
+        } else {
+            Range::ENTIRE
+        };
+        Raa::finish(x0, u, v, &acc, x.dec, known)
     }
 
     /// `alpha x + zeta +- delta`.
@@ -353,7 +430,18 @@ impl Form for Raa {
         let u = prod(alpha, x.u, exact, &mut acc);
         let v = prod(alpha, x.v, exact, &mut acc);
         acc.product(alpha.abs(), x.err);
-        Raa::finish(x0, u, v, &acc, dec)
+        Raa::finish(
+            x0,
+            u,
+            v,
+            &acc,
+            dec,
+            if x.clipped() {
+                x.known().line(alpha, zeta, delta)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `ax x + ay y + zeta +- delta`.
@@ -377,7 +465,18 @@ impl Form for Raa {
         let x0 = sum(s0, zeta, &mut acc);
         acc.product(ax.abs(), x.err);
         acc.product(ay.abs(), y.err);
-        Raa::finish(x0, u, v, &acc, dec)
+        Raa::finish(
+            x0,
+            u,
+            v,
+            &acc,
+            dec,
+            if x.clipped() || y.clipped() {
+                x.known().combo(ax, y.known(), ay, zeta, delta)
+            } else {
+                Range::ENTIRE
+            },
+        )
     }
 
     /// `m +- (|a - b|_lin / 2 + max(ea, eb))` with `m` the midpoint of the
@@ -407,6 +506,6 @@ impl Form for Raa {
         let v = mid(a.v, b.v, &mut acc);
         acc.bound(0.5 * diff);
         acc.bound(a.err.max(b.err));
-        Raa::finish(x0, u, v, &acc, dec)
+        Raa::finish(x0, u, v, &acc, dec, a.known().hull(b.known()))
     }
 }

@@ -51,7 +51,10 @@ use crate::interval::{Decoration, Interval, IntervalError};
 
 mod arith;
 mod ops;
+mod range;
 mod scalar_impl;
+
+use range::Range;
 
 /// Which input slot a range enters: the region's `u` or `v` parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -78,6 +81,12 @@ pub struct Raa {
     pub(crate) entire: bool,
     /// Whether every operation so far saw only inputs inside its domain.
     pub(crate) dec: Decoration,
+    /// The value's range beside the form (mixed mode, `range.rs`): the same
+    /// operations on intervals, kept only where it cuts into the form's own
+    /// bounds (entire otherwise, and for the entire form). [`Raa::bounds`]
+    /// is the intersection, and nonlinear approximations take it as their
+    /// domain.
+    pub(crate) range: Range,
 }
 
 impl Raa {
@@ -107,6 +116,7 @@ impl Raa {
             err: 0.0,
             entire: true,
             dec,
+            range: Range::ENTIRE,
         }
     }
 
@@ -114,16 +124,39 @@ impl Raa {
     /// (an overflow or a NaN from an infinite intermediate).
     #[inline(always)]
     pub(crate) fn parts(x0: f64, u: f64, v: f64, err: f64, dec: Decoration) -> Raa {
+        Raa::parts_within(x0, u, v, err, dec, Range::ENTIRE)
+    }
+
+    /// As [`Raa::parts`], with the value known to lie in `known` as well
+    /// (mixed mode): kept as the range where it cuts into the form's own
+    /// bounds, otherwise the range stays entire (nothing beyond the form).
+    #[inline(always)]
+    pub(crate) fn parts_within(
+        x0: f64,
+        u: f64,
+        v: f64,
+        err: f64,
+        dec: Decoration,
+        known: Range,
+    ) -> Raa {
         debug_assert!(err >= 0.0 || err.is_nan(), "negative error {err}");
         if x0.is_finite() && u.is_finite() && v.is_finite() && err.is_finite() {
-            Raa {
+            let mut x = Raa {
                 x0,
                 u,
                 v,
                 err,
                 entire: false,
                 dec,
+                range: Range::ENTIRE,
+            };
+            if !known.is_entire() {
+                let (lo, hi) = x.own_lo_hi();
+                if known.lo > lo || known.hi < hi {
+                    x.range = known.meet(Range::new(lo, hi));
+                }
             }
+            x
         } else {
             Raa::entire_with(dec)
         }
@@ -282,13 +315,57 @@ impl Raa {
         Interval::raw(lo, hi, self.dec)
     }
 
+    /// The bounds: the form's own, cut by the range where it is narrower.
     #[inline]
     pub(crate) fn lo_hi(&self) -> (f64, f64) {
+        let (lo, hi) = self.own_lo_hi();
+        (lo.max(self.range.lo), hi.min(self.range.hi))
+    }
+
+    /// The form's own bounds `x0 -+ radius`, rounded outward.
+    #[inline(always)]
+    pub(crate) fn own_lo_hi(&self) -> (f64, f64) {
         if self.entire {
             return (f64::NEG_INFINITY, f64::INFINITY);
         }
         let r = self.radius();
         (sub_lo(self.x0, r), add_hi(self.x0, r))
+    }
+
+    /// The bounds as a [`Range`], for the interval half of an operation.
+    #[inline(always)]
+    pub(crate) fn known(&self) -> Range {
+        let (lo, hi) = self.lo_hi();
+        Range::new(lo, hi)
+    }
+
+    /// Whether the range cuts into the form's own bounds (mixed mode has
+    /// something to add to linear operations on this value).
+    #[inline(always)]
+    pub(crate) fn clipped(&self) -> bool {
+        !self.range.is_entire()
+    }
+
+    /// The same form, known to lie in `iv` as well (an enclosure of the same
+    /// value found another way, say on intervals): its bounds become the
+    /// intersection. The caller guarantees the value lies in `iv`.
+    ///
+    /// ```
+    /// use affine_core::{Interval, Raa, Scalar};
+    /// let x = Raa::from_range_u(0.0, 1.0).clip(Interval::new(0.25, 2.0));
+    /// assert_eq!((x.bounds().lo(), x.bounds().hi()), (0.25, 1.0));
+    /// ```
+    #[inline]
+    pub fn clip(mut self, iv: Interval) -> Raa {
+        if self.entire {
+            return self;
+        }
+        let (lo, hi) = self.own_lo_hi();
+        if iv.lo() > lo || iv.hi() < hi {
+            let own = Range::new(lo, hi).meet(self.range);
+            self.range = own.meet(Range::new(iv.lo(), iv.hi()));
+        }
+        self
     }
 }
 

@@ -160,7 +160,9 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
             return cand;
         }
     }
-    better(cand, from_r(snoise_box(&bx.lo, &bx.hi, lattice), bx.dec))
+    // Mixed mode: the box's interval range bounds the kept form as well.
+    let range = snoise_box(&bx.lo, &bx.hi, lattice);
+    better(cand, from_r(range, bx.dec)).clip(Interval::new(range.lo, range.hi))
 }
 
 impl Noise for Raa {
@@ -208,7 +210,11 @@ impl NoiseGradient for Raa {
         let Some(g) = joined else {
             return (v, iv);
         };
-        let grads = core::array::from_fn(|k| better(g[k].with_decoration(bx.dec), iv[k]));
+        // Mixed mode: the interval gradient bounds the kept form as well.
+        let grads = core::array::from_fn(|k| {
+            let r = j[k].scale(inv);
+            better(g[k].with_decoration(bx.dec), iv[k]).clip(Interval::new(r.lo, r.hi))
+        });
         (v, grads)
     }
 }
