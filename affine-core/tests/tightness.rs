@@ -59,12 +59,16 @@ fn reciprocal_matches_the_papers_worked_example() {
     let sym = x.terms()[0].0;
     let lin = r.terms().iter().find(|(s, _)| *s == sym).unwrap().1;
     assert!((lin + 0.75).abs() < 1e-12, "linear coefficient {lin}");
-    let b = r.bounds();
+    // The form's own range is the paper's [0, 2] ...
+    let (lo, hi) = (r.center() - r.radius(), r.center() + r.radius());
     assert!(
-        (b.lo() - 0.0).abs() < 1e-12 && (b.hi() - 2.0).abs() < 1e-12,
-        "{b:?}"
+        (lo - 0.0).abs() < 1e-12 && (hi - 2.0).abs() < 1e-12,
+        "{lo} {hi}"
     );
+    // ... and mixed mode keeps the exact image [0.5, 2] beside it.
+    let b = r.bounds();
     assert!(b.lo() <= 0.5 && b.hi() >= 2.0);
+    assert!(b.lo() > 0.5 - 1e-12 && b.hi() < 2.0 + 1e-12, "{b:?}");
 }
 
 #[test]
@@ -74,11 +78,13 @@ fn sqr_is_tighter_than_the_papers_product() {
         let s = x.sqr();
         let paper = x.mul_trivial(&x);
         let better = x.clone() * x.clone();
+        // The forms themselves (mixed mode cuts both products' bounds to the
+        // interval square here, so the bounds alone could not tell them apart).
         assert!(
-            width(&s) < width(&paper),
+            s.radius() < paper.radius(),
             "[{lo}, {hi}]: sqr {:?} vs paper x*x {:?}",
-            s.bounds(),
-            paper.bounds()
+            s,
+            paper
         );
         assert!(
             width(&s) <= width(&better) * (1.0 + 1e-12),

@@ -358,12 +358,13 @@ pub(crate) fn approximate<F: Form>(
     }
     let range_w = sub_hi(rhi, rlo);
     let fits = |ap: &Approx| ap.width(a, b) <= WIDTH_SLACK * range_w;
+    // Mixed mode: the line's result also lies in the image `[rlo, rhi]`.
     if let Some(ap) = chebyshev(curve, pieces).filter(fits) {
-        return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec);
+        return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec).clip_to(rlo, rhi);
     }
     if range.is_none() && pieces.len() == 1 {
         if let Some(ap) = min_range(curve, &pieces[0]).filter(fits) {
-            return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec);
+            return affine_approx(x, ap.alpha, ap.zeta, ap.delta, dec).clip_to(rlo, rhi);
         }
     }
     F::from_bounds(rlo, rhi, dec)

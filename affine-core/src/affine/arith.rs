@@ -28,13 +28,14 @@
 use core::cell::Cell;
 
 use super::eft::{down, mul_down, mul_up, sub_hi, two_sum, up};
+use super::range::Range;
 use super::terms::{is_pow2, map_finish, merge_finish, scale_pow2, underflow_floor, ErrAcc};
 use super::Affine;
 use crate::interval::Decoration;
 use crate::round::UNIT_ROUNDOFF;
 
 /// `-x`: exact.
-pub(crate) fn neg(x: &Affine) -> Affine {
+fn neg_form(x: &Affine) -> Affine {
     if x.entire {
         return x.clone();
     }
@@ -47,7 +48,7 @@ pub(crate) fn neg(x: &Affine) -> Affine {
 }
 
 /// `x + y`.
-pub(crate) fn add(x: &Affine, y: &Affine) -> Affine {
+fn add_form(x: &Affine, y: &Affine) -> Affine {
     let dec = x.dec.combine(y.dec);
     if x.entire || y.entire {
         return Affine::entire_with(dec);
@@ -73,7 +74,7 @@ pub(crate) fn add(x: &Affine, y: &Affine) -> Affine {
 }
 
 /// `x - y`.
-pub(crate) fn sub(x: &Affine, y: &Affine) -> Affine {
+fn sub_form(x: &Affine, y: &Affine) -> Affine {
     let dec = x.dec.combine(y.dec);
     if x.entire || y.entire {
         return Affine::entire_with(dec);
@@ -99,7 +100,7 @@ pub(crate) fn sub(x: &Affine, y: &Affine) -> Affine {
 }
 
 /// `x + c` for a real constant `c` (non-finite: entire, `OutsideDomain`).
-pub(crate) fn shift(x: &Affine, c: f64) -> Affine {
+fn shift_form(x: &Affine, c: f64) -> Affine {
     if !c.is_finite() {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
@@ -118,7 +119,7 @@ pub(crate) fn shift(x: &Affine, c: f64) -> Affine {
 }
 
 /// `x + [lo, hi]`: adds a constant known only as an enclosure (`pi/2`, ...).
-pub(crate) fn shift_interval(x: &Affine, lo: f64, hi: f64) -> Affine {
+fn shift_interval_form(x: &Affine, lo: f64, hi: f64) -> Affine {
     if x.entire {
         return x.clone();
     }
@@ -140,7 +141,7 @@ pub(crate) fn shift_interval(x: &Affine, lo: f64, hi: f64) -> Affine {
 }
 
 /// `c * x` for a real constant `c` (non-finite: entire, `OutsideDomain`).
-pub(crate) fn scale(x: &Affine, c: f64) -> Affine {
+fn scale_form(x: &Affine, c: f64) -> Affine {
     if !c.is_finite() {
         return Affine::entire_with(Decoration::OutsideDomain);
     }
@@ -186,7 +187,7 @@ pub(crate) fn scale(x: &Affine, c: f64) -> Affine {
 }
 
 /// `x / c` for a real constant `c` (`c = 0` or non-finite: entire, `OutsideDomain`).
-pub(crate) fn div_scalar(x: &Affine, c: f64) -> Affine {
+fn div_scalar_form(x: &Affine, c: f64) -> Affine {
     if !c.is_finite() || c == 0.0 {
         return Affine::entire_with(Decoration::OutsideDomain.combine(x.dec));
     }
@@ -218,12 +219,12 @@ pub(crate) fn div_scalar(x: &Affine, c: f64) -> Affine {
 }
 
 /// `x * y` with the better quadratic-term estimate (see the module docs).
-pub(crate) fn mul(x: &Affine, y: &Affine) -> Affine {
+fn mul_form(x: &Affine, y: &Affine) -> Affine {
     mul_impl::<true>(x, y)
 }
 
 /// `x * y` with the paper's estimate `|X Y| <= u v`.
-pub(crate) fn mul_trivial(x: &Affine, y: &Affine) -> Affine {
+fn mul_trivial_form(x: &Affine, y: &Affine) -> Affine {
     mul_impl::<false>(x, y)
 }
 
@@ -340,7 +341,7 @@ fn mul_impl<const BETTER: bool>(x: &Affine, y: &Affine) -> Affine {
 /// `x * x`: `x0^2 + sum 2 x0 xi ei + X^2` with `X^2` in `[0, r^2]`
 /// (`r = sum |xi|`, the exact range of the square of the noise part): the
 /// centre moves up by `r^2/2` and `r^2/2` is the error.
-pub(crate) fn sqr(x: &Affine) -> Affine {
+fn sqr_form(x: &Affine) -> Affine {
     if x.entire {
         return x.clone();
     }
@@ -379,13 +380,7 @@ pub(crate) fn sqr(x: &Affine) -> Affine {
 /// `f` with `|f(t) - (alpha t + zeta)| <= delta` over the range of `x` (the
 /// caller's guarantee); the rounding of the new coefficients is added to
 /// `delta`. `dec` is the result's decoration.
-pub(crate) fn affine_approx(
-    x: &Affine,
-    alpha: f64,
-    zeta: f64,
-    delta: f64,
-    dec: Decoration,
-) -> Affine {
+fn affine_approx_form(x: &Affine, alpha: f64, zeta: f64, delta: f64, dec: Decoration) -> Affine {
     if !(alpha.is_finite() && zeta.is_finite() && delta.is_finite()) || x.entire {
         return Affine::entire_with(dec);
     }
@@ -426,7 +421,7 @@ pub(crate) fn affine_approx(
 /// `ax * x + ay * y + zeta + delta * e_new`: the bivariate affine
 /// approximation (`min`, `max`, the join), with the rounding added to `delta`.
 #[allow(clippy::too_many_arguments)] // reason: the two linear coefficients, the offset and the error are the approximation
-pub(crate) fn combo(
+fn combo_form(
     x: &Affine,
     ax: f64,
     y: &Affine,
@@ -517,6 +512,152 @@ impl Affine {
         crate::counter::count(crate::counter::Op::AffineNonlinear);
         affine_approx(self, alpha, zeta, delta.abs(), self.dec)
     }
+}
+
+// Mixed mode (`range.rs`): each operation on the form, with the same
+// operation on the operands' bounds kept beside it where it may cut into the
+// result's own bounds. Linear operations on values whose range adds nothing
+// give nothing new (the form's sum is at least as tight as the sum of its
+// bounds); products and squares may, through their quadratic term.
+
+/// `-x` (exact; the range negated).
+pub(crate) fn neg(x: &Affine) -> Affine {
+    let mut out = neg_form(x);
+    out.range = x.range.neg();
+    out
+}
+
+/// `x + y`.
+pub(crate) fn add(x: &Affine, y: &Affine) -> Affine {
+    let known = if x.clipped() || y.clipped() {
+        x.known().add(y.known())
+    } else {
+        Range::ENTIRE
+    };
+    add_form(x, y).cut(known)
+}
+
+/// `x - y`.
+pub(crate) fn sub(x: &Affine, y: &Affine) -> Affine {
+    let known = if x.clipped() || y.clipped() {
+        x.known().add(y.known().neg())
+    } else {
+        Range::ENTIRE
+    };
+    sub_form(x, y).cut(known)
+}
+
+/// `x + c`.
+pub(crate) fn shift(x: &Affine, c: f64) -> Affine {
+    let known = if x.clipped() {
+        x.known().shift(c, c)
+    } else {
+        Range::ENTIRE
+    };
+    shift_form(x, c).cut(known)
+}
+
+/// `x + [lo, hi]`.
+pub(crate) fn shift_interval(x: &Affine, lo: f64, hi: f64) -> Affine {
+    let known = if x.clipped() {
+        x.known().shift(lo, hi)
+    } else {
+        Range::ENTIRE
+    };
+    shift_interval_form(x, lo, hi).cut(known)
+}
+
+/// `c x`.
+pub(crate) fn scale(x: &Affine, c: f64) -> Affine {
+    let known = if x.clipped() && c.is_finite() {
+        x.known().scale(c)
+    } else {
+        Range::ENTIRE
+    };
+    scale_form(x, c).cut(known)
+}
+
+/// `x / c`.
+pub(crate) fn div_scalar(x: &Affine, c: f64) -> Affine {
+    let known = if x.clipped() && c.is_finite() && c != 0.0 {
+        x.known().div_scalar(c)
+    } else {
+        Range::ENTIRE
+    };
+    div_scalar_form(x, c).cut(known)
+}
+
+/// The interval product of the bounds where it may beat the form's: its
+/// quadratic term `rx ry` against the linear part `|x0| ry + |y0| rx` of the
+/// width, from an eighth, or where an operand's range cuts into its form.
+fn product_range(x: &Affine, y: &Affine) -> Range {
+    if x.entire || y.entire {
+        return Range::ENTIRE;
+    }
+    let (rx, ry) = (x.radius(), y.radius());
+    if x.clipped() || y.clipped() || 8.0 * rx * ry >= x.x0.abs() * ry + y.x0.abs() * rx {
+        x.known().mul(y.known())
+    } else {
+        Range::ENTIRE
+    }
+}
+
+/// `x * y` with the better quadratic-term estimate (see the module docs).
+pub(crate) fn mul(x: &Affine, y: &Affine) -> Affine {
+    mul_form(x, y).cut(product_range(x, y))
+}
+
+/// `x * y` with the paper's estimate `|X Y| <= u v`, and no range beside it:
+/// the paper's product as it is, for comparison.
+pub(crate) fn mul_trivial(x: &Affine, y: &Affine) -> Affine {
+    mul_trivial_form(x, y).cut(Range::ENTIRE)
+}
+
+/// `x * x`: the interval square's lower end beats the form's by `r^2` (of
+/// `4 |x0| r`), worth it from `r >= |x0| / 8` or where the range cuts in.
+pub(crate) fn sqr(x: &Affine) -> Affine {
+    let known = if !x.entire && (x.clipped() || 8.0 * x.radius() >= x.x0.abs()) {
+        x.known().sqr()
+    } else {
+        Range::ENTIRE
+    };
+    sqr_form(x).cut(known)
+}
+
+/// `alpha x + zeta +- delta` (see [`affine_approx_form`]).
+pub(crate) fn affine_approx(
+    x: &Affine,
+    alpha: f64,
+    zeta: f64,
+    delta: f64,
+    dec: Decoration,
+) -> Affine {
+    let known = if x.clipped() && alpha.is_finite() && zeta.is_finite() && delta.is_finite() {
+        x.known().line(alpha, zeta, delta)
+    } else {
+        Range::ENTIRE
+    };
+    affine_approx_form(x, alpha, zeta, delta, dec).cut(known)
+}
+
+/// `ax x + ay y + zeta +- delta` (see [`combo_form`]).
+#[allow(clippy::too_many_arguments)] // reason: as combo_form
+pub(crate) fn combo(
+    x: &Affine,
+    ax: f64,
+    y: &Affine,
+    ay: f64,
+    zeta: f64,
+    delta: f64,
+    dec: Decoration,
+) -> Affine {
+    let finite = ax.is_finite() && ay.is_finite() && zeta.is_finite() && delta.is_finite();
+    let known = if (x.clipped() || y.clipped()) && finite {
+        x.known().combo(ax, y.known(), ay, zeta, delta)
+    } else {
+        Range::ENTIRE
+    };
+    combo_form(x, ax, y, ay, zeta, delta, dec).cut(known)
 }
 
 #[cfg(test)]

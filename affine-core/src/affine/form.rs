@@ -65,6 +65,10 @@ pub(crate) trait Form: Clone + Sized {
     fn combo(x: &Self, ax: f64, y: &Self, ay: f64, zeta: f64, delta: f64, dec: Decoration) -> Self;
     /// A form that encloses `a` and `b` for every value of the symbols.
     fn join(a: &Self, b: &Self) -> Self;
+    /// The same form, known to lie in `[lo, hi]` as well (the caller's
+    /// guarantee, e.g. the exact image of the function it approximated):
+    /// mixed mode keeps it as the range where it cuts into the bounds.
+    fn clip_to(self, lo: f64, hi: f64) -> Self;
 }
 
 /// [`Form::neg`].
@@ -240,5 +244,10 @@ impl Form for Affine {
     #[inline]
     fn join(a: &Affine, b: &Affine) -> Affine {
         super::select::join_sparse(a, b)
+    }
+    #[inline]
+    fn clip_to(self, lo: f64, hi: f64) -> Affine {
+        let known = self.range.meet(super::range::Range::new(lo, hi));
+        self.cut(known)
     }
 }

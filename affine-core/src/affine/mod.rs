@@ -76,6 +76,7 @@ pub(crate) mod elementary;
 pub(crate) mod form;
 pub(crate) mod nonsmooth;
 mod ops;
+pub(crate) mod range;
 pub(crate) mod scalar_impl;
 pub(crate) mod select;
 mod symbols;
@@ -90,6 +91,7 @@ pub use symbols::{fresh_symbol, Symbol};
 pub use terms::{max_terms, set_max_terms, DEFAULT_MAX_TERMS};
 
 use eft::{add_hi, sub_hi, sub_lo};
+use range::Range;
 use terms::{Term, Terms};
 
 /// An affine form `x0 + sum xi*ei` over noise symbols `ei` in `[-1, 1]`, or the
@@ -108,6 +110,12 @@ pub struct Affine {
     pub(crate) entire: bool,
     /// Whether every operation so far saw only inputs inside its domain.
     pub(crate) dec: Decoration,
+    /// The value's range beside the form (mixed mode, `range.rs`): the same
+    /// operations on intervals, kept only where it cuts into the form's own
+    /// bounds (entire otherwise, and for the entire form). [`Affine::bounds`]
+    /// is the intersection, and nonlinear approximations take it as their
+    /// domain.
+    pub(crate) range: Range,
 }
 
 impl Clone for Affine {
@@ -142,6 +150,7 @@ impl Affine {
                 terms: Terms::new(),
                 entire: false,
                 dec: Decoration::Defined,
+                range: Range::ENTIRE,
             }
         } else {
             Affine::entire_with(Decoration::OutsideDomain)
@@ -162,6 +171,7 @@ impl Affine {
             terms: Terms::new(),
             entire: false,
             dec,
+            range: Range::ENTIRE,
         }
     }
 
@@ -173,6 +183,7 @@ impl Affine {
             terms: Terms::new(),
             entire: true,
             dec,
+            range: Range::ENTIRE,
         }
     }
 
@@ -240,6 +251,7 @@ impl Affine {
                 terms: Terms::new(),
                 entire: false,
                 dec,
+                range: Range::ENTIRE,
             };
         }
         let mid = 0.5 * lo + 0.5 * hi;
@@ -251,6 +263,7 @@ impl Affine {
             terms,
             entire: false,
             dec,
+            range: Range::ENTIRE,
         }
     }
 
@@ -370,18 +383,74 @@ impl Affine {
         if self.entire {
             return Interval::entire().with_decoration(self.dec);
         }
-        let r = self.radius();
-        Interval::raw(sub_lo(self.x0, r), add_hi(self.x0, r), self.dec)
+        let (lo, hi) = self.lo_hi();
+        Interval::raw(lo, hi, self.dec)
     }
 
-    /// `(lo, hi)` of [`Affine::bounds`] without building the interval.
+    /// `(lo, hi)` of [`Affine::bounds`] without building the interval: the
+    /// form's own bounds, cut by the range where it is narrower.
     #[inline]
     pub(crate) fn lo_hi(&self) -> (f64, f64) {
         if self.entire {
             return (f64::NEG_INFINITY, f64::INFINITY);
         }
+        let (lo, hi) = self.own_lo_hi();
+        (lo.max(self.range.lo), hi.min(self.range.hi))
+    }
+
+    /// The form's own bounds `x0 -+ radius`, rounded outward.
+    #[inline]
+    pub(crate) fn own_lo_hi(&self) -> (f64, f64) {
+        if self.entire {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
         let r = self.radius();
         (sub_lo(self.x0, r), add_hi(self.x0, r))
+    }
+
+    /// The bounds as a [`Range`], for the interval half of an operation.
+    #[inline]
+    pub(crate) fn known(&self) -> Range {
+        let (lo, hi) = self.lo_hi();
+        Range::new(lo, hi)
+    }
+
+    /// Whether the range cuts into the form's own bounds (mixed mode has
+    /// something to add to linear operations on this value).
+    #[inline]
+    pub(crate) fn clipped(&self) -> bool {
+        !self.range.is_entire()
+    }
+
+    /// This form with range `known` (mixed mode: an operation's interval
+    /// half), kept where it cuts into the form's own bounds. Whatever range
+    /// the form came with is dropped: the kernels of `arith.rs` may return a
+    /// modified copy of an operand, whose range described the operand.
+    #[inline]
+    pub(crate) fn cut(mut self, known: Range) -> Affine {
+        self.range = Range::ENTIRE;
+        if self.entire || known.is_entire() {
+            return self;
+        }
+        let (lo, hi) = self.own_lo_hi();
+        if known.lo > lo || known.hi < hi {
+            self.range = known.meet(Range::new(lo, hi));
+        }
+        self
+    }
+
+    /// The same form, known to lie in `iv` as well (an enclosure of the same
+    /// value found another way, say on intervals): its bounds become the
+    /// intersection. The caller guarantees the value lies in `iv`.
+    ///
+    /// ```
+    /// use affine_core::{Affine, Interval, Scalar};
+    /// let x = Affine::from_range(0.0, 1.0).clip(Interval::new(0.25, 2.0));
+    /// assert_eq!((x.bounds().lo(), x.bounds().hi()), (0.25, 1.0));
+    /// ```
+    pub fn clip(self, iv: Interval) -> Affine {
+        let known = self.range.meet(Range::new(iv.lo(), iv.hi()));
+        self.cut(known)
     }
 }
 

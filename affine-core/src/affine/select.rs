@@ -58,6 +58,16 @@ pub(crate) fn blend<F: Form>(mask: &F, then: &F, otherwise: &F) -> F {
 /// `(a + b)/2 +- max |(a - b)/2|` on one fresh symbol: [`Form::join`] for
 /// the sparse form.
 pub(crate) fn join_sparse(a: &Affine, b: &Affine) -> Affine {
+    // Mixed mode: the hull of the bounds may be narrower than the join's.
+    let known = if a.is_entire() || b.is_entire() {
+        super::range::Range::ENTIRE
+    } else {
+        a.known().hull(b.known())
+    };
+    join_sparse_form(a, b).cut(known)
+}
+
+fn join_sparse_form(a: &Affine, b: &Affine) -> Affine {
     let dec = a.dec.combine(b.dec);
     if a.is_entire() || b.is_entire() {
         return Affine::entire_with(dec);
@@ -257,7 +267,10 @@ mod tests {
                 }
             }
         }
-        assert!(strictly >= 8, "{strictly}");
+        // Strictly narrower on 6 of the 10 and/or cases (8 before mixed mode:
+        // the blends' products of masks now take the interval product of
+        // their bounds, which cuts `and` of constant branches to the join).
+        assert!(strictly >= 6, "{strictly}");
         // A fractional weight: the blend is the (narrower) weighted mix.
         let (bl, jn) = (
             blend(&smooth, &branches[0].0, &branches[0].1),

@@ -295,7 +295,9 @@ mod tests {
                 } else {
                     super::super::trig::sin_by_pieces(&x)
                 };
-                let (wf, ws) = (fast.bounds().width(), slow.bounds().width());
+                // The lines themselves: the forms' own radii (mixed mode clips
+                // the pieces' result to the exact image as well).
+                let (wf, ws) = (fast.radius(), slow.radius());
                 worst = worst.max(wf / ws);
                 assert!(
                     wf <= 1.01 * ws + 1e-15,

@@ -500,6 +500,7 @@ pub(crate) fn clone_into(slot: &mut MaybeUninit<Affine>, x: &Affine) {
     out.x0 = x.x0;
     out.entire = x.entire;
     out.terms.extend_from_slice(&x.terms);
+    out.range = x.range;
 }
 
 #[cfg(test)]

@@ -16,8 +16,8 @@ use crate::affine::terms::{is_pow2, underflow_floor};
 use crate::interval::Decoration;
 use crate::round::UNIT_ROUNDOFF;
 
-use super::range::Range;
 use super::Raa;
+use crate::affine::range::Range;
 
 /// `1 + 2^-46`: covers the round-to-nearest evaluation of [`Acc`]'s sum.
 ///
@@ -95,7 +95,7 @@ fn prod(c: f64, a: f64, exact: bool, acc: &mut Acc) -> f64 {
 
 impl Raa {
     /// The form `(x0, u, v)` with error `acc.total()`, known to lie in `known`
-    /// (the operation on the operands' ranges, `range.rs`).
+    /// (the operation on the operands' ranges, `affine/range.rs`).
     #[inline(always)]
     fn finish(x0: f64, u: f64, v: f64, acc: &Acc, dec: Decoration, known: Range) -> Raa {
         Raa::parts_within(x0, u, v, acc.total(), dec, known)
@@ -507,5 +507,10 @@ impl Form for Raa {
         acc.bound(0.5 * diff);
         acc.bound(a.err.max(b.err));
         Raa::finish(x0, u, v, &acc, dec, a.known().hull(b.known()))
+    }
+
+    #[inline]
+    fn clip_to(self, lo: f64, hi: f64) -> Raa {
+        self.clip_range(Range::new(lo, hi))
     }
 }

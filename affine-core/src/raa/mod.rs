@@ -51,10 +51,9 @@ use crate::interval::{Decoration, Interval, IntervalError};
 
 mod arith;
 mod ops;
-mod range;
 mod scalar_impl;
 
-use range::Range;
+use crate::affine::range::Range;
 
 /// Which input slot a range enters: the region's `u` or `v` parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -318,6 +317,9 @@ impl Raa {
     /// The bounds: the form's own, cut by the range where it is narrower.
     #[inline]
     pub(crate) fn lo_hi(&self) -> (f64, f64) {
+        if self.entire {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
         let (lo, hi) = self.own_lo_hi();
         (lo.max(self.range.lo), hi.min(self.range.hi))
     }
@@ -356,14 +358,20 @@ impl Raa {
     /// assert_eq!((x.bounds().lo(), x.bounds().hi()), (0.25, 1.0));
     /// ```
     #[inline]
-    pub fn clip(mut self, iv: Interval) -> Raa {
+    pub fn clip(self, iv: Interval) -> Raa {
+        self.clip_range(Range::new(iv.lo(), iv.hi()))
+    }
+
+    /// [`Raa::clip`] to a [`Range`].
+    #[inline]
+    pub(crate) fn clip_range(mut self, known: Range) -> Raa {
         if self.entire {
             return self;
         }
         let (lo, hi) = self.own_lo_hi();
-        if iv.lo() > lo || iv.hi() < hi {
+        if known.lo > lo || known.hi < hi {
             let own = Range::new(lo, hi).meet(self.range);
-            self.range = own.meet(Range::new(iv.lo(), iv.hi()));
+            self.range = own.meet(known);
         }
         self
     }

@@ -643,8 +643,10 @@ pub fn snoise_affine<const D: usize>(
             if uncorrelated_radius(&cand, p) <= spread_lower_bound(&bx, lattice) {
                 return cand;
             }
-            let iv = from_r(snoise_box(&bx.lo, &bx.hi, lattice), bx.dec);
-            pick(p, [Some(cand), Some(iv)])
+            // Mixed mode: the box's interval range bounds the kept form too.
+            let range = snoise_box(&bx.lo, &bx.hi, lattice);
+            let iv = from_r(range, bx.dec);
+            pick(p, [Some(cand), Some(iv)]).clip(Interval::new(range.lo, range.hi))
         }
     }
 }
@@ -789,7 +791,9 @@ impl NoiseGradient for Affine {
             } else {
                 join(&forms, &syms, bx.dec)
             };
-            pick(p, [Some(a), Some(iv[k].clone())])
+            // Mixed mode: the interval gradient bounds the kept form too.
+            let r = j[k].scale(inv);
+            pick(p, [Some(a), Some(iv[k].clone())]).clip(Interval::new(r.lo, r.hi))
         });
         (v, grads)
     }

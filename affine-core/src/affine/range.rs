@@ -1,4 +1,5 @@
-//! Mixed mode: the interval [`Raa`](super::Raa) carries beside its form.
+//! Mixed mode: the interval both affine carriers ([`Affine`](super::Affine)
+//! and [`Raa`](crate::Raa)) carry beside their forms.
 //!
 //! Every operation computes the form and, from the operands' ranges, the
 //! interval of the same operation (outward-rounded, as [`Interval`] does);
