@@ -51,9 +51,16 @@
 //!   (`abs sign floor ceil round fract modulo min max clamp step smoothstep`),
 //!   `select.rs` (`decide`, [`Affine::blend`], [`Affine::join`], `select`).
 //!
-//! Mixed mode (libaa's option of keeping an interval beside the form and
-//! intersecting the two) is not implemented: every bound here comes from the
-//! form alone.
+//! - `range.rs`: *mixed mode*, the interval kept beside the form (as libaa's
+//!   option): every operation also runs on the operands' bounds where that may
+//!   cut into the result's own bounds (products and squares through their
+//!   quadratic term, linear operations on values whose range already cuts
+//!   in, joins through the hull), every Chebyshev or min-range line is clipped
+//!   to the exact image it was fitted to, and the noise to the box's interval
+//!   range. [`Affine::bounds`] is the intersection, and every approximation
+//!   takes it as its domain, so a value is never looser than its range says.
+//!   The form itself (its terms, what correlates values) is unchanged; the
+//!   range only reports, and narrows domains.
 //!
 //! ```
 //! use affine_core::{Affine, Scalar};
@@ -433,7 +440,7 @@ impl Affine {
             return self;
         }
         let (lo, hi) = self.own_lo_hi();
-        if known.lo > lo || known.hi < hi {
+        if known.worth_keeping(lo, hi) {
             self.range = known.meet(Range::new(lo, hi));
         }
         self

@@ -16,6 +16,12 @@
 
 use crate::affine::eft::{add_hi, add_lo, div_lh, down, mul_down, mul_up, sub_lo, up};
 
+/// The least part of a value's own width a range must cut off to be kept
+/// ([`Range::worth_keeping`]). Measured on the default bake (BENCHMARKS.md,
+/// "Mixed mode"): keeping every cut, however small, cost up to 1.4x the time
+/// of the turbulence shaders for the same `within_*` figures.
+pub(crate) const KEEP_FRACTION: f64 = 1.0 / 16.0;
+
 /// A closed range `[lo, hi]` of reals (`lo <= hi`, possibly infinite ends).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Range {
@@ -34,6 +40,18 @@ impl Range {
     #[inline(always)]
     pub(crate) fn is_entire(self) -> bool {
         self.lo == f64::NEG_INFINITY && self.hi == f64::INFINITY
+    }
+
+    /// Whether this range, known to hold a value whose own bounds are
+    /// `[lo, hi]`, is worth keeping beside them: it cuts off at least
+    /// [`KEEP_FRACTION`] of their width. A range that cuts off less (a
+    /// Chebyshev line's `delta` against the exact image, on a small range)
+    /// would make every later linear operation pay its interval half for
+    /// almost nothing; dropping it is always sound.
+    #[inline(always)]
+    pub(crate) fn worth_keeping(self, lo: f64, hi: f64) -> bool {
+        let cut = (self.lo - lo).max(0.0) + (hi - self.hi).max(0.0);
+        cut > KEEP_FRACTION * (hi - lo)
     }
 
     /// `[lo, hi]`.

@@ -28,6 +28,15 @@
 //! decorations. The bounds `x0 -+ (|xu| + |xv| + err)` are rounded outward.
 //! A result that would not be finite is the entire form; nothing is ever NaN.
 //!
+//! # Mixed mode
+//! As [`Affine`](crate::Affine) (`affine/range.rs`): beside the form, an
+//! interval range where the same operations on intervals cut into the form's
+//! bounds (products of wide values, squares, the exact images of the
+//! approximated functions, the noise of a box); [`Raa::bounds`] is the
+//! intersection and every approximation's domain. It matters most where the
+//! error term grows past the inputs' part (turbulence's sums of `abs`):
+//! measured in BENCHMARKS.md, "Mixed mode".
+//!
 //! ```
 //! use affine_core::{Raa, Scalar};
 //! let u = Raa::from_range_u(0.25, 0.5);
@@ -151,7 +160,7 @@ impl Raa {
             };
             if !known.is_entire() {
                 let (lo, hi) = x.own_lo_hi();
-                if known.lo > lo || known.hi < hi {
+                if known.worth_keeping(lo, hi) {
                     x.range = known.meet(Range::new(lo, hi));
                 }
             }
@@ -369,7 +378,7 @@ impl Raa {
             return self;
         }
         let (lo, hi) = self.own_lo_hi();
-        if known.lo > lo || known.hi < hi {
+        if known.worth_keeping(lo, hi) {
             let own = Range::new(lo, hi).meet(self.range);
             self.range = own.meet(known);
         }
