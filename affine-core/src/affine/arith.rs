@@ -549,21 +549,13 @@ pub(crate) fn sub(x: &Affine, y: &Affine) -> Affine {
 
 /// `x + c`.
 pub(crate) fn shift(x: &Affine, c: f64) -> Affine {
-    let known = if x.clipped() {
-        x.known().shift(c, c)
-    } else {
-        Range::ENTIRE
-    };
+    let known = x.linear_range(|r| r.shift(c, c));
     shift_form(x, c).cut(known)
 }
 
 /// `x + [lo, hi]`.
 pub(crate) fn shift_interval(x: &Affine, lo: f64, hi: f64) -> Affine {
-    let known = if x.clipped() {
-        x.known().shift(lo, hi)
-    } else {
-        Range::ENTIRE
-    };
+    let known = x.linear_range(|r| r.shift(lo, hi));
     shift_interval_form(x, lo, hi).cut(known)
 }
 

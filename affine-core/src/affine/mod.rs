@@ -429,6 +429,18 @@ impl Affine {
         !self.range.is_entire()
     }
 
+    /// `op` of the bounds where the range cuts in (a linear operation's
+    /// interval half), otherwise entire: on unclipped values the form's own
+    /// result is at least as tight.
+    #[inline]
+    pub(crate) fn linear_range(&self, op: impl FnOnce(Range) -> Range) -> Range {
+        if self.clipped() {
+            op(self.known())
+        } else {
+            Range::ENTIRE
+        }
+    }
+
     /// This form with range `known` (mixed mode: an operation's interval
     /// half), kept where it cuts into the form's own bounds. Whatever range
     /// the form came with is dropped: the kernels of `arith.rs` may return a

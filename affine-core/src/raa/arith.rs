@@ -200,18 +200,7 @@ impl Form for Raa {
         let mut acc = Acc::default();
         let x0 = sum(x.x0, c, &mut acc);
         acc.bound(x.err);
-        Raa::finish(
-            x0,
-            x.u,
-            x.v,
-            &acc,
-            x.dec,
-            if x.clipped() {
-                x.known().shift(c, c)
-            } else {
-                Range::ENTIRE
-            },
-        )
+        Raa::finish(x0, x.u, x.v, &acc, x.dec, x.linear_range(|r| r.shift(c, c)))
     }
 
     /// `x + [lo, hi]`: the constant's midpoint into the centre, its radius into the error.
@@ -232,11 +221,7 @@ impl Form for Raa {
             x.v,
             &acc,
             x.dec,
-            if x.clipped() {
-                x.known().shift(lo, hi)
-            } else {
-                Range::ENTIRE
-            },
+            x.linear_range(|r| r.shift(lo, hi)),
         )
     }
 
@@ -259,18 +244,7 @@ impl Form for Raa {
         let u = prod(c, x.u, exact, &mut acc);
         let v = prod(c, x.v, exact, &mut acc);
         acc.product(c.abs(), x.err);
-        Raa::finish(
-            x0,
-            u,
-            v,
-            &acc,
-            x.dec,
-            if x.clipped() {
-                x.known().scale(c)
-            } else {
-                Range::ENTIRE
-            },
-        )
+        Raa::finish(x0, u, v, &acc, x.dec, x.linear_range(|r| r.scale(c)))
     }
 
     /// `x / c` (zero or non-finite `c`: entire, `OutsideDomain`).
@@ -303,18 +277,7 @@ impl Form for Raa {
             acc.bound(q);
             acc.rounded(q);
         }
-        Raa::finish(
-            x0,
-            u,
-            v,
-            &acc,
-            x.dec,
-            if x.clipped() {
-                x.known().div_scalar(c)
-            } else {
-                Range::ENTIRE
-            },
-        )
+        Raa::finish(x0, u, v, &acc, x.dec, x.linear_range(|r| r.div_scalar(c)))
     }
 
     /// `x y`. With `x = x0 + L_x`, `y = y0 + L_y` (`L` the noise parts):
@@ -436,11 +399,7 @@ impl Form for Raa {
             v,
             &acc,
             dec,
-            if x.clipped() {
-                x.known().line(alpha, zeta, delta)
-            } else {
-                Range::ENTIRE
-            },
+            x.linear_range(|r| r.line(alpha, zeta, delta)),
         )
     }
 

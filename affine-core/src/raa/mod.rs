@@ -357,6 +357,18 @@ impl Raa {
         !self.range.is_entire()
     }
 
+    /// `op` of the bounds where the range cuts in (a linear operation's
+    /// interval half), otherwise entire: on unclipped values the form's own
+    /// result is at least as tight.
+    #[inline(always)]
+    pub(crate) fn linear_range(&self, op: impl FnOnce(Range) -> Range) -> Range {
+        if self.clipped() {
+            op(self.known())
+        } else {
+            Range::ENTIRE
+        }
+    }
+
     /// The same form, known to lie in `iv` as well (an enclosure of the same
     /// value found another way, say on intervals): its bounds become the
     /// intersection. The caller guarantees the value lies in `iv`.
