@@ -88,8 +88,9 @@ use smallvec::SmallVec;
 
 use super::bound::INV_BOUND;
 use super::cell::{box_cells, counts, for_each_cell, local};
+use super::patch::{snoise_patch, Patch};
 use super::perlin::{gradient, raw_in_cell, Lattice, Num};
-use super::range::{cellnoise_box, raw_grad_box, snoise_box};
+use super::range::{cellnoise_box, raw_grad_box};
 use super::rig::R;
 use super::{Noise, NoiseGradient};
 
@@ -644,7 +645,8 @@ pub fn snoise_affine<const D: usize>(
                 return cand;
             }
             // Mixed mode: the box's interval range bounds the kept form too.
-            let range = snoise_box(&bx.lo, &bx.hi, lattice);
+            // On wide boxes, split along the texel's patch (`patch`).
+            let range = snoise_patch(&Patch::of_affine(p), lattice);
             let iv = from_r(range, bx.dec);
             pick(p, [Some(cand), Some(iv)]).clip(Interval::new(range.lo, range.hi))
         }

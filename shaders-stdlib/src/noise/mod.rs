@@ -31,7 +31,10 @@
 //! correlation with the input symbols, with its measured gain), and
 //! [`taylor`] for texel-sized boxes: the second-order expansion about the box
 //! centre with a proved third-derivative remainder, which the fixed-size form
-//! [`Raa`](affine_core::Raa) takes alone on small boxes ([`raa`]).
+//! [`Raa`](affine_core::Raa) takes alone on small boxes ([`raa`]). Past a
+//! quarter cell, where both affine carriers fall back to an interval range,
+//! [`patch`] takes that range over the texel's patch split into quarters
+//! rather than over its whole bounding box.
 //!
 //! # Derivatives
 //! [`Deriv<S>`] applies the noise to each of its three evaluations.
@@ -69,6 +72,7 @@ mod carriers;
 pub mod cell;
 pub mod cellnoise;
 pub mod fractal;
+pub mod patch;
 pub mod periodic;
 pub mod perlin;
 mod point;

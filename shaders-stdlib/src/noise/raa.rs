@@ -32,8 +32,9 @@ use super::affine::{
 use super::bound::INV_BOUND;
 use super::cell::{box_cells, counts, for_each_cell, local};
 use super::cellnoise::CELL_MAX;
+use super::patch::{snoise_patch, Patch};
 use super::perlin::{raw_in_cell, Lattice};
-use super::range::{cellnoise_box, raw_grad_box, snoise_box};
+use super::range::{cellnoise_box, raw_grad_box};
 use super::rig::R;
 use super::taylor::{box_radius, snoise_taylor_in, TAYLOR_ALONE};
 use super::{Noise, NoiseGradient};
@@ -161,7 +162,8 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
         }
     }
     // Mixed mode: the box's interval range bounds the kept form as well.
-    let range = snoise_box(&bx.lo, &bx.hi, lattice);
+    // On wide boxes, split along the texel's patch (`patch`).
+    let range = snoise_patch(&Patch::of_raa(p), lattice);
     better(cand, from_r(range, bx.dec)).clip(Interval::new(range.lo, range.hi))
 }
 

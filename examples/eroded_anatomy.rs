@@ -1,0 +1,207 @@
+//! Where does `eroded` lose its width? (BENCHMARKS.md, "Eroded, stage by stage".)
+//!
+//! The stdlib's `eroded` cut after each stage of its source, every cut written as
+//! its own shader that outputs the stage's value as `Ci` (vectors as
+//! `0.5 + 0.5 v`): the turbulence sum, its cube, the opacity, the normal, the
+//! specular term, and the whole shader. Each is baked flat at `--size N` (default
+//! 256) with `--method M` (default `affine`, what the cascade uses on eroded) and
+//! compared with its sampled floor on the same cells, so a stage whose fraction
+//! falls far below its floor is where the enclosure is lost.
+//!
+//! ```text
+//! cargo run --release --example eroded_anatomy -- [--size N] [--method M] [--scale S] [--stage NAME ...]
+//! ```
+
+use std::process::ExitCode;
+
+use affine_shaders::bake::floor::sampled_floor;
+use affine_shaders::paper::figures::{FLOOR_CELLS, FLOOR_GRID};
+use affine_shaders::prelude::*;
+
+shader! {
+    /// The six-octave sum `sum 4 |0.5 - noise(W size)| / size`.
+    pub surface stage_sum(scale: f32 = 4.0) {
+        let W = transform("object", P);
+        let mut size = scale;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        Ci = color(magnitude, magnitude, magnitude);
+    }
+}
+
+shader! {
+    /// The displacement `magnitude^3 Km`.
+    pub surface stage_cube(Km: f32 = 0.3, scale: f32 = 4.0) {
+        let W = transform("object", P);
+        let mut size = scale;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        magnitude = magnitude * magnitude * magnitude * Km;
+        Ci = color(magnitude, magnitude, magnitude);
+    }
+}
+
+shader! {
+    /// The opacity `smoothstep(0.0001, 0.003, magnitude)`.
+    pub surface stage_opacity(Km: f32 = 0.3, scale: f32 = 4.0) {
+        let W = transform("object", P);
+        let mut size = scale;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        magnitude = magnitude * magnitude * magnitude * Km;
+        let o = smoothstep(0.0001, 0.003, magnitude);
+        Ci = color(o, o, o);
+    }
+}
+
+shader! {
+    /// The shading normal `faceforward(normalize(calculatenormal(..)), I)`.
+    pub surface stage_normal(Km: f32 = 0.3, scale: f32 = 4.0) {
+        let W = transform("object", P);
+        let mut size = scale;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        magnitude = magnitude * magnitude * magnitude * Km;
+        let Nn = calculatenormal(P - magnitude * normalize(N));
+        let Nf = faceforward(normalize(Nn), I);
+        Ci = color(0.5 + 0.5 * xcomp(Nf), 0.5 + 0.5 * ycomp(Nf), 0.5 + 0.5 * zcomp(Nf));
+    }
+}
+
+shader! {
+    /// The lit term `Ks specular(Nf, V, roughness)`, without the opacity.
+    pub surface stage_specular(Ks: f32 = 0.4, Km: f32 = 0.3, roughness: f32 = 0.25, scale: f32 = 4.0) {
+        let W = transform("object", P);
+        let mut size = scale;
+        let mut magnitude = 0.0;
+        for i in 0..6 {
+            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
+            size = size * 2.0;
+        }
+        magnitude = magnitude * magnitude * magnitude * Km;
+        let Nn = calculatenormal(P - magnitude * normalize(N));
+        let Nf = faceforward(normalize(Nn), I);
+        let V = -normalize(I);
+        Ci = Ks * specular(Nf, V, roughness);
+    }
+}
+
+/// The value of `--flag`'s argument, or a one-line error.
+fn parse<T: std::str::FromStr>(flag: &str, value: Option<String>) -> Result<T, String> {
+    value
+        .and_then(|v| v.parse().ok())
+        .ok_or_else(|| format!("error: {flag} needs a value"))
+}
+
+fn run() -> Result<(), String> {
+    let (mut size, mut method, mut scale) = (256u32, Method::Affine, 4.0f32);
+    let mut only: Vec<String> = Vec::new();
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--size" => size = parse("--size", args.next())?,
+            "--scale" => scale = parse("--scale", args.next())?,
+            "--stage" => only.push(parse("--stage", args.next())?),
+            "--method" => {
+                let m: String = parse("--method", args.next())?;
+                method = m.parse().map_err(|e| format!("error: {e}"))?;
+            }
+            _ => return Err(format!("error: unknown argument '{a}'")),
+        }
+    }
+    if !(1..=4096).contains(&size) {
+        return Err("error: --size needs a whole number from 1 to 4096".into());
+    }
+    let eroded = affine_shaders::shaders_stdlib::shaders::eroded::Eroded {
+        scale,
+        ..Default::default()
+    };
+    let stages: Vec<(&str, Box<dyn DynShader>)> = vec![
+        ("sum", Box::new(StageSum { scale })),
+        (
+            "cube",
+            Box::new(StageCube {
+                scale,
+                ..Default::default()
+            }),
+        ),
+        (
+            "opacity",
+            Box::new(StageOpacity {
+                scale,
+                ..Default::default()
+            }),
+        ),
+        (
+            "normal",
+            Box::new(StageNormal {
+                scale,
+                ..Default::default()
+            }),
+        ),
+        (
+            "specular",
+            Box::new(StageSpecular {
+                scale,
+                ..Default::default()
+            }),
+        ),
+        ("eroded", Box::new(eroded)),
+    ];
+    let scene = Scene::default();
+    println!("| stage | ours < 5 % / < 1 % | floor | ours / floor | median width | seconds |");
+    println!("|---|---|---|---|---|---|");
+    for (name, shader) in &stages {
+        if !only.is_empty() && !only.iter().any(|o| o == name) {
+            continue;
+        }
+        let b = bake(
+            &scene,
+            shader.as_ref(),
+            &BakeOptions {
+                size,
+                method,
+                check_samples: 0,
+                threads: Some(2),
+                ..BakeOptions::default()
+            },
+        );
+        let f = sampled_floor(&scene, shader.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
+        let mut widths: Vec<f64> = b.cells.iter().flat_map(|t| t.error()).collect();
+        widths.sort_by(f64::total_cmp);
+        println!(
+            "| {name} | {:.1} / {:.1} | {:.1} / {:.1} | {:.2} / {:.2} | {:.4} | {:.1} |",
+            100.0 * f.ours_5,
+            100.0 * f.ours_1,
+            100.0 * f.floor_5,
+            100.0 * f.floor_1,
+            f.ours_5 / f.floor_5,
+            f.ours_1 / f.floor_1,
+            widths[widths.len() / 2],
+            b.stats.seconds
+        );
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{e}");
+            ExitCode::from(2)
+        }
+    }
+}
