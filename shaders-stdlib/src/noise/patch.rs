@@ -158,7 +158,7 @@ fn coefficient(x: &Affine, sym: Symbol) -> f64 {
     x.terms().iter().find(|t| t.0 == sym).map_or(0.0, |t| t.1)
 }
 
-/// One piece of the square: its sides, its range and its centre value.
+/// One piece of the square: its sides and its range.
 #[derive(Clone, Copy)]
 struct Piece {
     s: (f64, f64),
