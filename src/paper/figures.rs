@@ -315,8 +315,8 @@ pub fn run_example(index: usize, mut args: impl Iterator<Item = String>) -> Exit
     );
     if let Some(h) = hier {
         println!(
-            "hierarchical (threshold 0.01): {} evaluations instead of {}",
-            h.stats.evaluations, h.stats.flat_evaluations
+            "hierarchical (threshold 0.01): {} evaluations instead of the flat bake's {}",
+            h.stats.evaluations, s.evaluations
         );
     }
     ExitCode::SUCCESS
@@ -368,7 +368,7 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
          Floor = the fraction whose *sampled* variation (a {g}x{g} f64 grid in each of {c} random cells) is below the limit: \
          no sound enclosure can do better (ARCHITECTURE.md, \"The sampled floor\").\n\
          Ours / floor = our fractions below 5 % and 1 % over the floor's, on the floor's cells.\n\
-         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (evaluations against flat mode; not made for the paper-scale variants).\n\
+         Hier. = hierarchical mode at threshold 0.01 from 16x16-texel cells (its evaluations against the flat bake's, every stage counted; not made for the paper-scale variants).\n\
          Paper scale = the figure with one parameter of its shader set to the value nearest the default whose floor reaches both of the paper's numbers at 512x512 (BENCHMARKS.md, \"The floor's sensitivity\"); bump has none (the unbumped sphere's floor is below the paper's 1 %).{refined_note}\n\
          Figure 5 ({}): mean enclosure width of Ci.b along u in [0, 0.25] at v = 0.3: {w1:.4} at 1x rate, {w2:.4} at 2x.\n\
          Total {:.1} s.\n",
@@ -659,12 +659,16 @@ pub fn table(rows: &[Row]) -> Table {
         .iter()
         .map(|row| {
             let (fig, st, floor) = (&row.fig, &row.flat.stats, &row.floor);
+            // Against the flat bake's own evaluations: a cascade's flat bake
+            // evaluates some cells more than once (its sparse and interval
+            // stages), which `flat_evaluations` (one per cell) does not count.
             let hier = row.hier.as_ref().map_or("-".to_string(), |h| {
-                let saved = h.stats.evaluations_saved as f64 / h.stats.flat_evaluations as f64;
+                let flat = st.evaluations.max(1);
+                let saved = 1.0 - h.stats.evaluations as f64 / flat as f64;
                 format!(
                     "{} of {} ({:.1} %)",
                     h.stats.evaluations,
-                    h.stats.flat_evaluations,
+                    flat,
                     100.0 * saved
                 )
             });
