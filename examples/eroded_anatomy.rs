@@ -1,12 +1,12 @@
-//! Where does `eroded` lose its width? (BENCHMARKS.md, "Eroded, stage by stage".)
+//! Where does `eroded` lose its width? (BENCHMARKS.md, "Noise of wide patches".)
 //!
-//! The stdlib's `eroded` cut after each stage of its source, every cut written as
-//! its own shader that outputs the stage's value as `Ci` (vectors as
+//! The stdlib's `eroded` cut after each stage of its source: one shader whose
+//! uniform `stage` parameter picks the value it outputs as `Ci` (vectors as
 //! `0.5 + 0.5 v`): the turbulence sum, its cube, the opacity, the normal, the
-//! specular term, and the whole shader. Each is baked flat at `--size N` (default
-//! 256) with `--method M` (default `affine`, what the cascade uses on eroded) and
-//! compared with its sampled floor on the same cells, so a stage whose fraction
-//! falls far below its floor is where the enclosure is lost.
+//! specular term; then the whole shader. Each is baked flat at `--size N`
+//! (default 256) with `--method M` (default `affine`, what the cascade uses on
+//! eroded) and compared with its sampled floor on the same cells, so a stage
+//! whose fraction falls far below its floor is where the enclosure is lost.
 //!
 //! ```text
 //! cargo run --release --example eroded_anatomy -- [--size N] [--method M] [--scale S] [--stage NAME ...]
@@ -19,8 +19,10 @@ use affine_shaders::paper::figures::{FLOOR_CELLS, FLOOR_GRID};
 use affine_shaders::prelude::*;
 
 shader! {
-    /// The six-octave sum `sum 4 |0.5 - noise(W size)| / size`.
-    pub surface stage_sum(scale: f32 = 4.0) {
+    /// `eroded`'s source up to stage `stage` (0 the sum, 1 its cube, 2 the
+    /// opacity, 3 the normal, 4 the specular term), that stage's value as `Ci`.
+    pub surface eroded_stage(stage: f32 = 0.0, Ks: f32 = 0.4, Km: f32 = 0.3,
+                             roughness: f32 = 0.25, scale: f32 = 4.0) {
         let W = transform("object", P);
         let mut size = scale;
         let mut magnitude = 0.0;
@@ -28,73 +30,26 @@ shader! {
             magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
             size = size * 2.0;
         }
-        Ci = color(magnitude, magnitude, magnitude);
-    }
-}
-
-shader! {
-    /// The displacement `magnitude^3 Km`.
-    pub surface stage_cube(Km: f32 = 0.3, scale: f32 = 4.0) {
-        let W = transform("object", P);
-        let mut size = scale;
-        let mut magnitude = 0.0;
-        for i in 0..6 {
-            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
-            size = size * 2.0;
+        if stage < 0.5 {
+            Ci = color(magnitude, magnitude, magnitude);
+        } else {
+            magnitude = magnitude * magnitude * magnitude * Km;
+            if stage < 1.5 {
+                Ci = color(magnitude, magnitude, magnitude);
+            } else if stage < 2.5 {
+                let o = smoothstep(0.0001, 0.003, magnitude);
+                Ci = color(o, o, o);
+            } else {
+                let Nn = calculatenormal(P - magnitude * normalize(N));
+                let Nf = faceforward(normalize(Nn), I);
+                if stage < 3.5 {
+                    Ci = color(0.5 + 0.5 * xcomp(Nf), 0.5 + 0.5 * ycomp(Nf), 0.5 + 0.5 * zcomp(Nf));
+                } else {
+                    let V = -normalize(I);
+                    Ci = Ks * specular(Nf, V, roughness);
+                }
+            }
         }
-        magnitude = magnitude * magnitude * magnitude * Km;
-        Ci = color(magnitude, magnitude, magnitude);
-    }
-}
-
-shader! {
-    /// The opacity `smoothstep(0.0001, 0.003, magnitude)`.
-    pub surface stage_opacity(Km: f32 = 0.3, scale: f32 = 4.0) {
-        let W = transform("object", P);
-        let mut size = scale;
-        let mut magnitude = 0.0;
-        for i in 0..6 {
-            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
-            size = size * 2.0;
-        }
-        magnitude = magnitude * magnitude * magnitude * Km;
-        let o = smoothstep(0.0001, 0.003, magnitude);
-        Ci = color(o, o, o);
-    }
-}
-
-shader! {
-    /// The shading normal `faceforward(normalize(calculatenormal(..)), I)`.
-    pub surface stage_normal(Km: f32 = 0.3, scale: f32 = 4.0) {
-        let W = transform("object", P);
-        let mut size = scale;
-        let mut magnitude = 0.0;
-        for i in 0..6 {
-            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
-            size = size * 2.0;
-        }
-        magnitude = magnitude * magnitude * magnitude * Km;
-        let Nn = calculatenormal(P - magnitude * normalize(N));
-        let Nf = faceforward(normalize(Nn), I);
-        Ci = color(0.5 + 0.5 * xcomp(Nf), 0.5 + 0.5 * ycomp(Nf), 0.5 + 0.5 * zcomp(Nf));
-    }
-}
-
-shader! {
-    /// The lit term `Ks specular(Nf, V, roughness)`, without the opacity.
-    pub surface stage_specular(Ks: f32 = 0.4, Km: f32 = 0.3, roughness: f32 = 0.25, scale: f32 = 4.0) {
-        let W = transform("object", P);
-        let mut size = scale;
-        let mut magnitude = 0.0;
-        for i in 0..6 {
-            magnitude = magnitude + 4.0 * abs(0.5 - noise(W * size)) / size;
-            size = size * 2.0;
-        }
-        magnitude = magnitude * magnitude * magnitude * Km;
-        let Nn = calculatenormal(P - magnitude * normalize(N));
-        let Nf = faceforward(normalize(Nn), I);
-        let V = -normalize(I);
-        Ci = Ks * specular(Nf, V, roughness);
     }
 }
 
@@ -128,38 +83,20 @@ fn run() -> Result<(), String> {
         scale,
         ..Default::default()
     };
-    let stages: Vec<(&str, Box<dyn DynShader>)> = vec![
-        ("sum", Box::new(StageSum { scale })),
-        (
-            "cube",
-            Box::new(StageCube {
-                scale,
-                ..Default::default()
-            }),
-        ),
-        (
-            "opacity",
-            Box::new(StageOpacity {
-                scale,
-                ..Default::default()
-            }),
-        ),
-        (
-            "normal",
-            Box::new(StageNormal {
-                scale,
-                ..Default::default()
-            }),
-        ),
-        (
-            "specular",
-            Box::new(StageSpecular {
-                scale,
-                ..Default::default()
-            }),
-        ),
-        ("eroded", Box::new(eroded)),
-    ];
+    let mut stages: Vec<(&str, Box<dyn DynShader>)> =
+        ["sum", "cube", "opacity", "normal", "specular"]
+            .into_iter()
+            .enumerate()
+            .map(|(k, name)| {
+                let cut = ErodedStage {
+                    stage: k as f32,
+                    scale,
+                    ..Default::default()
+                };
+                (name, Box::new(cut) as Box<dyn DynShader>)
+            })
+            .collect();
+    stages.push(("eroded", Box::new(eroded)));
     let scene = Scene::default();
     println!("| stage | ours < 5 % / < 1 % | floor | ours / floor | median width | seconds |");
     println!("|---|---|---|---|---|---|");
@@ -181,14 +118,22 @@ fn run() -> Result<(), String> {
         let f = sampled_floor(&scene, shader.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
         let mut widths: Vec<f64> = b.cells.iter().flat_map(|t| t.error()).collect();
         widths.sort_by(f64::total_cmp);
+        // Ours over the floor, where the floor is not 0.
+        let of = |ours: f64, floor: f64| {
+            if floor > 0.0 {
+                format!("{:.2}", ours / floor)
+            } else {
+                "-".to_string()
+            }
+        };
         println!(
-            "| {name} | {:.1} / {:.1} | {:.1} / {:.1} | {:.2} / {:.2} | {:.4} | {:.1} |",
+            "| {name} | {:.1} / {:.1} | {:.1} / {:.1} | {} / {} | {:.4} | {:.1} |",
             100.0 * f.ours_5,
             100.0 * f.ours_1,
             100.0 * f.floor_5,
             100.0 * f.floor_1,
-            f.ours_5 / f.floor_5,
-            f.ours_1 / f.floor_1,
+            of(f.ours_5, f.floor_5),
+            of(f.ours_1, f.floor_1),
             widths[widths.len() / 2],
             b.stats.seconds
         );

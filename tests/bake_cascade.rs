@@ -124,7 +124,9 @@ fn divided_difference_shaders_cascade_straight_to_the_sparse_form() {
 fn hierarchical_raa_and_cascade_agree_with_flat_within_the_threshold() {
     let e = 0.05;
     for method in [Method::Raa, Method::Cascade] {
-        for name in ["screen", "wood", "matte", "checker"] {
+        // bump and eroded: divided-difference shaders, whose cascade goes to
+        // the sparse form directly, blocks and cells.
+        for name in ["screen", "wood", "matte", "checker", "bump", "eroded"] {
             let flat = run(name, &opts(64, method));
             let hier = run(
                 name,

@@ -127,13 +127,12 @@ fn coarse_affine(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
     restricted(ctx, i, j, parts, &su, &sv)
 }
 
-/// Evaluates the block `[i0, i1) x [j0, j1)` on the method's coarse carrier:
-/// `raa` for every cascade, also one whose cells skip `raa` (the
-/// divided-difference shaders): a block only screens for cells that pass, and
-/// a `raa` block costs a third of a sparse one even where it passes fewer
-/// (BENCHMARKS.md, "Hierarchical mode").
+/// Evaluates the block `[i0, i1) x [j0, j1)` on the method's coarse carrier
+/// (the cascade's first stage, `raa`, for a cascade; `affine` for a cascade
+/// that skips it).
 fn coarse(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2]) -> Coarse {
     match ctx.method {
+        Method::Cascade if ctx.cascade_sparse_only => coarse_affine(ctx, i, j),
         Method::Affine => coarse_affine(ctx, i, j),
         Method::Raa | Method::Cascade => {
             let (ci, su, sv) = ctx.raa(i, j);
@@ -176,8 +175,10 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
         leaf(ctx, i[0], j[0], out, evals);
         return;
     }
+    let sparse_only = ctx.method == Method::Cascade && ctx.cascade_sparse_only;
     evals.add(Evals {
         total: 1,
+        fallback: sparse_only as u64,
         ..Evals::default()
     });
     let coarse = coarse(ctx, i, j);
