@@ -93,7 +93,7 @@ fn patch_range_holds_every_sample() {
         let side = [0.05, 0.3, 0.7, 1.5, 3.0][n % 5];
         let patch = random_patch(&mut rng, side);
         let lat = lats[n % 3];
-        let range = snoise_patch(&patch, &lat);
+        let range = snoise_patch(&patch.lo, &patch.hi, &lat, || patch);
         assert!(range.lo.is_finite() && range.hi.is_finite() && range.lo <= range.hi);
         for x in samples(&mut rng, &patch, 200) {
             let v = f64::snoise_on(&x, &lat);
@@ -157,7 +157,7 @@ fn width_ratio(side: f64, seed: u64) -> f64 {
     let (mut split, mut whole) = (0.0, 0.0);
     for _ in 0..200 {
         let patch = random_patch(&mut rng, side);
-        split += snoise_patch(&patch, &lat).width();
+        split += snoise_patch(&patch.lo, &patch.hi, &lat, || patch).width();
         whole += snoise_box(&patch.lo, &patch.hi, &lat).width();
     }
     split / whole

@@ -646,7 +646,7 @@ pub fn snoise_affine<const D: usize>(
             }
             // Mixed mode: the box's interval range bounds the kept form too.
             // On wide boxes, split along the texel's patch (`patch`).
-            let range = snoise_patch(&Patch::of_affine(p), lattice);
+            let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_affine(p));
             let iv = from_r(range, bx.dec);
             pick(p, [Some(cand), Some(iv)]).clip(Interval::new(range.lo, range.hi))
         }

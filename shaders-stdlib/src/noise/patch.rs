@@ -166,16 +166,21 @@ struct Piece {
     range: R,
 }
 
-/// `snoise` over the patch: the hull of its pieces' box ranges, the pieces
-/// split as the module docs say; the box's own range where it is narrow
-/// ([`SPLIT_MIN_SIDE`]).
-pub fn snoise_patch<const D: usize>(patch: &Patch<D>, lattice: &Lattice<D>) -> R {
-    let widest = (0..D)
-        .map(|k| patch.hi[k] - patch.lo[k])
-        .fold(0.0, f64::max);
+/// `snoise` over the input box `[lo, hi]`: where its widest side passes
+/// [`SPLIT_MIN_SIDE`], the hull of the box ranges of the pieces of the patch
+/// `patch()` builds (split as the module docs say); otherwise the box's own
+/// range, and the patch is never built (the narrow case is the common one).
+pub fn snoise_patch<const D: usize>(
+    lo: &[f64; D],
+    hi: &[f64; D],
+    lattice: &Lattice<D>,
+    patch: impl FnOnce() -> Patch<D>,
+) -> R {
+    let widest = (0..D).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
     if widest <= SPLIT_MIN_SIDE {
-        return snoise_box(&patch.lo, &patch.hi, lattice);
+        return snoise_box(lo, hi, lattice);
     }
+    let patch = &patch();
     // The root piece is the proved range of snoise: it is always split, so
     // its own box is never evaluated.
     let root = R::new(-1.0, 1.0);

@@ -163,7 +163,7 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     }
     // Mixed mode: the box's interval range bounds the kept form as well.
     // On wide boxes, split along the texel's patch (`patch`).
-    let range = snoise_patch(&Patch::of_raa(p), lattice);
+    let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_raa(p));
     better(cand, from_r(range, bx.dec)).clip(Interval::new(range.lo, range.hi))
 }
 
