@@ -123,6 +123,7 @@ fn soundness<const D: usize>(seed: u64, boxes: usize) {
             Method::PaperJoin,
             Method::MeanValue,
             Method::CellJoin,
+            Method::LocalJoin,
             Method::Best,
         ] {
             let y = snoise_affine(&inp.x, &lat, method);
@@ -283,10 +284,10 @@ fn measure_methods() {
         ("many cells, r = 4", 3, 4.0, 4.0),
     ];
     let mut rng = Rng::new(2024);
-    println!("| box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |");
-    println!("|---|---|---|---|---|---|---|");
+    println!("| box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | local join | best |");
+    println!("|---|---|---|---|---|---|---|---|");
     for (name, class, r0, r1) in rows {
-        let mut acc = [0.0f64; 11];
+        let mut acc = [0.0f64; 13];
         let n = 400;
         for _ in 0..n {
             let (mut c, _) = class_box::<3>(&mut rng, class, IN_CELL);
@@ -304,6 +305,7 @@ fn measure_methods() {
                 Method::PaperJoin,
                 Method::MeanValue,
                 Method::CellJoin,
+                Method::LocalJoin,
                 Method::Best,
             ]
             .iter()
@@ -318,17 +320,17 @@ fn measure_methods() {
             *a /= n as f64;
         }
         println!(
-            "| {name} | {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} |",
-            acc[0], acc[1], acc[2], acc[3], acc[4], acc[5], acc[6], acc[7], acc[8], acc[9], acc[10]
+            "| {name} | {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} | {:.2e} / {:.2e} |",
+            acc[0], acc[1], acc[2], acc[3], acc[4], acc[5], acc[6], acc[7], acc[8], acc[9], acc[10], acc[11], acc[12]
         );
         // Best never keeps more uncorrelated width than the paper's method
         // (up to the sampling of the boxes: 2 %).
-        assert!(acc[10] <= acc[2] * 1.02 + 1e-15, "{name}: {acc:?}");
-        assert!(acc[10] <= acc[4] * 1.02 + 1e-15, "{name}: {acc:?}");
+        assert!(acc[12] <= acc[2] * 1.02 + 1e-15, "{name}: {acc:?}");
+        assert!(acc[12] <= acc[4] * 1.02 + 1e-15, "{name}: {acc:?}");
         if class == 2 && r0 < 0.1 {
             // Across a border the cross-cell forms keep the correlation.
             assert!(
-                acc[10] < 0.5 * acc[2] && acc[10] < 0.5 * acc[4],
+                acc[12] < 0.5 * acc[2] && acc[12] < 0.5 * acc[4],
                 "{name}: {acc:?}"
             );
         }

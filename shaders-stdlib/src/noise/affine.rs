@@ -42,10 +42,18 @@
 //! input symbols, one fresh symbol for the largest deviation). The noise is
 //! C2, so neighbouring polynomials differ by `O(d^3)` near their border.
 //!
+//! # The same join in local forms ([`Method::LocalJoin`])
+//! The cell join's arithmetic in a fixed-size form over the box's own
+//! coordinates (the inputs' shared symbols, each axis's other terms as one
+//! slot, each fade line's error), written back over the input symbols once
+//! ([`local`](super::local)): no symbol merge or condensation per operation.
+//! It gives the cell join's widths (the table below) in a fraction of the
+//! time, and is what `Best` evaluates.
+//!
 //! # The choice ([`Method::Best`], the default)
 //! All are sound. `Best` evaluates the candidates that apply (inside one cell:
-//! the affine formula; up to two cells per axis: the mean-value form and the
-//! cell join; beyond: the mean-value form) plus the interval range of the box
+//! the affine formula, as the local join; up to two cells per axis: the
+//! mean-value form and the local join; beyond: the mean-value form) plus the interval range of the box
 //! as a one-symbol form, and keeps the one with the smallest *uncorrelated*
 //! part (the coefficients of symbols that are not the input's: what survives
 //! in `noise(x) - noise(x)`-style differences such as divided differences),
@@ -58,15 +66,15 @@
 //! evaluations is twice it). Each input coordinate is `c_k + a_k1 e1 + a_k2 e2` with
 //! `|a_k1| + |a_k2| = r` (a surface-like input: three coordinates, two symbols).
 //!
-//! | box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | best |
-//! |---|---|---|---|---|---|---|
-//! | in one cell, r = 1/512 | 6.69e-3 | 4.14e-3 / 4.12e-5 | 4.14e-3 / 4.12e-5 | 4.33e-3 / 2.34e-4 | 4.14e-3 / 4.12e-5 | 4.14e-3 / 4.12e-5 |
-//! | in one cell, r = 0.05 | 3.55e-1 | 1.46e-1 / 3.94e-2 | 1.46e-1 / 3.82e-2 | 3.06e-1 / 1.94e-1 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 |
-//! | 2 cells/axis, r = 1/512 | 7.54e-3 | 7.12e-3 / 7.12e-3 | 8.54e-3 / 7.02e-3 | 4.82e-3 / 8.42e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.59e-7 |
-//! | 2 cells/axis, r = 0.05 | 1.96e-1 | 1.85e-1 / 1.85e-1 | 2.21e-1 / 1.82e-1 | 1.40e-1 / 1.63e-2 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.98e-3 |
-//! | 2 cells/axis, r = 0.25 | 1.17e0 | 1.30e0 / 1.30e0 | 1.47e0 / 1.29e0 | 2.00e0 / 2.00e0 | 5.54e0 / 4.67e0 | 1.17e0 / 1.17e0 |
-//! | 3-4 cells/axis, r = 1.2 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
-//! | many cells, r = 4 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
+//! | box (3-D, 2 input symbols) | interval | paper (hull) | paper + join | mean-value | cell-join | local join | best |
+//! |---|---|---|---|---|---|---|---|
+//! | in one cell, r = 1/512 | 6.69e-3 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 | 4.33e-3 / 2.34e-4 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 |
+//! | in one cell, r = 0.05 | 3.55e-1 | 1.46e-1 / 3.94e-2 | 1.46e-1 / 3.82e-2 | 3.06e-1 / 1.94e-1 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 |
+//! | 2 cells/axis, r = 1/512 | 7.54e-3 | 7.12e-3 / 7.12e-3 | 8.54e-3 / 7.02e-3 | 4.82e-3 / 8.42e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.59e-7 |
+//! | 2 cells/axis, r = 0.05 | 1.96e-1 | 1.85e-1 / 1.85e-1 | 2.21e-1 / 1.82e-1 | 1.40e-1 / 1.63e-2 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.98e-3 |
+//! | 2 cells/axis, r = 0.25 | 1.17e0 | 1.30e0 / 1.30e0 | 1.47e0 / 1.29e0 | 2.00e0 / 2.00e0 | 5.54e0 / 4.67e0 | 5.54e0 / 4.67e0 | 9.41e-1 / 9.41e-1 |
+//! | 3-4 cells/axis, r = 1.2 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
+//! | many cells, r = 4 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
 //!
 //! Reading it: inside a cell the affine formula is best (the mean-value
 //! form's interval gradient overestimates); across one border the paper
@@ -88,6 +96,7 @@ use smallvec::SmallVec;
 
 use super::bound::INV_BOUND;
 use super::cell::{box_cells, counts, for_each_cell, local};
+use super::local::snoise_local;
 use super::patch::{snoise_patch, Patch};
 use super::perlin::{gradient, raw_in_cell, Lattice, Num};
 use super::range::{cellnoise_box, raw_grad_box};
@@ -108,6 +117,8 @@ pub enum Method {
     CellJoin,
     /// Per case, the better of the two (the [`Noise`] implementation).
     Best,
+    /// The cross-cell join in local forms ([`local`](super::local)).
+    LocalJoin,
 }
 
 /// Rigorous residual `fade(t') - alpha t` at the point `t`, with `t'` the
@@ -259,7 +270,7 @@ fn from_r(r: R, dec: Decoration) -> Affine {
     Affine::from_interval(Interval::new(r.lo, r.hi).with_decoration(dec))
 }
 
-fn full(dec: Decoration) -> Affine {
+pub(crate) fn full(dec: Decoration) -> Affine {
     Affine::from_interval(Interval::new(-1.0, 1.0).with_decoration(dec))
 }
 
@@ -617,6 +628,7 @@ pub fn snoise_affine<const D: usize>(
         Method::PaperJoin => snoise_paper(p, lattice, true),
         Method::MeanValue => snoise_mean_value(p, lattice),
         Method::CellJoin => snoise_cell_join(p, lattice),
+        Method::LocalJoin => super::local::snoise_local(p, lattice),
         Method::Best => {
             let bx = boxed(p);
             if bx.entire {
@@ -626,12 +638,12 @@ pub fn snoise_affine<const D: usize>(
             let cand = match cells.map(|c| counts(&c)) {
                 // Inside one cell the affine formula beats the mean-value form
                 // (measured, every row of the table).
-                Some(cnt) if cnt.iter().all(|&n| n == 1) => snoise_cell_join(p, lattice),
+                Some(cnt) if cnt.iter().all(|&n| n == 1) => snoise_local(p, lattice),
                 Some(cnt) if cnt.iter().all(|&n| n <= 2) => pick(
                     p,
                     [
                         Some(snoise_mean_value(p, lattice)),
-                        Some(snoise_cell_join(p, lattice)),
+                        Some(snoise_local(p, lattice)),
                     ],
                 ),
                 _ => snoise_mean_value(p, lattice),

@@ -72,6 +72,7 @@ mod carriers;
 pub mod cell;
 pub mod cellnoise;
 pub mod fractal;
+pub mod local;
 pub mod patch;
 pub mod periodic;
 pub mod perlin;
