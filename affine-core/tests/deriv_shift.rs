@@ -199,3 +199,41 @@ fn divided_differences_are_narrower_than_with_independent_shifted_values() {
         .width();
     assert!(ours < direct, "mul: {ours} against {direct}");
 }
+
+/// A constant factor or divisor (an octave's frequency, a uniform parameter: the
+/// same number in all three components) scales the shifted components directly:
+/// the values and divided differences hold, and `Du(x c)` is `c Du(x)` up to
+/// rounding, as narrow as `x`'s own.
+#[test]
+fn constant_factors_scale_the_shifted_components() {
+    let h = 1.0 / 512.0;
+    for (lo, hi) in [(0.3, 0.3 + 1.0 / 512.0), (-2.0, -1.5), (10.0, 10.25)] {
+        let x = triple(lo, hi, h);
+        let x = x.clone() * x; // a nonlinear value with its own shifted components
+        for c in [4.0, -0.375, 128.0] {
+            let k = Deriv::new(
+                Affine::constant(c),
+                Affine::constant(c),
+                Affine::constant(c),
+            );
+            for (name, r, g) in [
+                ("product", x.clone() * k.clone(), c),
+                ("quotient", x.clone() / k.clone(), 1.0 / c),
+            ] {
+                for s in 0..=64 {
+                    let t = lo + (hi - lo) * s as f64 / 64.0;
+                    let p = [t, t + h, t - 0.5 * h].map(|y| y * y * g);
+                    check(&r, p, h)
+                        .unwrap_or_else(|m| panic!("{name} by {c} on [{lo}, {hi}]: {m}"));
+                }
+                let hc = Affine::constant(h);
+                let (w, w0) = (r.du(&hc).bounds().width(), x.du(&hc).bounds().width());
+                assert!(
+                    w <= w0 * g.abs() * (1.0 + 1e-9) + 1e-12,
+                    "{name} by {c}: Du width {w} against {}",
+                    w0 * g.abs()
+                );
+            }
+        }
+    }
+}

@@ -129,10 +129,23 @@ pub(super) fn shifted2<S: Scalar>(
     pick(y, r, via)
 }
 
+/// Whether `x` and its shifted component `xs` are the same exact number (a
+/// constant factor, such as an octave's frequency).
+#[inline]
+fn same_constant<S: Scalar>(x: &S, xs: &S) -> bool {
+    let (b, bs) = (x.bounds(), xs.bounds());
+    b.lo() == b.hi() && bs.lo() == bs.hi() && b.lo() == bs.lo()
+}
+
 /// `as bs` for the shifted components of `a`, `b` with `y = a b`:
-/// `y + a (bs - b) + (as - a) bs`.
+/// `y + a (bs - b) + (as - a) bs`; by a constant `c` (in both components),
+/// `as c` itself: a scaling keeps every correlation `as` has, and costs one
+/// operation instead of the identity's four.
 #[inline]
 pub(super) fn product<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
+    if same_constant(b, b_s) || same_constant(a, a_s) {
+        return a_s.clone() * b_s.clone();
+    }
     shifted2(
         a,
         a_s,
@@ -145,9 +158,13 @@ pub(super) fn product<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
 }
 
 /// `as / bs` for the shifted components of `a`, `b` with `y = a / b`:
-/// `y + ((as - a) - y (bs - b)) / bs`.
+/// `y + ((as - a) - y (bs - b)) / bs`; by a constant divisor, `as / c` itself
+/// (as [`product`]).
 #[inline]
 pub(super) fn quotient<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
+    if same_constant(b, b_s) {
+        return a_s.clone() / b_s.clone();
+    }
     shifted2(
         a,
         a_s,

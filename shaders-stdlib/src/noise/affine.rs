@@ -51,9 +51,8 @@
 //! time, and is what `Best` evaluates.
 //!
 //! # The choice ([`Method::Best`], the default)
-//! All are sound. `Best` evaluates the candidates that apply (inside one cell:
-//! the affine formula, as the local join; up to two cells per axis: the
-//! mean-value form and the local join; beyond: the mean-value form) plus the interval range of the box
+//! All are sound. `Best` evaluates the candidates that apply (up to two cells
+//! per axis: the local join; beyond: the mean-value form) plus the interval range of the box
 //! as a one-symbol form, and keeps the one with the smallest *uncorrelated*
 //! part (the coefficients of symbols that are not the input's: what survives
 //! in `noise(x) - noise(x)`-style differences such as divided differences),
@@ -70,8 +69,8 @@
 //! |---|---|---|---|---|---|---|---|
 //! | in one cell, r = 1/512 | 6.69e-3 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 | 4.33e-3 / 2.34e-4 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 | 4.14e-3 / 4.15e-5 |
 //! | in one cell, r = 0.05 | 3.55e-1 | 1.46e-1 / 3.94e-2 | 1.46e-1 / 3.82e-2 | 3.06e-1 / 1.94e-1 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 | 1.46e-1 / 3.75e-2 |
-//! | 2 cells/axis, r = 1/512 | 7.54e-3 | 7.12e-3 / 7.12e-3 | 8.54e-3 / 7.02e-3 | 4.82e-3 / 8.42e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.59e-7 |
-//! | 2 cells/axis, r = 0.05 | 1.96e-1 | 1.85e-1 / 1.85e-1 | 2.21e-1 / 1.82e-1 | 1.40e-1 / 1.63e-2 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.98e-3 |
+//! | 2 cells/axis, r = 1/512 | 7.54e-3 | 7.12e-3 / 7.12e-3 | 8.54e-3 / 7.02e-3 | 4.82e-3 / 8.42e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.67e-7 | 4.82e-3 / 4.67e-7 |
+//! | 2 cells/axis, r = 0.05 | 1.96e-1 | 1.85e-1 / 1.85e-1 | 2.21e-1 / 1.82e-1 | 1.40e-1 / 1.63e-2 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.99e-3 | 1.33e-1 / 8.99e-3 |
 //! | 2 cells/axis, r = 0.25 | 1.17e0 | 1.30e0 / 1.30e0 | 1.47e0 / 1.29e0 | 2.00e0 / 2.00e0 | 5.54e0 / 4.67e0 | 5.54e0 / 4.67e0 | 9.41e-1 / 9.41e-1 |
 //! | 3-4 cells/axis, r = 1.2 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
 //! | many cells, r = 4 | 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 | 2.00e0 / 2.00e0 |
@@ -81,7 +80,7 @@
 //! loses all correlation (free = width; joining the clamped cells instead of
 //! hulling them does not help, the clamp itself is where it goes), while both
 //! cross-cell forms keep it:
-//! at texel size the free width drops from `7.1e-3` to `4.6e-7` (15000 times)
+//! at texel size the free width drops from `7.1e-3` to `4.7e-7` (15000 times)
 //! and the total width from `7.1e-3` to `4.8e-3`; at `r = 0.05` free width
 //! drops 20 times. For boxes of a quarter cell and more, correlation is lost
 //! anyway and the interval range (hull over the cells of the intersected
@@ -636,16 +635,13 @@ pub fn snoise_affine<const D: usize>(
             }
             let cells = box_cells(&bx.lo, &bx.hi);
             let cand = match cells.map(|c| counts(&c)) {
-                // Inside one cell the affine formula beats the mean-value form
-                // (measured, every row of the table).
-                Some(cnt) if cnt.iter().all(|&n| n == 1) => snoise_local(p, lattice),
-                Some(cnt) if cnt.iter().all(|&n| n <= 2) => pick(
-                    p,
-                    [
-                        Some(snoise_mean_value(p, lattice)),
-                        Some(snoise_local(p, lattice)),
-                    ],
-                ),
+                // Up to two cells per axis the cell join beats the mean-value
+                // form (every such row of the table but the quarter-cell one,
+                // where the interval range below wins); taking the mean-value
+                // form as a second candidate there changed no bake's within_*
+                // by more than 0.0002 at 256^2 and cost eroded 1.12x the time
+                // (BENCHMARKS.md, "The noise's local form").
+                Some(cnt) if cnt.iter().all(|&n| n <= 2) => snoise_local(p, lattice),
                 _ => snoise_mean_value(p, lattice),
             };
             // The interval range of the box as a one-symbol form is the
