@@ -51,7 +51,7 @@ use affine_core::round::{
 use affine_core::{Affine, Decoration, Interval};
 use smallvec::SmallVec;
 
-use super::affine::{boxed, fade_chebyshev, full, snoise_mean_value, Cells};
+use super::affine::{boxed, fade_chebyshev, full, snoise_mean_value, Boxed, Cells};
 use super::bound::INV_BOUND;
 use super::cell::{box_cells, counts, for_each_cell};
 use super::perlin::{gradient, Lattice, Num};
@@ -427,7 +427,7 @@ impl<const D: usize> Basis<D> {
     fn rest_slot(&self, k: usize) -> usize {
         self.shared + k
     }
-    fn fade_slot(&self, k: usize) -> usize {
+    pub(crate) fn fade_slot(&self, k: usize) -> usize {
         self.shared + D + k
     }
 
@@ -443,20 +443,6 @@ impl<const D: usize> Basis<D> {
         t.x[self.rest_slot(k)] = self.rest[k];
         t.e = if err == 0.0 { 0.0 } else { up(err.abs()) };
         t
-    }
-
-    /// The fade of the local coordinate `t` of axis `k` in cell `i` (clamped
-    /// or the polynomial), over the part of the box's bounds `[lo, hi]` along
-    /// that axis.
-    pub(crate) fn fade(
-        &self,
-        t: &Local<SLOTS>,
-        k: usize,
-        i: i64,
-        bounds: (f64, f64),
-    ) -> Local<SLOTS> {
-        let known = (sub_down(bounds.0, i as f64), sub_up(bounds.1, i as f64));
-        t.fade(self.fade_slot(k), false, known)
     }
 
     /// How many leading slots the inputs share (the shared symbols and the rests).
@@ -508,49 +494,73 @@ impl<const D: usize> Basis<D> {
     }
 }
 
-/// The cross-cell join affine snoise ([`snoise_cell_join`](super::affine::snoise_cell_join)'s construction: in
-/// each touched cell, at most two per axis, the cell's polynomial with the
-/// unclamped fade, valid over the whole box; the cells joined) evaluated in
-/// local forms (module docs) and written over the inputs' symbols once. More than two
-/// cells per axis: the mean-value form.
-pub fn snoise_local<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
-    let bx = boxed(p);
-    if bx.entire {
-        return full(bx.dec);
-    }
-    let Some(cells) = box_cells(&bx.lo, &bx.hi) else {
-        return snoise_mean_value(p, lattice);
-    };
-    if counts(&cells).iter().any(|&c| c > 2) {
-        return snoise_mean_value(p, lattice);
-    }
-    let basis = Basis::new(p);
-    // Each axis's (at most two) cells: the local coordinates and their fades.
-    let t: [[Local<SLOTS>; 2]; D] = core::array::from_fn(|k| {
-        core::array::from_fn(|c| basis.coordinate(p, k, cells[k].0 + c as i64))
-    });
+/// The touched cells' polynomials (at most two cells per axis, `cells`) over
+/// the box `bx`, joined: `coordinate(k, i)` is the local coordinate `p_k - i`
+/// of axis `k` in a cell of index `i` along it, `fade_slot(k)` the slot of its
+/// fade line's error, and the first `input_slots` slots are the inputs' (the
+/// join's common part).
+fn joined_cells<const D: usize>(
+    bx: &Boxed<D>,
+    cells: &[(i64, i64); D],
+    lattice: &Lattice<D>,
+    coordinate: impl Fn(usize, i64) -> Local<SLOTS>,
+    fade_slot: impl Fn(usize) -> usize,
+    input_slots: usize,
+) -> Local<SLOTS> {
+    // Each axis's (at most two) cells: the local coordinates and their fades
+    // (the polynomial's, over the part of the box's bounds in reach).
+    let t: [[Local<SLOTS>; 2]; D] =
+        core::array::from_fn(|k| core::array::from_fn(|c| coordinate(k, cells[k].0 + c as i64)));
     let u: [[Local<SLOTS>; 2]; D] = core::array::from_fn(|k| {
-        let b = (bx.lo[k], bx.hi[k]);
-        let f0 = basis.fade(&t[k][0], k, cells[k].0, b);
-        let f1 = if cells[k].1 > cells[k].0 {
-            basis.fade(&t[k][1], k, cells[k].0 + 1, b)
-        } else {
-            f0
+        let fade = |c: usize| {
+            let i = (cells[k].0 + c as i64) as f64;
+            let known = (sub_down(bx.lo[k], i), sub_up(bx.hi[k], i));
+            t[k][c].fade(fade_slot(k), false, known)
         };
-        [f0, f1]
+        let f0 = fade(0);
+        [f0, if cells[k].1 > cells[k].0 { fade(1) } else { f0 }]
     });
     let mut forms: Cells<Local<SLOTS>> = SmallVec::with_capacity(1 << D);
-    for_each_cell(&cells, |i| {
+    for_each_cell(cells, |i| {
         let at = |k: usize| (i[k] - cells[k].0) as usize;
         let ti: [Local<SLOTS>; D] = core::array::from_fn(|k| t[k][at(k)]);
         let ui: [Local<SLOTS>; D] = core::array::from_fn(|k| u[k][at(k)]);
         forms.push(Local::formula(&lattice.cell(i), &ti, &ui).scale(INV_BOUND[D - 1]));
     });
-    let y = if forms.len() == 1 {
+    if forms.len() == 1 {
         forms[0]
     } else {
-        Local::join(&forms, basis.input_slots())
+        Local::join(&forms, input_slots)
+    }
+}
+
+/// The cells of a box for the local join: at most two per axis, else `None`.
+fn near_cells<const D: usize>(bx: &Boxed<D>) -> Option<[(i64, i64); D]> {
+    box_cells(&bx.lo, &bx.hi).filter(|c| counts(c).iter().all(|&n| n <= 2))
+}
+
+/// The cross-cell join affine snoise ([`snoise_cell_join`](super::affine::snoise_cell_join)'s
+/// construction: in each touched cell, at most two per axis, the cell's
+/// polynomial with the unclamped fade, valid over the whole box; the cells
+/// joined) evaluated in local forms (module docs) and written over the inputs'
+/// symbols once. More than two cells per axis: the mean-value form.
+pub fn snoise_local<const D: usize>(p: &[Affine; D], lattice: &Lattice<D>) -> Affine {
+    let bx = boxed(p);
+    if bx.entire {
+        return full(bx.dec);
+    }
+    let Some(cells) = near_cells(&bx) else {
+        return snoise_mean_value(p, lattice);
     };
+    let basis = Basis::new(p);
+    let y = joined_cells(
+        &bx,
+        &cells,
+        lattice,
+        |k, i| basis.coordinate(p, k, i),
+        |k| basis.fade_slot(k),
+        basis.input_slots(),
+    );
     if !y.is_finite() {
         return snoise_mean_value(p, lattice);
     }
