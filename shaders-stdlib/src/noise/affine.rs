@@ -52,7 +52,7 @@
 //!
 //! # The choice ([`Method::Best`], the default)
 //! All are sound. `Best` evaluates the candidates that apply (up to two cells
-//! per axis: the local join; beyond: the mean-value form) plus the interval range of the box
+//! per axis: the local join; beyond, none) plus the interval range of the box
 //! as a one-symbol form, and keeps the one with the smallest *uncorrelated*
 //! part (the coefficients of symbols that are not the input's: what survives
 //! in `noise(x) - noise(x)`-style differences such as divided differences),
@@ -641,22 +641,29 @@ pub fn snoise_affine<const D: usize>(
                 // form as a second candidate there changed no bake's within_*
                 // by more than 0.0002 at 256^2 and cost eroded 1.12x the time
                 // (BENCHMARKS.md, "The noise's local form").
-                Some(cnt) if cnt.iter().all(|&n| n <= 2) => snoise_local(p, lattice),
-                _ => snoise_mean_value(p, lattice),
+                Some(cnt) if cnt.iter().all(|&n| n <= 2) => Some(snoise_local(p, lattice)),
+                // Past two cells on an axis the box is over a cell wide there,
+                // and the mean-value form's interval gradient spans about its
+                // whole range: its error `rad(J_k) r_k` alone passes the
+                // noise's range, and the interval range below is kept anyway
+                // (the table's last two rows).
+                _ => None,
             };
             // The interval range of the box as a one-symbol form is the
             // fallback when a correlated form keeps more free width than it.
             // Any sound enclosure is at least half the spread of a few point
             // values wide, so when the candidate's free part is below that
             // the (costly) interval evaluation cannot win and is skipped.
-            if uncorrelated_radius(&cand, p) <= spread_lower_bound(&bx, lattice) {
-                return cand;
+            if let Some(c) = &cand {
+                if uncorrelated_radius(c, p) <= spread_lower_bound(&bx, lattice) {
+                    return c.clone();
+                }
             }
             // Mixed mode: the box's interval range bounds the kept form too.
             // On wide boxes, split along the texel's patch (`patch`).
             let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_affine(p));
             let iv = from_r(range, bx.dec);
-            pick(p, [Some(cand), Some(iv)]).clip(Interval::new(range.lo, range.hi))
+            pick(p, [cand, Some(iv)]).clip(Interval::new(range.lo, range.hi))
         }
     }
 }

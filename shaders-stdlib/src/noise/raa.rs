@@ -144,27 +144,32 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     let floor = spread_lower_bound(&bx, lattice);
     let keep = |a: Option<Raa>, b: Raa| a.map_or(b, |a| better(a, b));
     let near = box_cells(&bx.lo, &bx.hi).is_some_and(|c| counts(&c).iter().all(|&n| n <= 2));
-    let mut cand = keep(
-        taylor,
-        if near {
-            snoise_cell_join(p, lattice)
-        } else {
-            snoise_mean_value(p, lattice)
-        },
-    );
-    if cand.err() <= floor {
-        return cand;
+    // Past two cells on an axis the mean-value form spans the noise's range
+    // (as for the sparse form, `noise/affine.rs`): only the interval range.
+    let mut cand = if near {
+        Some(keep(taylor, snoise_cell_join(p, lattice)))
+    } else {
+        taylor
+    };
+    if let Some(c) = cand {
+        if c.err() <= floor {
+            return c;
+        }
     }
     if near {
-        cand = better(cand, snoise_mean_value(p, lattice));
-        if cand.err() <= floor {
-            return cand;
+        let c = better(
+            cand.expect("near boxes have a candidate"),
+            snoise_mean_value(p, lattice),
+        );
+        if c.err() <= floor {
+            return c;
         }
+        cand = Some(c);
     }
     // Mixed mode: the box's interval range bounds the kept form as well.
     // On wide boxes, split along the texel's patch (`patch`).
     let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_raa(p));
-    better(cand, from_r(range, bx.dec)).clip(Interval::new(range.lo, range.hi))
+    keep(cand, from_r(range, bx.dec)).clip(Interval::new(range.lo, range.hi))
 }
 
 impl Noise for Raa {
