@@ -12,7 +12,7 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use affine_core::round::{add_down, add_up, mul_down, mul_up, sub_down, sub_up};
+use affine_core::round::{add_down, add_up, down, mul_down, mul_up, sub_down, sub_up, up};
 
 use super::perlin::Num;
 
@@ -146,16 +146,15 @@ impl Mul for R {
                 hi: mul_up(self.hi, o.hi),
             };
         }
+        // The four products in round-to-nearest, then one step out from their
+        // least and greatest: the steps are monotone, so `down(min p)` is
+        // `min down(p)` (the same bits as rounding each product both ways).
         let (a, b, c, d) = (self.lo, self.hi, o.lo, o.hi);
-        let lo = mul_down(a, c)
-            .min(mul_down(a, d))
-            .min(mul_down(b, c))
-            .min(mul_down(b, d));
-        let hi = mul_up(a, c)
-            .max(mul_up(a, d))
-            .max(mul_up(b, c))
-            .max(mul_up(b, d));
-        R { lo, hi }
+        let (p, q, r, s) = (a * c, a * d, b * c, b * d);
+        R {
+            lo: down(p.min(q).min(r).min(s)),
+            hi: up(p.max(q).max(r).max(s)),
+        }
     }
 }
 
