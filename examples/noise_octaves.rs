@@ -6,10 +6,13 @@
 //! `--method M` (default `affine`); on every 97th texel the sampled variation
 //! over a 12 x 12 grid of `f64` points. Prints the box width in noise cells
 //! along `u`, the median enclosure width, the median sampled variation and
-//! the median of their ratio.
+//! the median of their ratio. With `--difference`, the same for the octave's
+//! difference across one texel along `u`, `Du(a) du` (what eroded's
+//! `calculatenormal` divides by the step): how much wider than its sampled
+//! variation the divided difference's enclosure is, octave by octave.
 //!
 //! ```text
-//! cargo run --release --example noise_octaves -- [--size N] [--method M]
+//! cargo run --release --example noise_octaves -- [--size N] [--method M] [--difference]
 //! ```
 
 use std::process::ExitCode;
@@ -17,11 +20,17 @@ use std::process::ExitCode;
 use affine_shaders::prelude::*;
 
 shader! {
-    /// One octave of eroded's sum, scaled to `[0, 1]`.
-    pub surface octave(size: f32 = 4.0) {
+    /// One octave of eroded's sum, scaled to `[0, 1]`, or (`difference` 1) its
+    /// difference across one texel along `u`.
+    pub surface octave(size: f32 = 4.0, difference: f32 = 0.0) {
         let W = transform("object", P);
         let a = 2.0 * abs(0.5 - noise(W * size));
-        Ci = color(a, a, a);
+        if difference > 0.5 {
+            let d = Du(a) * du;
+            Ci = color(d, d, d);
+        } else {
+            Ci = color(a, a, a);
+        }
     }
 }
 
@@ -32,9 +41,13 @@ fn median(v: &mut [f64]) -> f64 {
 }
 
 fn run() -> Result<(), String> {
-    let (mut n, mut method) = (512u32, Method::Affine);
+    let (mut n, mut method, mut difference) = (512u32, Method::Affine, 0.0f32);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
+        if a == "--difference" {
+            difference = 1.0;
+            continue;
+        }
         match (a.as_str(), args.next()) {
             ("--size", Some(v)) => {
                 n = v
@@ -55,7 +68,7 @@ fn run() -> Result<(), String> {
     println!("| size | cells per texel (u) | median width | median variation | median width / variation | seconds |");
     println!("|---|---|---|---|---|---|");
     for size in [4.0f32, 8.0, 16.0, 32.0, 64.0, 128.0] {
-        let sh = Octave { size };
+        let sh = Octave { size, difference };
         let options = BakeOptions {
             size: n,
             method,
