@@ -654,11 +654,12 @@ pub fn snoise_affine<const D: usize>(
             // Any sound enclosure is at least half the spread of a few point
             // values wide, so when the candidate's free part is below that
             // the (costly) interval evaluation cannot win and is skipped.
-            if let Some(c) = &cand {
-                if uncorrelated_radius(c, p) <= spread_lower_bound(&bx, lattice) {
-                    return c.clone();
+            let cand = match cand {
+                Some(c) if uncorrelated_radius(&c, p) <= spread_lower_bound(&bx, lattice) => {
+                    return c
                 }
-            }
+                c => c,
+            };
             // Mixed mode: the box's interval range bounds the kept form too.
             // On wide boxes, split along the texel's patch (`patch`).
             let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_affine(p));

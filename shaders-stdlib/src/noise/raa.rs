@@ -146,26 +146,22 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     let near = box_cells(&bx.lo, &bx.hi).is_some_and(|c| counts(&c).iter().all(|&n| n <= 2));
     // Past two cells on an axis the mean-value form spans the noise's range
     // (as for the sparse form, `noise/affine.rs`): only the interval range.
-    let mut cand = if near {
-        Some(keep(taylor, snoise_cell_join(p, lattice)))
+    let cand = if near {
+        let c = keep(taylor, snoise_cell_join(p, lattice));
+        if c.err() <= floor {
+            return c;
+        }
+        let c = better(c, snoise_mean_value(p, lattice));
+        if c.err() <= floor {
+            return c;
+        }
+        Some(c)
     } else {
-        taylor
+        match taylor {
+            Some(t) if t.err() <= floor => return t,
+            t => t,
+        }
     };
-    if let Some(c) = cand {
-        if c.err() <= floor {
-            return c;
-        }
-    }
-    if near {
-        let c = better(
-            cand.expect("near boxes have a candidate"),
-            snoise_mean_value(p, lattice),
-        );
-        if c.err() <= floor {
-            return c;
-        }
-        cand = Some(c);
-    }
     // Mixed mode: the box's interval range bounds the kept form as well.
     // On wide boxes, split along the texel's patch (`patch`).
     let range = snoise_patch(&bx.lo, &bx.hi, lattice, || Patch::of_raa(p));

@@ -270,6 +270,43 @@ mod tests {
     }
 
     #[test]
+    fn products_hold_every_exact_product_and_match_rounding_each_product() {
+        use test_rng::{Random, XorShift64Star};
+        let mut rng = XorShift64Star::new(41);
+        for _ in 0..20_000 {
+            let mut iv = || {
+                let (x, y) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+                R::new(x.min(y), x.max(y))
+            };
+            let (a, b) = (iv(), iv());
+            let r = a * b;
+            // The same bits as each product rounded down and up on its own.
+            let ends = [(a.lo, b.lo), (a.lo, b.hi), (a.hi, b.lo), (a.hi, b.hi)];
+            let lo = ends
+                .iter()
+                .map(|&(x, y)| mul_down(x, y))
+                .fold(f64::INFINITY, f64::min);
+            let hi = ends
+                .iter()
+                .map(|&(x, y)| mul_up(x, y))
+                .fold(f64::NEG_INFINITY, f64::max);
+            if !(a.lo >= 0.0 && b.lo >= 0.0) {
+                assert_eq!((r.lo, r.hi), (lo, hi), "{a:?} * {b:?}");
+            }
+            // Exact products of sampled points: `x y - lo` and `hi - x y` by one
+            // fused rounding, whose sign is the exact difference's.
+            for _ in 0..8 {
+                let x = a.lo + (a.hi - a.lo) * rng.next_f64();
+                let y = b.lo + (b.hi - b.lo) * rng.next_f64();
+                assert!(
+                    x.mul_add(y, -r.lo) >= 0.0 && (-x).mul_add(y, r.hi) >= 0.0,
+                    "{x} {y} {r:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn lerp_is_exact_range_and_sound() {
         let (u, a, b) = (R::new(0.2, 0.7), R::new(-1.0, 0.5), R::new(0.25, 2.0));
         let r = R::lerp(u, a, b);
