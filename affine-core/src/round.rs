@@ -32,6 +32,29 @@ pub fn up(x: f64) -> f64 {
     x.next_up()
 }
 
+/// [`up`] without `next_up`'s branches and integer moves, for the hot loops of
+/// ranges that never reach `-inf` (there it gives NaN where [`up`] gives
+/// `-f64::MAX`; `+inf` and NaN stay): `x + (|x| 2^-52 + 2^-1074)` in round to
+/// nearest, at most three floats above `x` and never below `next_up(x)`.
+///
+/// Why: the gap from `x` to the next float above is at most `|x| 2^-52`
+/// (`2^-1074` for zero, subnormal and the least normal binade). The step
+/// `d = fl(fl(|x| 2^-52) + 2^-1074)` is at least that gap: where the gap is
+/// `2^-1074`, adding it (representable) keeps `d` there; elsewhere the gap is
+/// a power of two below `|x| 2^-52`, so its rounding cannot fall under it.
+/// `x + d` is then at least `next_up(x)`, representable, and rounding to
+/// nearest is monotone.
+#[inline(always)]
+pub fn up_finite(x: f64) -> f64 {
+    x + (x.abs() * f64::EPSILON + MIN_SUBNORMAL)
+}
+
+/// [`down`] as [`up_finite`] mirrored, for ranges that never reach `+inf`.
+#[inline(always)]
+pub fn down_finite(x: f64) -> f64 {
+    x - (x.abs() * f64::EPSILON + MIN_SUBNORMAL)
+}
+
 /// A lower bound of the exact value of a correctly rounded result of
 /// [`crate::correct`] (one float down: [`CR_ULPS`]). `+inf` (an overflow)
 /// gives `f64::MAX`, `-inf` stays.
@@ -167,6 +190,51 @@ mod tests {
         // 1 + 1e-17 rounds to 1, below the exact sum: one step up
         assert_eq!(sub_up_tight(1.0, -1e-17), 1.0f64.next_up());
         assert_eq!(sub_up_tight(f64::MAX, -f64::MAX), f64::INFINITY);
+    }
+
+    #[test]
+    fn finite_steps_reach_past_the_next_float_and_stay_close() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            MIN_SUBNORMAL,
+            f64::MIN_POSITIVE,
+            f64::MIN_POSITIVE * 0.75,
+            f64::MIN_POSITIVE * 2.0,
+            1.0,
+            0.1,
+            3.0,
+            2.0f64.powi(-1021),
+            2.0f64.powi(-970),
+            2.0f64.powi(-1000) * 1.3,
+            1e300,
+            f64::MAX / 4.0,
+        ];
+        // Powers of two and their neighbours, where the gap changes.
+        for e in -1074..1020 {
+            let p = 2.0f64.powi(e);
+            xs.extend([p, p.next_up(), p.next_down(), 1.5 * p]);
+        }
+        let n = xs.len();
+        for i in 0..n {
+            xs.push(-xs[i]);
+        }
+        for x in xs {
+            let (u, d) = (up_finite(x), down_finite(x));
+            assert!(u >= x.next_up(), "up {x:e}: {u:e}");
+            assert!(d <= x.next_down(), "down {x:e}: {d:e}");
+            assert!(
+                u <= x.next_up().next_up().next_up(),
+                "up {x:e} too far: {u:e}"
+            );
+            assert!(
+                d >= x.next_down().next_down().next_down(),
+                "down {x:e} too far: {d:e}"
+            );
+        }
+        assert_eq!(up_finite(f64::INFINITY), f64::INFINITY);
+        assert_eq!(down_finite(f64::NEG_INFINITY), f64::NEG_INFINITY);
+        assert!(up_finite(f64::NAN).is_nan());
     }
 
     #[test]

@@ -45,8 +45,8 @@
 
 use affine_core::affine::{fresh_symbol, Symbol};
 use affine_core::round::{
-    add_up, mul_down, mul_up, rounding_error, sub_down, sub_up, two_sum, up, MIN_SUBNORMAL,
-    UNIT_ROUNDOFF,
+    add_up, mul_down, mul_up, rounding_error, sub_down, sub_up, two_sum, up, up_finite,
+    MIN_SUBNORMAL, UNIT_ROUNDOFF,
 };
 use affine_core::{Affine, Decoration, Interval};
 use smallvec::SmallVec;
@@ -101,7 +101,8 @@ impl Acc {
         if self.s == 0.0 && self.n == 0 {
             0.0
         } else {
-            up(self.s * SLACK + self.n as f64 * MIN_SUBNORMAL)
+            // Non-negative: the branch-free step holds.
+            up_finite(self.s * SLACK + self.n as f64 * MIN_SUBNORMAL)
         }
     }
 }
@@ -139,13 +140,17 @@ impl<const N: usize> Local<N> {
         }
     }
 
-    /// The radius `sum |x| + e`, rounded up.
+    /// The radius `sum |x| + e`, rounded up: summed in round to nearest (at
+    /// most `N + 1 <= 13` non-negative terms, so the exact sum is below the
+    /// computed one times `(1 + u)^12 < SLACK`; no underflow, sums of floats
+    /// are exact there), times [`SLACK`], one step up (non-negative or `+inf`:
+    /// [`up_finite`] holds).
     fn radius(&self) -> f64 {
         let mut r = self.e;
         for x in self.x {
-            r = add_up(r, x.abs());
+            r += x.abs();
         }
-        r
+        up_finite(r * SLACK)
     }
 
     /// `[c - radius, c + radius]`, rounded outward.
@@ -323,7 +328,13 @@ impl<const N: usize> Local<N> {
                     } else {
                         &t[k]
                     };
-                    s = s.add(&d.scale(g[k] as f64));
+                    // A unit gradient component adds or subtracts `d` as it is
+                    // (scaling by 1 is exact: no rounding error to count).
+                    s = if g[k].abs() == 1.0 {
+                        s.add_signed(d, g[k] as f64)
+                    } else {
+                        s.add(&d.scale(g[k] as f64))
+                    };
                 }
             }
             v.push(s);

@@ -1,6 +1,6 @@
 //! A minimal rigorous interval for the noise internals: `[lo, hi]` with f64
-//! endpoints and outward rounding (from `affine_core::round`) on every
-//! operation, so it encloses the exact real result.
+//! endpoints and outward rounding on every operation (`affine_core::round`'s
+//! branch-free steps for finite values), so it encloses the exact real result.
 //!
 //! It exists so the noise formula can run, unchanged, on enclosures (of a box,
 //! or of a single point to get a rigorous point value) without going through
@@ -12,9 +12,36 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use affine_core::round::{add_down, add_up, down, mul_down, mul_up, sub_down, sub_up, up};
+// The endpoints are always finite: the branch-free outward steps serve.
+use affine_core::round::{down_finite as down, up_finite as up};
 
 use super::perlin::Num;
+
+// The outward-rounded sums, differences and products of the endpoints.
+#[inline(always)]
+fn add_down(a: f64, b: f64) -> f64 {
+    down(a + b)
+}
+#[inline(always)]
+fn add_up(a: f64, b: f64) -> f64 {
+    up(a + b)
+}
+#[inline(always)]
+fn sub_down(a: f64, b: f64) -> f64 {
+    down(a - b)
+}
+#[inline(always)]
+fn sub_up(a: f64, b: f64) -> f64 {
+    up(a - b)
+}
+#[inline(always)]
+fn mul_down(a: f64, b: f64) -> f64 {
+    down(a * b)
+}
+#[inline(always)]
+fn mul_up(a: f64, b: f64) -> f64 {
+    up(a * b)
+}
 
 /// A rigorous interval `[lo, hi]` (finite endpoints expected).
 #[derive(Clone, Copy, Debug, PartialEq)]
