@@ -15,7 +15,10 @@
 //! input part and `rest` the block's error part, a block `k` times smaller is
 //! predicted to give `lin + rest / k^2`: the block is split `k x k` with the
 //! smallest power of two `k` that brings this below the threshold (but never
-//! from 4 cells or more straight to single cells: the 2 x 2 blocks pay), and
+//! from 4 cells or more straight to single cells: the 2 x 2 blocks pay; only
+//! where not even single cells are predicted to pass does the block go to
+//! them at once: eroded's 2 x 2 blocks, whose error part is that wide, passed
+//! nothing and cost an eighth of its flat bake's evaluations), and
 //! only the sub-blocks holding a cell that still needs a value are evaluated. Only the
 //! cost depends on the prediction, never a result: every stored texel passed
 //! its test or is the cell's own flat evaluation.
@@ -217,7 +220,10 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
     let side = (i[1] - i[0]).max(j[1] - j[0]);
     // Measured (wood, screen, matte at 512^2): going from a block of 4 or more
     // straight to single cells skips the 2 x 2 blocks that still pass.
-    let k = split_factor(lin_refine, coarse.rest, coarse.linear, e, side).min((side / 2).max(2));
+    // Where no level is predicted to pass (the error part too big even for
+    // single cells), the sub-blocks cannot pay: single cells at once.
+    let k = split_factor(lin_refine, coarse.rest, coarse.linear, e, side)
+        .map_or(side, |k| k.min((side / 2).max(2)));
     let cuts = |r: [u32; 2]| -> Vec<u32> {
         let n = r[1] - r[0];
         let mut c: Vec<u32> = (0..=k).map(|q| r[0] + (n * q).div_ceil(k)).collect();
@@ -237,11 +243,11 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
 
 /// The split of a rejected block of `side` cells: the smallest power of two
 /// `k >= 2` with `lin + rest / k^2 < e` (`rest / k` when the error part grows
-/// `linear`ly), or `side` (single cells) when none is predicted to pass (see the
-/// module docs).
-fn split_factor(lin: f64, rest: f64, linear: bool, e: f64, side: u32) -> u32 {
+/// `linear`ly), or `None` when not even single cells (`k = side`) are
+/// predicted to pass (see the module docs).
+fn split_factor(lin: f64, rest: f64, linear: bool, e: f64, side: u32) -> Option<u32> {
     if !(lin.is_finite() && rest.is_finite()) || lin >= e {
-        return side;
+        return None;
     }
     let shrink = |k: u32| {
         if linear {
@@ -254,7 +260,8 @@ fn split_factor(lin: f64, rest: f64, linear: bool, e: f64, side: u32) -> u32 {
     while k < side && lin + rest / shrink(k) >= e {
         k *= 2;
     }
-    k.min(side)
+    let k = k.min(side);
+    (lin + rest / shrink(k) < e).then_some(k)
 }
 
 #[cfg(test)]
@@ -264,13 +271,15 @@ mod tests {
     #[test]
     fn the_split_follows_the_quadratic_error() {
         // 1/4 of the threshold left for an error part of 4e: k^2 > 16, k = 8.
-        assert_eq!(split_factor(0.0075, 0.04, false, 0.01, 16), 8);
-        assert_eq!(split_factor(0.0, 0.015, false, 0.01, 16), 2);
+        assert_eq!(split_factor(0.0075, 0.04, false, 0.01, 16), Some(8));
+        assert_eq!(split_factor(0.0, 0.015, false, 0.01, 16), Some(2));
         // Linear growth (intervals): 0.04 / k < 0.01 needs k = 8.
-        assert_eq!(split_factor(0.0, 0.04, true, 0.01, 16), 8);
-        // The input part alone misses: single cells.
-        assert_eq!(split_factor(0.02, 0.0, false, 0.01, 16), 16);
-        assert_eq!(split_factor(f64::INFINITY, 0.0, false, 0.01, 16), 16);
-        assert_eq!(split_factor(0.0, 1.0, false, 0.01, 4), 4);
+        assert_eq!(split_factor(0.0, 0.04, true, 0.01, 16), Some(8));
+        // The input part alone misses: no level passes.
+        assert_eq!(split_factor(0.02, 0.0, false, 0.01, 16), None);
+        assert_eq!(split_factor(f64::INFINITY, 0.0, false, 0.01, 16), None);
+        // Single cells of a 4-block are predicted to pass 1.0 / 16 >= 0.01: no.
+        assert_eq!(split_factor(0.0, 1.0, false, 0.01, 4), None);
+        assert_eq!(split_factor(0.0, 0.1, false, 0.01, 4), Some(4));
     }
 }
