@@ -78,9 +78,14 @@ fn may_pass(ctx: &Ctx<'_>, a: [f64; 2], b: [f64; 2], t: &Texel, limit: f64) -> b
     // bound of any enclosure's width. Both figures' limits count (the limit
     // and five times it, `within_1` and `within_5` at the default threshold):
     // parts that cannot pass the limit may still pass five times it.
-    [limit, 5.0 * limit]
-        .into_iter()
-        .any(|l| (0..3).any(|c| misses(t, c, l) && !(hi[c] - lo[c] >= l)))
+    [limit, 5.0 * limit].into_iter().any(|l| {
+        (0..3).any(|c| {
+            misses(t, c, l) && {
+                let spread = hi[c] - lo[c];
+                spread < l || spread.is_nan()
+            }
+        })
+    })
 }
 
 fn descend(
