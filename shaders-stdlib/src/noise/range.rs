@@ -59,8 +59,9 @@ pub(crate) fn enclose_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> R
     }
     let nc = raw_in_cell::<R, D>(w, &c);
     // The natural gradient: its Hessian-based tightening (`enclose_grad_cell`)
-    // narrows this value enclosure by only ~2 % at ten times the cost.
-    let (_, j) = raw_grad_in_cell::<R, D>(w, t);
+    // narrows this value enclosure by only ~2 % at ten times the cost. Its
+    // value is the natural extension itself (the same corner terms and lerps).
+    let (natural, j) = raw_grad_in_cell::<R, D>(w, t);
     let mut mv = nc;
     for k in 0..D {
         mv = mv + j[k] * (t[k] - c[k]);
@@ -68,7 +69,7 @@ pub(crate) fn enclose_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> R
     if wmax < 0.02 {
         return mv;
     }
-    raw_in_cell::<R, D>(w, t).meet(mv)
+    natural.meet(mv)
 }
 
 /// The raw-noise gradient enclosure of one cell part: the natural extension
