@@ -12,11 +12,11 @@ use core::sync::atomic::{AtomicUsize, Ordering};
 
 use smallvec::{Array, SmallVec};
 
-use super::eft::{add_hi, up};
+use super::eft::add_hi;
 use super::symbols::{fresh_symbol, Symbol};
 use super::Affine;
 use crate::interval::Decoration;
-use crate::round::{MIN_SUBNORMAL, UNIT_ROUNDOFF};
+use crate::round::{up_finite, MIN_SUBNORMAL, UNIT_ROUNDOFF};
 
 /// One noise term: `(symbol, coefficient)`.
 pub(crate) type Term = (Symbol, f64);
@@ -127,9 +127,10 @@ impl ErrAcc {
         if rn == 0.0 {
             self.hi
         } else if self.hi == 0.0 {
-            up(rn * SUM_SLACK)
+            // Non-negative (or +inf): the branch-free step holds.
+            up_finite(rn * SUM_SLACK)
         } else {
-            add_hi(up(rn * SUM_SLACK), self.hi)
+            add_hi(up_finite(rn * SUM_SLACK), self.hi)
         }
     }
 }
@@ -303,8 +304,7 @@ pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usi
             m2
         }
     } else {
-        let mut mags: SmallVec<[u64; 2 * INLINE + 1]> = terms.iter().map(bits).collect();
-        *mags.select_nth_unstable(k - 1).1
+        kth_smallest(|| terms.iter().map(bits), k)
     };
     let less = terms.iter().filter(|x| bits(x) < t).count();
     let mut ties = k - less; // how many of the magnitude-t terms go
@@ -332,8 +332,31 @@ pub(crate) fn condense<A: Array<Item = Term>>(terms: &mut SmallVec<A>, keep: usi
     if err == 0.0 {
         sum
     } else {
-        add_hi(sum, up(err * SUM_SLACK))
+        add_hi(sum, up_finite(err * SUM_SLACK))
     }
+}
+
+/// The `k`-th smallest (with multiplicity, `k >= 1`, at most their number) of
+/// the values `v()` yields, bit patterns of non-negative floats (their integer
+/// order is the float order). A count per binade below the largest (64 bins,
+/// the last holding everything 63 or more binades down) finds the binade of the
+/// answer; only its values are then collected and selected among (a merge's
+/// magnitudes spread over many binades, so that is a handful, not all of them).
+fn kth_smallest<I: Iterator<Item = u64>>(v: impl Fn() -> I, k: usize) -> u64 {
+    let top = v().fold(0, |m, b| m.max(b >> 52));
+    let bin = |b: u64| (top - (b >> 52)).min(63) as usize;
+    let mut count = [0u32; 64];
+    for b in v() {
+        count[bin(b)] += 1;
+    }
+    // The smallest values sit in the highest bins.
+    let (mut below, mut j) = (0usize, 63usize);
+    while below + (count[j] as usize) < k {
+        below += count[j] as usize;
+        j -= 1;
+    }
+    let mut same: SmallVec<[u64; 2 * INLINE + 1]> = v().filter(|&b| bin(b) == j).collect();
+    *same.select_nth_unstable(k - below - 1).1
 }
 
 /// Completes a form built in place: appends `err*e_new` with the cap
@@ -557,6 +580,43 @@ mod tests {
             let removed = condense(&mut t, keep);
             assert_eq!(t.as_slice(), want.as_slice(), "m {m} keep {keep}");
             assert!(removed >= exact, "m {m} keep {keep}: {removed} < {exact}");
+        }
+    }
+
+    #[test]
+    fn kth_smallest_matches_a_sort() {
+        let mut rng = XorShift64::new(0x1234_5678_9ABC_DEF1);
+        for round in 0..5000 {
+            let m = 1 + (rng.next_u64() % 40) as usize;
+            let v: Vec<u64> = (0..m)
+                .map(|_| {
+                    // Magnitudes over a few binades or hundreds of them, ties, zeros.
+                    let e = if round % 3 == 0 {
+                        rng.next_u64() % 4
+                    } else {
+                        rng.next_u64() % 1500
+                    };
+                    let mant = if round % 5 == 0 {
+                        0
+                    } else {
+                        rng.next_u64() >> 12
+                    };
+                    if rng.next_u64() % 17 == 0 {
+                        0
+                    } else {
+                        (e + 100) << 52 | mant
+                    }
+                })
+                .collect();
+            let mut sorted = v.clone();
+            sorted.sort_unstable();
+            for k in 1..=m {
+                assert_eq!(
+                    kth_smallest(|| v.iter().copied(), k),
+                    sorted[k - 1],
+                    "round {round} k {k}"
+                );
+            }
         }
     }
 
