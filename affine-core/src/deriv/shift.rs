@@ -37,7 +37,7 @@
 //! values ([`Scalar::CORRELATED`]: the sparse affine form) gain from this; on the
 //! others the shifted components are evaluated directly, as before.
 
-use crate::Scalar;
+use crate::{Interval, Scalar};
 
 /// Of two enclosures of `g` at a shifted point, the one whose difference from
 /// `y = g(x)` is the narrower (the direct one when they tie or the identity's is
@@ -59,17 +59,17 @@ fn radius<S: Scalar>(x: &S) -> f64 {
     0.5 * x.bounds().width()
 }
 
-/// Whether `d` is exactly 0.
+/// Whether a shift with bounds `d` is exactly 0.
 #[inline]
-fn is_zero<S: Scalar>(d: &S) -> bool {
-    let b = d.bounds();
-    b.lo() == 0.0 && b.hi() == 0.0
+fn is_zero(d: &Interval) -> bool {
+    d.lo() == 0.0 && d.hi() == 0.0
 }
 
-/// Whether a shift `d` of `x` is certain enough for the identity alone.
+/// Whether a shift with bounds `d` of `x` is certain enough for the identity
+/// alone.
 #[inline]
-fn nearly_certain<S: Scalar>(d: &S, x: &S) -> bool {
-    radius(d) <= 0.25 * radius(x)
+fn nearly_certain<S: Scalar>(d: &Interval, x: &S) -> bool {
+    0.5 * d.width() <= 0.25 * radius(x)
 }
 
 /// `g(xs)` for a shifted component `xs` of the main value `x` with `y = g(x)`:
@@ -89,10 +89,11 @@ pub(super) fn shifted<S: Scalar>(
         return g(xs);
     }
     let d = xs.clone() - x.clone();
-    if is_zero(&d) {
+    let bd = d.bounds();
+    if is_zero(&bd) {
         return y.clone();
     }
-    if nearly_certain(&d, x) {
+    if nearly_certain(&bd, x) {
         return identity(&d, &|| g(xs));
     }
     let r = g(xs);
@@ -118,10 +119,12 @@ pub(super) fn shifted2<S: Scalar>(
     }
     let da = a_s.clone() - a.clone();
     let db = b_s.clone() - b.clone();
-    if is_zero(&da) && is_zero(&db) {
+    // Each difference's bounds once (a sparse form's radius is a sum over its terms).
+    let (bda, bdb) = (da.bounds(), db.bounds());
+    if is_zero(&bda) && is_zero(&bdb) {
         return y.clone();
     }
-    if nearly_certain(&da, a) && nearly_certain(&db, b) {
+    if nearly_certain(&bda, a) && nearly_certain(&bdb, b) {
         return identity(&da, &db);
     }
     let r = g(a_s, b_s);
@@ -133,8 +136,13 @@ pub(super) fn shifted2<S: Scalar>(
 /// constant factor, such as an octave's frequency).
 #[inline]
 fn same_constant<S: Scalar>(x: &S, xs: &S) -> bool {
-    let (b, bs) = (x.bounds(), xs.bounds());
-    b.lo() == b.hi() && bs.lo() == bs.hi() && b.lo() == bs.lo()
+    let b = x.bounds();
+    if b.lo() != b.hi() {
+        // Most factors are not constants: `xs`'s bounds are not needed.
+        return false;
+    }
+    let bs = xs.bounds();
+    bs.lo() == bs.hi() && b.lo() == bs.lo()
 }
 
 /// `as bs` for the shifted components of `a`, `b` with `y = a b`:
