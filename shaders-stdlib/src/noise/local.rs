@@ -141,10 +141,10 @@ impl<const N: usize> Local<N> {
     }
 
     /// The radius `sum |x| + e`, rounded up: summed in round to nearest (at
-    /// most `N + 1 <= 13` non-negative terms, so the exact sum is below the
-    /// computed one times `(1 + u)^12 < SLACK`; no underflow, sums of floats
-    /// are exact there), times [`SLACK`], one step up (non-negative or `+inf`:
-    /// [`up_finite`] holds).
+    /// most `N + 1 <= 13` non-negative terms, so the exact sum is at most the
+    /// computed one over `(1 - u)^12`, far below [`SLACK`] times it; sums of
+    /// floats in the subnormal range are exact), times [`SLACK`], one step up
+    /// (non-negative or `+inf`: [`up_finite`] holds).
     fn radius(&self) -> f64 {
         let mut r = self.e;
         for x in self.x {
