@@ -15,7 +15,7 @@
 use std::hint::black_box;
 
 use affine_core::affine::{fresh_symbol, Symbol};
-use affine_core::{affine, Affine, Interval, Scalar};
+use affine_core::{affine, Affine, Interval, Raa, Scalar};
 
 /// The affine pair of the `ops` bench: `n` shared symbols.
 fn affine_pair(n: usize) -> (Affine, Affine) {
@@ -39,6 +39,13 @@ fn form(c: f64, syms: &[Symbol]) -> Affine {
     );
     assert_eq!(x.len(), syms.len());
     x
+}
+
+/// The `ops` bench's fixed chain.
+fn texel_chain<S: Scalar>(u: &S, v: &S) -> S {
+    let x = u.mul_f32(10.0) + v.mul_f32(3.0);
+    let y = x.sin() * v.mul_f32(7.0).cos() + (u.sqr() + v.sqr()).add_f32(1.0).sqrt();
+    y.mul_f32(0.1).exp() * y.clone() - x * u.clone()
 }
 
 fn run_iv(n: u64, x: Interval, y: Interval, f: impl Fn(Interval, Interval) -> Interval) {
@@ -94,6 +101,16 @@ const OPS: &[&str] = &[
     "aff_mul2",
     "aff_mul8",
     "aff_mul16",
+    "raa_add",
+    "raa_mul",
+    "raa_scale",
+    "raa_sqr",
+    "raa_sin",
+    "raa_cos",
+    "raa_sqrt",
+    "raa_exp",
+    "raa_chain",
+    "f64_chain",
 ];
 
 fn main() {
@@ -123,6 +140,37 @@ fn main() {
         "iv_mul_f64" => run_iv(n, ia, ib, |a, b| a * b.lo()),
         "iv_sqr" => run_iv(n, mixed, ib, |a, _| a.sqr()),
         "iv_sqrt" => run_iv(n, ia, ib, |a, _| a.sqrt()),
+        "f64_chain" => {
+            let (u, v) = (0.3 + 0.5 / 512.0, 0.6 + 0.5 / 512.0);
+            for _ in 0..n {
+                let (u, v) = (black_box(u), black_box(v));
+                black_box(texel_chain(&u, &v));
+            }
+        }
+        "raa_add" | "raa_mul" | "raa_scale" | "raa_sqr" | "raa_sin" | "raa_cos" | "raa_sqrt"
+        | "raa_exp" | "raa_chain" => {
+            // A texel of 1/512, as the `ops` bench's texel_chain.
+            let w = 1.0 / 512.0;
+            let u = Raa::from_range_u(0.3, 0.3 + w);
+            let v = Raa::from_range_v(0.6, 0.6 + w);
+            let x = u.mul_f32(10.0) + v.mul_f32(3.0);
+            let f: fn(&Raa, &Raa) -> Raa = match op {
+                "raa_add" => |a, b| *a + *b,
+                "raa_mul" => |a, b| *a * *b,
+                "raa_scale" => |a, _| a.mul_f32(0.1),
+                "raa_sqr" => |a, _| a.sqr(),
+                "raa_sin" => |a, _| a.sin(),
+                "raa_cos" => |a, _| a.cos(),
+                "raa_sqrt" => |a, _| a.sqrt(),
+                "raa_exp" => |a, _| a.exp(),
+                _ => texel_chain,
+            };
+            let (a, b) = if op == "raa_chain" { (u, v) } else { (x, v) };
+            for _ in 0..n {
+                let (a, b) = (black_box(a), black_box(b));
+                black_box(f(&a, &b));
+            }
+        }
         _ => {
             let syms: Vec<Symbol> = (0..16).map(|_| fresh_symbol()).collect();
             let f1 = form(0.6, &syms[..1]);

@@ -3,8 +3,8 @@
 //!
 //! With `m` the middle of the range and `r` its radius, for every `x` in it
 //! `f(x) = f(m) + f'(m) (x - m) + f''(xi) (x - m)^2 / 2` with `xi` in the range.
-//! For `sin` and `cos`, `f'' = -f` and `f` is 1-Lipschitz, so
-//! `f''(xi)` lies in `-(f(m) +- r)`. The line `alpha x + zeta` with the slope
+//! For `sin` and `cos`, `f'' = -f` with `|f''| <= 1`, so `f''(xi)` lies in
+//! `-(f(m) +- (|f'(m)| r + r^2 / 2))` (ranges of radius up to 1/32). The line `alpha x + zeta` with the slope
 //! `alpha = f'(m)` (rounded) then misses `f` by
 //! `g(x) = f(m) - alpha m + (f'(m) - alpha)(x - m) + f''(xi)(x - m)^2 / 2`,
 //! enclosed in outward-rounded interval arithmetic; `zeta` is its middle and
@@ -28,14 +28,69 @@
 //! | `exp` | `e = exp(m)`, `e` | `e * [1 - r, 1 + 1.01 r]` |
 //! | `ln` | `ln(m)`, `1 / m` | `-m^(-2) * [1 - 2 rho, 1 + 2.1 rho]` |
 
-use super::approx::widen;
 use super::form::Form;
 use crate::correct;
-use crate::round::{add_down, add_up, div_down, div_up, mul_down, mul_up, sub_down, sub_up};
+use crate::round::{down_finite, up_finite};
+
+// Outward steps without `next_up`'s branches (`round::up_finite`: at least
+// one float, at most three). Every bound below starts from finite values and
+// is checked finite before it is used: an overflow on the way gives an
+// infinity or a NaN that reaches that check (the only `min` and `max` that
+// could swallow a NaN clip a product's bound by 0, where 0 is the bound
+// anyway), and the line is refused.
+#[inline(always)]
+fn add_down(a: f64, b: f64) -> f64 {
+    down_finite(a + b)
+}
+#[inline(always)]
+fn add_up(a: f64, b: f64) -> f64 {
+    up_finite(a + b)
+}
+#[inline(always)]
+fn sub_down(a: f64, b: f64) -> f64 {
+    down_finite(a - b)
+}
+#[inline(always)]
+fn sub_up(a: f64, b: f64) -> f64 {
+    up_finite(a - b)
+}
+#[inline(always)]
+fn mul_down(a: f64, b: f64) -> f64 {
+    down_finite(a * b)
+}
+#[inline(always)]
+fn mul_up(a: f64, b: f64) -> f64 {
+    up_finite(a * b)
+}
+#[inline(always)]
+fn div_down(a: f64, b: f64) -> f64 {
+    down_finite(a / b)
+}
+#[inline(always)]
+fn div_up(a: f64, b: f64) -> f64 {
+    up_finite(a / b)
+}
+/// Bounds of the exact value of a correctly rounded result `v` (finite here:
+/// the functions' arguments are inside their finite ranges).
+#[inline(always)]
+fn widen(v: f64) -> (f64, f64) {
+    (down_finite(v), up_finite(v))
+}
 
 /// Ranges of at most this radius take the Taylor path: the dropped third-order
 /// slack (`r^3` against the error's `r^2 / 4`) stays below 1 %.
 pub(crate) const SMALL: f64 = 1.0 / 128.0;
+
+/// Ranges of at most this radius take the Taylor line for `sin` and `cos`:
+/// their second derivative is bounded within about `r` of its middle value
+/// ([`sinusoid_line`]), so the line's radius stays within `1 + r^2 / 2` of
+/// the minimax line's (1.0018 at 1/16, 1.0074 at 1/8: the unit test). The
+/// sphere's angles at 128^2 and finer and the fixed chain's `sin` take it.
+/// Not higher: the pieces also clip the result to the exact image (mixed
+/// mode), which the line cannot without two more function values; measured
+/// at 1/16, bump's `sin(20 pi s)` (radius 0.061 at 512^2) lost 0.0004 of its
+/// `within_1`.
+pub(crate) const SMALL_SINUSOID: f64 = 1.0 / 32.0;
 
 /// An outward-rounded interval, for the error terms.
 #[derive(Clone, Copy, Debug)]
@@ -63,22 +118,12 @@ impl Iv {
             hi: sub_up(self.hi, o.lo),
         }
     }
-    fn mul(self, o: Iv) -> Iv {
-        let lo = [
-            mul_down(self.lo, o.lo),
-            mul_down(self.lo, o.hi),
-            mul_down(self.hi, o.lo),
-            mul_down(self.hi, o.hi),
-        ];
-        let hi = [
-            mul_up(self.lo, o.lo),
-            mul_up(self.lo, o.hi),
-            mul_up(self.hi, o.lo),
-            mul_up(self.hi, o.hi),
-        ];
+    /// `self * t` for a non-negative `t` (`self` of any sign).
+    fn times_nonneg(self, t: Iv) -> Iv {
+        debug_assert!(t.lo >= 0.0);
         Iv {
-            lo: lo.into_iter().fold(f64::INFINITY, f64::min),
-            hi: hi.into_iter().fold(f64::NEG_INFINITY, f64::max),
+            lo: mul_down(self.lo, t.lo).min(mul_down(self.lo, t.hi)),
+            hi: mul_up(self.hi, t.lo).max(mul_up(self.hi, t.hi)),
         }
     }
     /// `self * o` for non-negative intervals.
@@ -232,18 +277,46 @@ fn by_line<F: Form>(x: &F, line: impl FnOnce(f64, f64) -> Option<(f64, f64, f64)
 }
 
 /// `sin(x)` (`cos = false`) or `cos(x)` when `x`'s range has radius at most
-/// [`SMALL`] (the module docs); `None` otherwise, and for the entire form or a
+/// [`SMALL_SINUSOID`] (the module docs); `None` otherwise, and for the entire form or a
 /// constant (the caller's own cases).
 pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
-    by_line(x, |a, b| sinusoid_line(a, b, cos))
+    if x.is_entire() || x.is_point() {
+        return None;
+    }
+    let (a, b) = x.lo_hi();
+    let ((alpha, zeta, delta), image) = sinusoid_line(a, b, cos)?;
+    let y = F::affine_approx(x, alpha, zeta, delta, x.dec());
+    Some(match image {
+        Some((lo, hi)) => y.clip_to(lo, hi),
+        None => y,
+    })
 }
 
 /// `(alpha, zeta, delta)` with `|f(t) - alpha t - zeta| <= delta` for every `t`
-/// in `[a, b]`, `f` = `sin` or `cos`, when `[a, b]` is small enough.
-fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<(f64, f64, f64)> {
+/// in `[a, b]`, `f` = `sin` or `cos`, when `[a, b]` has radius at most
+/// [`SMALL_SINUSOID`]; with it an enclosure of the image `f([a, b])` (mixed
+/// mode's clip, as the pieces give).
+///
+/// `f'' = -f`, and over the range `f(xi) = f(m) + f'(m) (xi - m) + f''(eta)
+/// (xi - m)^2 / 2` with `|f''| <= 1`, so `f''` lies in
+/// `-(f(m) +- (|f'(m)| r + r^2 / 2))` (and in `[-1, 1]`): about `r^2` from
+/// `-f(m)` where the range holds an extremum, `r` elsewhere, which keeps the
+/// line within a fraction `r^2 / 4` of the minimax line's radius.
+///
+/// The image: at the distances `ta = m - a`, `tb = b - m` (each within a
+/// float of `r`) the ends' values are
+/// `f(m -+ t) = f(m) -+ f'(m) t - f(m) t^2 / 2 -+ f'''(xi) t^3 / 6` with
+/// `|f'''| = |f'| <= min(1, |f'(m)| + r)`. Where `f` is monotone over the
+/// range (`|f'(m)| > r`, as `|f''| <= 1`) they span the image, and the two
+/// ends' quadratic terms nearly cancel in its width (`2 |f'(m)| r` and a
+/// cubic term), which the line's bounds keep (about `|f(m)| r^2 / 2` more);
+/// elsewhere an extremum `+-1` may lie inside, and the image runs from the
+/// lower (upper) end's value to it.
+#[allow(clippy::type_complexity)]
+fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<((f64, f64, f64), Option<(f64, f64)>)> {
     let m = 0.5 * a + 0.5 * b;
     let r = sub_up(b, m).max(sub_up(m, a));
-    if r > SMALL || r.is_nan() || !m.is_finite() {
+    if r > SMALL_SINUSOID || r.is_nan() || !m.is_finite() {
         return None;
     }
     let (s, c) = (
@@ -251,26 +324,58 @@ fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<(f64, f64, f64)> {
         Iv::new(widen(correct::cos(m))),
     );
     let (f, d1) = if cos { (c, s.neg()) } else { (s, c) };
-    let alpha = 0.5 * d1.lo + 0.5 * d1.hi;
-    // f'' over the range: -(f(m) +- r), within [-1, 1].
-    let f_range = Iv {
-        lo: sub_down(f.lo, r).max(-1.0),
-        hi: add_up(f.hi, r).min(1.0),
+    let slope = d1.lo.abs().max(d1.hi.abs());
+    let drift = add_up(mul_up(slope, r), mul_up(0.5, mul_up(r, r)));
+    let d2 = Iv {
+        lo: sub_down(-f.hi, drift).max(-1.0),
+        hi: add_up(-f.lo, drift).min(1.0),
     };
-    let half_sq = Iv {
-        lo: 0.0,
-        hi: mul_up(0.5, mul_up(r, r)),
-    };
-    let g = f
-        .sub(Iv::point(alpha).mul(Iv::point(m)))
-        .add(d1.sub(Iv::point(alpha)).mul(Iv { lo: -r, hi: r }))
-        .add(f_range.neg().mul(half_sq));
-    if !(g.lo.is_finite() && g.hi.is_finite()) {
-        return None;
+    let line = line(m, r, f, d1, d2)?;
+    // The image cuts about `|f(m)| r^2 / 2` off the line's bounds of width at
+    // least `2 |f'(m)| r`: under mixed mode's KEEP_FRACTION (1/16) wherever
+    // `|f'(m)| > 4 r`, so it is computed only nearer an extremum.
+    if d1.lo > 4.0 * r || d1.hi < -4.0 * r {
+        return Some((line, None));
     }
-    let zeta = 0.5 * g.lo + 0.5 * g.hi;
-    let delta = sub_up(g.hi, zeta).max(sub_up(zeta, g.lo));
-    Some((alpha, zeta, delta))
+    // |f"TQ"| = |f'| <= |f'(m)| + r over the range (|f''''| <= 1).
+    let third = add_up(slope, r).min(1.0);
+    let ta = Iv::new((sub_down(m, a).max(0.0), sub_up(m, a)));
+    let tb = Iv::new((sub_down(b, m).max(0.0), sub_up(b, m)));
+    let end = |t: Iv, sign: f64| {
+        let half_sq = Iv::new((
+            mul_down(0.5, mul_down(t.lo, t.lo)),
+            mul_up(0.5, mul_up(t.hi, t.hi)),
+        ));
+        let cubic = mul_up(
+            mul_up(mul_up(t.hi, t.hi), mul_up(t.hi, 1.0 / 6.0 + f64::EPSILON)),
+            third,
+        );
+        let slope_part = d1.times_nonneg(t);
+        let slope_part = if sign < 0.0 {
+            slope_part.neg()
+        } else {
+            slope_part
+        };
+        f.add(slope_part)
+            .sub(f.times_nonneg(half_sq))
+            .add(Iv::new((-cubic, cubic)))
+    };
+    let (fa, fb) = (end(ta, -1.0), end(tb, 1.0));
+    let ends = (fa.lo.min(fb.lo), fa.hi.max(fb.hi));
+    // Monotone: the ends span the image. Otherwise `|f'(m)| <= r <= 1/32`
+    // puts `|f|` above 0.999 over the range, so `f''` keeps the sign of `-f`
+    // and only one extremum (of value +-1) can lie inside.
+    let image = if d1.lo > r || d1.hi < -r {
+        Some(ends)
+    } else if f.lo > 0.0 {
+        Some((ends.0, 1.0))
+    } else if f.hi < 0.0 {
+        Some((-1.0, ends.1))
+    } else {
+        None
+    }
+    .map(|(lo, hi)| (lo.max(-1.0), hi.min(1.0)));
+    Some((line, image))
 }
 
 #[cfg(test)]
@@ -283,10 +388,10 @@ mod tests {
     /// values at dense points (`|f(t) - alpha t - zeta| <= delta`).
     #[test]
     fn as_tight_as_the_pieces_and_sound() {
-        let mut worst: f64 = 0.0;
+        let (mut worst, mut worst_bounds): (f64, f64) = (0.0, 0.0);
         for k in 0..4000 {
             let m = -20.0 + 40.0 * (k as f64 * 0.618_033_988_75).fract();
-            let r = SMALL * ((k % 7) as f64 + 0.5) / 7.5;
+            let r = SMALL_SINUSOID * ((k % 7) as f64 + 0.5) / 7.5;
             let x = Affine::from_range(m - r, m + r);
             for cos in [false, true] {
                 let fast = sinusoid(&x, cos).expect("a small range");
@@ -303,7 +408,15 @@ mod tests {
                     wf <= 1.01 * ws + 1e-15,
                     "{m} +- {r} cos={cos}: {wf} vs {ws}"
                 );
-                let (alpha, zeta, delta) = sinusoid_line(m - r, m + r, cos).unwrap();
+                // The bounds, with the image's clip on both: as tight as the
+                // pieces' exact image, to a few parts in 10^4 (the cubic terms).
+                let (bf, bs) = (fast.bounds().width(), slow.bounds().width());
+                worst_bounds = worst_bounds.max(bf / bs);
+                assert!(
+                    bf <= 1.001 * bs + 1e-15,
+                    "{m} +- {r} cos={cos}: bounds {bf} vs {bs}"
+                );
+                let ((alpha, zeta, delta), image) = sinusoid_line(m - r, m + r, cos).unwrap();
                 for j in 0..=32 {
                     let t = m - r + 2.0 * r * j as f64 / 32.0;
                     let exact = if cos {
@@ -315,10 +428,16 @@ mod tests {
                     // own evaluation here rounds twice.
                     let err = (exact - (alpha * t + zeta)).abs();
                     assert!(err <= delta + 4e-16, "{m} +- {r}: {err} > {delta}");
+                    if let Some((lo, hi)) = image {
+                        assert!(
+                            lo <= exact && exact <= hi,
+                            "{m} +- {r}: {exact} outside [{lo}, {hi}]"
+                        );
+                    }
                 }
             }
         }
-        eprintln!("Taylor / pieces width, worst: {worst:.5}");
+        eprintln!("Taylor / pieces width, worst: {worst:.5}; bounds {worst_bounds:.5}");
     }
 
     /// The smooth functions' lines against the pieces on ranges small relative
@@ -411,7 +530,8 @@ mod tests {
 
     #[test]
     fn large_or_special_ranges_take_the_pieces() {
-        assert!(sinusoid(&Affine::from_range(0.0, 0.1), false).is_none());
+        assert!(sinusoid(&Affine::from_range(0.0, 0.06), false).is_some());
+        assert!(sinusoid(&Affine::from_range(0.0, 0.07), false).is_none());
         assert!(sinusoid(&Affine::entire(), true).is_none());
         assert!(sinusoid(&Affine::constant(0.3), true).is_none());
     }
