@@ -185,13 +185,37 @@ impl Mul for R {
     }
 }
 
-/// Rigorous enclosure of `fade(t)` at one point `t`, by the Horner form
-/// `t^3 (t (6t - 15) + 10)` in outward-rounded arithmetic.
+/// Rigorous enclosure of `fade(t)` at one point `t`: the Horner form
+/// `t^3 (t (6t - 15) + 10)` in round-to-nearest, widened by a running error
+/// bound.
+///
+/// Why: each rounded step `a1 = 6t`, `a2 = a1 - 15`, `a3 = t a2`,
+/// `a4 = a3 + 10` errs by at most `u` times its result, and an error in `a2`
+/// reaches `a4` times `|t|`, so `|a4 - q| <= u (|a4| + |a3| + |t| (|a2| + |a1|))`
+/// for `q = 6t^2 - 15t + 10`; `t^3` and the last product add three roundings
+/// of `p`, `|p - t^3 q| <= |t^3| |a4 - q| + 3u |p|` (to first order; the factor
+/// `u (1 + 2^-20)` covers the second-order terms and the bound's own
+/// rounding). Each operation may also underflow by half the least subnormal:
+/// `8 * 2^-1074` absolute. A dozen flops instead of six outward interval
+/// operations, and as tight (the unit test).
 #[inline(always)]
 fn fade_at(t: f64) -> R {
-    let x = R::point(t);
-    x * x * x * (x * (x.scale(6.0) - R::point(15.0)) + R::point(10.0))
+    let a1 = 6.0 * t;
+    let a2 = a1 - 15.0;
+    let a3 = t * a2;
+    let a4 = a3 + 10.0;
+    let t3 = t * t * t;
+    let p = t3 * a4;
+    let eq = a4.abs() + a3.abs() + t.abs() * (a2.abs() + a1.abs());
+    let e = (t3.abs() * eq + 3.0 * p.abs()) * FADE_U + 8.0 * affine_core::round::MIN_SUBNORMAL;
+    R {
+        lo: down(p - e),
+        hi: up(p + e),
+    }
 }
+
+/// `u (1 + 2^-20)`, `u = 2^-53`: [`fade_at`]'s unit of error.
+const FADE_U: f64 = (1.0 + 1.0 / 1_048_576.0) / 9_007_199_254_740_992.0;
 
 /// Rigorous enclosure of `t (1 - t)` at one point.
 #[inline(always)]
@@ -280,6 +304,67 @@ impl Num for R {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `fade(t)` in double-double (error-free products and sums): within
+    /// about `2^-100` relative of the exact value.
+    fn fade_dd(t: f64) -> (f64, f64) {
+        fn two_prod(a: f64, b: f64) -> (f64, f64) {
+            let p = a * b;
+            (p, a.mul_add(b, -p))
+        }
+        fn two_sum(a: f64, b: f64) -> (f64, f64) {
+            let s = a + b;
+            let bb = s - a;
+            (s, (a - (s - bb)) + (b - bb))
+        }
+        // (x, y) * t and (x, y) + c in double-double.
+        let mul = |(x, y): (f64, f64), t: f64| {
+            let (p, e) = two_prod(x, t);
+            let (s, f) = two_sum(p, e + y * t);
+            (s, f)
+        };
+        let add = |(x, y): (f64, f64), c: f64| {
+            let (s, e) = two_sum(x, c);
+            two_sum(s, e + y)
+        };
+        let q = add(mul(add((6.0 * t, 0.0), -15.0), t), 10.0);
+        mul(mul(mul(q, t), t), t)
+    }
+
+    #[test]
+    fn fade_at_holds_the_exact_value() {
+        use test_rng::{Random, XorShift64Star};
+        let mut rng = XorShift64Star::new(7);
+        let mut worst: f64 = 0.0;
+        for k in 0..20_000 {
+            let t = match k % 4 {
+                0 => rng.next_f64(),
+                1 => rng.range(-2.0, 3.0),
+                2 => rng.next_f64() * 1e-5,
+                _ => 1.0 - rng.next_f64() * 1e-6,
+            };
+            let r = fade_at(t);
+            let (hi, lo) = fade_dd(t);
+            let slack = hi.abs() * 1e-28;
+            assert!(
+                r.lo <= hi + lo - slack && hi + lo + slack <= r.hi,
+                "{t}: {hi} + {lo} outside {r:?}"
+            );
+            // As tight as the outward-rounded interval Horner form it replaced.
+            let x = R::point(t);
+            let interval = x * x * x * (x * (x.scale(6.0) - R::point(15.0)) + R::point(10.0));
+            worst = worst.max(r.width() / interval.width());
+        }
+        eprintln!("fade_at width against the interval form, worst: {worst:.3}");
+        assert!(worst < 1.5, "width against the interval form: {worst}");
+        for (t, exact) in [(0.0, 0.0), (1.0, 1.0), (0.5, 0.5)] {
+            let r = fade_at(t);
+            assert!(
+                r.lo <= exact && exact <= r.hi && r.width() < 1e-12,
+                "{t}: {r:?}"
+            );
+        }
+    }
 
     #[test]
     fn fade_encloses_points() {
