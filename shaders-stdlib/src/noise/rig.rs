@@ -278,6 +278,39 @@ impl Num for R {
     /// non-negative, so the minimum over `a, b` is `(1-u) A.lo + u B.lo`, which
     /// is linear in `u` and so minimal at `u0` or `u1`; likewise the maximum.
     /// (The naive `A + U (B - A)` counts `A` twice and is wider.)
+    /// `g . d`. In 2-D and 3-D every gradient component is `-1`, `0` or `1`
+    /// with at most two nonzero (`perlin.rs`'s tables, checked by a test), so
+    /// each term `g_k d_k` is exact (`max(g, 0) d.lo + min(g, 0) d.hi` adds an
+    /// exact zero) and the sum rounds at most once: one outward step per end,
+    /// without a branch on the gradient. 1-D (gradients `k/8`) and 4-D (three
+    /// nonzero terms) take a step per operation.
+    #[inline(always)]
+    fn dot<const D: usize>(g: &[f32; 4], d: &[Self; D]) -> Self {
+        if D == 2 || D == 3 {
+            let (mut lo, mut hi) = (0.0, 0.0);
+            for k in 0..D {
+                let (gp, gn) = ((g[k] as f64).max(0.0), (g[k] as f64).min(0.0));
+                lo += gp * d[k].lo + gn * d[k].hi;
+                hi += gp * d[k].hi + gn * d[k].lo;
+            }
+            return R {
+                lo: down(lo),
+                hi: up(hi),
+            };
+        }
+        let mut s: Option<R> = None;
+        for k in 0..D {
+            let term = match g[k] {
+                0.0 => continue,
+                1.0 => d[k],
+                -1.0 => -d[k],
+                c => d[k].scale(c as f64),
+            };
+            s = Some(s.map_or(term, |s| s + term));
+        }
+        s.unwrap_or(R::point(0.0))
+    }
+
     #[inline(always)]
     fn lerp(u: Self, a: Self, b: Self) -> Self {
         if !(u.lo >= 0.0 && u.hi <= 1.0) {
@@ -363,6 +396,67 @@ mod tests {
                 r.lo <= exact && exact <= r.hi && r.width() < 1e-12,
                 "{t}: {r:?}"
             );
+        }
+    }
+
+    /// The premise of the 2-D and 3-D `dot`: unit components, at most two
+    /// nonzero; and the dot holds every exact value on random boxes.
+    #[test]
+    fn dot_terms_are_exact_in_2d_and_3d() {
+        use super::super::perlin::{GRAD2, GRAD3, GRAD4};
+        use test_rng::{Random, XorShift64Star};
+        let unit = |c: &f32| [-1.0, 0.0, 1.0].contains(c);
+        for g in GRAD2.iter() {
+            assert!(g.iter().all(unit) && g.iter().filter(|c| **c != 0.0).count() <= 2);
+        }
+        for g in GRAD3.iter() {
+            assert!(g.iter().all(unit) && g.iter().filter(|c| **c != 0.0).count() <= 2);
+        }
+        let mut rng = XorShift64Star::new(5);
+        for i in 0..4000 {
+            let mut d = [R::point(0.0); 3];
+            for x in d.iter_mut() {
+                // Cubes: full mantissas of varied exponents, whose sums round
+                // (uniform draws on a fixed grid would add exactly).
+                let (a, b) = (rng.range(-1.0, 1.0).powi(3), rng.range(-1.0, 1.0).powi(3));
+                *x = R::new(a.min(b), a.max(b));
+            }
+            let g3 = GRAD3[i % 16];
+            let g = [g3[0], g3[1], g3[2], 0.0];
+            let r = R::dot::<3>(&g, &d);
+            let g4 = GRAD4[i % 32];
+            let d4 = [d[0], d[1], d[2], R::new(-0.5, 0.25)];
+            let r4 = R::dot::<4>(&g4, &d4);
+            // Every corner of the box: the extremes of a linear function.
+            for corner in 0..16 {
+                let x: Vec<f64> = (0..4)
+                    .map(|k| {
+                        if corner >> k & 1 == 1 {
+                            d4[k].hi
+                        } else {
+                            d4[k].lo
+                        }
+                    })
+                    .collect();
+                // Exact sums of two or three unit-weighted terms, by TwoSum.
+                let exact = |gs: &[f32], n: usize| {
+                    let terms: Vec<f64> = (0..n).map(|k| gs[k] as f64 * x[k]).collect();
+                    let (mut s, mut e) = (0.0f64, 0.0f64);
+                    for t in terms {
+                        let s2 = s + t;
+                        let bb = s2 - s;
+                        e += (s - (s2 - bb)) + (t - bb);
+                        s = s2;
+                    }
+                    (s, e)
+                };
+                let (s, e) = exact(&g, 3);
+                assert!(r.lo <= s && (r.lo < s || e >= 0.0) && s <= r.hi && (s < r.hi || e <= 0.0));
+                let (s, e) = exact(&g4, 4);
+                assert!(
+                    r4.lo <= s && (r4.lo < s || e >= 0.0) && s <= r4.hi && (s < r4.hi || e <= 0.0)
+                );
+            }
         }
     }
 
