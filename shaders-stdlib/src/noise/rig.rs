@@ -320,15 +320,19 @@ impl Num for R {
         // `u0` when the slope is non-negative and at `u1` otherwise; the
         // bound itself in outward-rounded arithmetic (the slope rounded the
         // way that keeps the bound valid for that endpoint).
+        // With `w >= 0` and the slope's lower bound `d`, `w d` is the lower
+        // bound of the product (and `a.lo + w d` still bounds every `u`'s value
+        // from below, whichever sign `d` was rounded to): three outward steps
+        // per end.
         let lo = {
-            let d = R::point(b.lo) - R::point(a.lo);
-            let w = if d.lo >= 0.0 { u.lo } else { u.hi };
-            (R::point(a.lo) + R::point(w) * d).lo
+            let d = sub_down(b.lo, a.lo);
+            let w = if d >= 0.0 { u.lo } else { u.hi };
+            add_down(a.lo, mul_down(w, d))
         };
         let hi = {
-            let d = R::point(b.hi) - R::point(a.hi);
-            let w = if d.hi <= 0.0 { u.lo } else { u.hi };
-            (R::point(a.hi) + R::point(w) * d).hi
+            let d = sub_up(b.hi, a.hi);
+            let w = if d <= 0.0 { u.lo } else { u.hi };
+            add_up(a.hi, mul_up(w, d))
         };
         R { lo, hi }
     }
@@ -507,6 +511,44 @@ mod tests {
                 assert!(
                     x.mul_add(y, -r.lo) >= 0.0 && (-x).mul_add(y, r.hi) >= 0.0,
                     "{x} {y} {r:?}"
+                );
+            }
+        }
+    }
+
+    /// The lerp's bounds against double-double values at every corner of
+    /// random `u`, `a`, `b` (full mantissas, so the sums and products round):
+    /// the test fails without the outward steps.
+    #[test]
+    fn lerp_holds_every_corner_value() {
+        use test_rng::{Random, XorShift64Star};
+        fn two_sum(a: f64, b: f64) -> (f64, f64) {
+            let s = a + b;
+            let bb = s - a;
+            (s, (a - (s - bb)) + (b - bb))
+        }
+        let mut rng = XorShift64Star::new(9);
+        for _ in 0..5000 {
+            let mut iv = |lo: f64, hi: f64| {
+                let (x, y) = (rng.range(lo, hi) * 1.1, rng.range(lo, hi) * 1.1);
+                R::new(x.min(y), x.max(y))
+            };
+            let u = iv(0.0, 0.9);
+            let (a, b) = (iv(-1.0, 1.0), iv(-1.0, 1.0));
+            let r = R::lerp(u, a, b);
+            for c in 0..8 {
+                let uu = if c & 1 == 1 { u.hi } else { u.lo };
+                let aa = if c & 2 == 2 { a.hi } else { a.lo };
+                let bb = if c & 4 == 4 { b.hi } else { b.lo };
+                // a + u (b - a) in double-double.
+                let (dh, dl) = two_sum(bb, -aa);
+                let ph = uu * dh;
+                let pl = uu.mul_add(dh, -ph) + uu * dl;
+                let (sh, sl) = two_sum(aa, ph);
+                let sl = sl + pl;
+                assert!(
+                    (sh - r.lo) + sl >= 0.0 && (r.hi - sh) - sl >= 0.0,
+                    "{u:?} {a:?} {b:?}"
                 );
             }
         }
