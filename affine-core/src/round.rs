@@ -55,6 +55,56 @@ pub fn down_finite(x: f64) -> f64 {
     x - (x.abs() * f64::EPSILON + MIN_SUBNORMAL)
 }
 
+/// The outward-rounded sums, differences, products and quotients on
+/// [`up_finite`] and [`down_finite`], for code whose operands are finite and
+/// whose bounds are checked finite before use (an overflow on the way gives
+/// an infinity or a NaN, never a finite bound that is too tight). The noise's
+/// rigorous interval and the Taylor lines use them.
+pub mod finite {
+    use super::{down_finite, up_finite};
+
+    /// A lower bound of `a + b`.
+    #[inline(always)]
+    pub fn add_down(a: f64, b: f64) -> f64 {
+        down_finite(a + b)
+    }
+    /// An upper bound of `a + b`.
+    #[inline(always)]
+    pub fn add_up(a: f64, b: f64) -> f64 {
+        up_finite(a + b)
+    }
+    /// A lower bound of `a - b`.
+    #[inline(always)]
+    pub fn sub_down(a: f64, b: f64) -> f64 {
+        down_finite(a - b)
+    }
+    /// An upper bound of `a - b`.
+    #[inline(always)]
+    pub fn sub_up(a: f64, b: f64) -> f64 {
+        up_finite(a - b)
+    }
+    /// A lower bound of `a * b`.
+    #[inline(always)]
+    pub fn mul_down(a: f64, b: f64) -> f64 {
+        down_finite(a * b)
+    }
+    /// An upper bound of `a * b`.
+    #[inline(always)]
+    pub fn mul_up(a: f64, b: f64) -> f64 {
+        up_finite(a * b)
+    }
+    /// A lower bound of `a / b`.
+    #[inline(always)]
+    pub fn div_down(a: f64, b: f64) -> f64 {
+        down_finite(a / b)
+    }
+    /// An upper bound of `a / b`.
+    #[inline(always)]
+    pub fn div_up(a: f64, b: f64) -> f64 {
+        up_finite(a / b)
+    }
+}
+
 /// A lower bound of the exact value of a correctly rounded result of
 /// [`crate::correct`] (one float down: [`CR_ULPS`]). `+inf` (an overflow)
 /// gives `f64::MAX`, `-inf` stays.

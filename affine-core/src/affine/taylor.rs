@@ -38,38 +38,10 @@ use crate::round::{down_finite, up_finite};
 // infinity or a NaN that reaches that check (the only `min` and `max` that
 // could swallow a NaN clip a product's bound by 0, where 0 is the bound
 // anyway), and the line is refused.
-#[inline(always)]
-fn add_down(a: f64, b: f64) -> f64 {
-    down_finite(a + b)
-}
-#[inline(always)]
-fn add_up(a: f64, b: f64) -> f64 {
-    up_finite(a + b)
-}
-#[inline(always)]
-fn sub_down(a: f64, b: f64) -> f64 {
-    down_finite(a - b)
-}
-#[inline(always)]
-fn sub_up(a: f64, b: f64) -> f64 {
-    up_finite(a - b)
-}
-#[inline(always)]
-fn mul_down(a: f64, b: f64) -> f64 {
-    down_finite(a * b)
-}
-#[inline(always)]
-fn mul_up(a: f64, b: f64) -> f64 {
-    up_finite(a * b)
-}
-#[inline(always)]
-fn div_down(a: f64, b: f64) -> f64 {
-    down_finite(a / b)
-}
-#[inline(always)]
-fn div_up(a: f64, b: f64) -> f64 {
-    up_finite(a / b)
-}
+use crate::round::finite::{
+    add_down, add_up, div_down, div_up, mul_down, mul_up, sub_down, sub_up,
+};
+
 /// Bounds of the exact value of a correctly rounded result `v` (finite here:
 /// the functions' arguments are inside their finite ranges).
 #[inline(always)]

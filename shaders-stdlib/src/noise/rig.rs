@@ -18,30 +18,7 @@ use affine_core::round::{down_finite as down, up_finite as up};
 use super::perlin::Num;
 
 // The outward-rounded sums, differences and products of the endpoints.
-#[inline(always)]
-fn add_down(a: f64, b: f64) -> f64 {
-    down(a + b)
-}
-#[inline(always)]
-fn add_up(a: f64, b: f64) -> f64 {
-    up(a + b)
-}
-#[inline(always)]
-fn sub_down(a: f64, b: f64) -> f64 {
-    down(a - b)
-}
-#[inline(always)]
-fn sub_up(a: f64, b: f64) -> f64 {
-    up(a - b)
-}
-#[inline(always)]
-fn mul_down(a: f64, b: f64) -> f64 {
-    down(a * b)
-}
-#[inline(always)]
-fn mul_up(a: f64, b: f64) -> f64 {
-    up(a * b)
-}
+use affine_core::round::finite::{add_down, add_up, mul_down, mul_up, sub_down, sub_up};
 
 /// A rigorous interval `[lo, hi]` (finite endpoints expected).
 #[derive(Clone, Copy, Debug, PartialEq)]
