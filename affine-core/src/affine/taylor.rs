@@ -4,8 +4,9 @@
 //! With `m` the middle of the range and `r` its radius, for every `x` in it
 //! `f(x) = f(m) + f'(m) (x - m) + f''(xi) (x - m)^2 / 2` with `xi` in the range.
 //! For `sin` and `cos`, `f'' = -f` with `|f''| <= 1`, so `f''(xi)` lies in
-//! `-(f(m) +- (|f'(m)| r + r^2 / 2))` (ranges of radius up to 1/32). The line `alpha x + zeta` with the slope
-//! `alpha = f'(m)` (rounded) then misses `f` by
+//! `-(f(m) +- (|f'(m)| r + r^2 / 2))` (ranges of radius up to 1/32). The
+//! line `alpha x + zeta` with the slope `alpha = f'(m)` (rounded) then misses
+//! `f` by
 //! `g(x) = f(m) - alpha m + (f'(m) - alpha)(x - m) + f''(xi)(x - m)^2 / 2`,
 //! enclosed in outward-rounded interval arithmetic; `zeta` is its middle and
 //! `delta` its radius. Where `f''` keeps its sign over the range (all but the
@@ -58,10 +59,9 @@ pub(crate) const SMALL: f64 = 1.0 / 128.0;
 /// ([`sinusoid_line`]), so the line's radius stays within `1 + r^2 / 2` of
 /// the minimax line's (1.0018 at 1/16, 1.0074 at 1/8: the unit test). The
 /// sphere's angles at 128^2 and finer and the fixed chain's `sin` take it.
-/// Not higher: the pieces also clip the result to the exact image (mixed
-/// mode), which the line cannot without two more function values; measured
-/// at 1/16, bump's `sin(20 pi s)` (radius 0.061 at 512^2) lost 0.0004 of its
-/// `within_1`.
+/// Not higher: measured at 1/16 (before the line gave the image's clip too),
+/// bump's `sin(20 pi s)` (radius 0.061 at 512^2) lost 0.0004 of its
+/// `within_1`; whether the clip recovers it there is not measured.
 pub(crate) const SMALL_SINUSOID: f64 = 1.0 / 32.0;
 
 /// An outward-rounded interval, for the error terms.
@@ -309,7 +309,7 @@ fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<((f64, f64, f64), Option<(
     if d1.lo > 4.0 * r || d1.hi < -4.0 * r {
         return Some((line, None));
     }
-    // |f"TQ"| = |f'| <= |f'(m)| + r over the range (|f''''| <= 1).
+    // |f'''| = |f'| <= |f'(m)| + r over the range (|f''''| <= 1).
     let third = add_up(slope, r).min(1.0);
     let ta = Iv::new((sub_down(m, a).max(0.0), sub_up(m, a)));
     let tb = Iv::new((sub_down(b, m).max(0.0), sub_up(b, m)));

@@ -250,11 +250,6 @@ impl Num for R {
         (q * q).scale(30.0)
     }
 
-    /// The exact range of `(1-u) a + u b` over independent `u` in `[u0, u1]`
-    /// inside `[0, 1]`, `a` in `A`, `b` in `B`: for fixed `u` both weights are
-    /// non-negative, so the minimum over `a, b` is `(1-u) A.lo + u B.lo`, which
-    /// is linear in `u` and so minimal at `u0` or `u1`; likewise the maximum.
-    /// (The naive `A + U (B - A)` counts `A` twice and is wider.)
     /// `g . d`. In 2-D and 3-D every gradient component is `-1`, `0` or `1`
     /// with at most two nonzero (`perlin.rs`'s tables, checked by a test), so
     /// each term `g_k d_k` is exact (`max(g, 0) d.lo + min(g, 0) d.hi` adds an
@@ -288,19 +283,21 @@ impl Num for R {
         s.unwrap_or(R::point(0.0))
     }
 
+    /// The exact range of `(1-u) a + u b` over independent `u` in `[u0, u1]`
+    /// inside `[0, 1]`, `a` in `A`, `b` in `B`: for fixed `u` both weights are
+    /// non-negative, so the minimum over `a, b` is `(1-u) A.lo + u B.lo`, which
+    /// is linear in `u` and so minimal at `u0` or `u1`; likewise the maximum.
+    /// (The naive `A + U (B - A)` counts `A` twice and is wider.)
     #[inline(always)]
     fn lerp(u: Self, a: Self, b: Self) -> Self {
         if !(u.lo >= 0.0 && u.hi <= 1.0) {
             return a + u * (b - a);
         }
         // The minimum of `A.lo + u (B.lo - A.lo)` over `u` in `[u0, u1]` is at
-        // `u0` when the slope is non-negative and at `u1` otherwise; the
-        // bound itself in outward-rounded arithmetic (the slope rounded the
-        // way that keeps the bound valid for that endpoint).
-        // With `w >= 0` and the slope's lower bound `d`, `w d` is the lower
-        // bound of the product (and `a.lo + w d` still bounds every `u`'s value
-        // from below, whichever sign `d` was rounded to): three outward steps
-        // per end.
+        // `u0` when the slope is non-negative and at `u1` otherwise. With the
+        // slope's lower bound `d` and `w >= 0`, `a.lo + w d` bounds every `u`'s
+        // value from below whichever sign `d` was rounded to: three outward
+        // steps per end.
         let lo = {
             let d = sub_down(b.lo, a.lo);
             let w = if d >= 0.0 { u.lo } else { u.hi };
