@@ -59,9 +59,9 @@ pub(crate) const SMALL: f64 = 1.0 / 128.0;
 /// ([`sinusoid_line`]), so the line's radius stays within `1 + r^2 / 2` of
 /// the minimax line's (1.0018 at 1/16, 1.0074 at 1/8: the unit test). The
 /// sphere's angles at 128^2 and finer and the fixed chain's `sin` take it.
-/// Not higher: measured at 1/16 (before the line gave the image's clip too),
-/// bump's `sin(20 pi s)` (radius 0.061 at 512^2) lost 0.0004 of its
-/// `within_1`; whether the clip recovers it there is not measured.
+/// Not higher: measured at 1/16, bump's `sin(20 pi s)` (radius 0.061 at
+/// 512^2) lost 0.0004 of its `within_1`, with the image's clip as without
+/// it (the line's slope `f'(m)` against the minimax line's).
 pub(crate) const SMALL_SINUSOID: f64 = 1.0 / 32.0;
 
 /// An outward-rounded interval, for the error terms.
