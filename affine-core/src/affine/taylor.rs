@@ -234,34 +234,34 @@ fn smooth_line(a: f64, b: f64, f: Smooth) -> Option<(f64, f64, f64)> {
 /// `f(x)` by the Taylor line when `x`'s range is small enough (module docs);
 /// `None` otherwise, and for the entire form or a constant.
 pub(crate) fn smooth<F: Form>(x: &F, f: Smooth) -> Option<F> {
-    by_line(x, |a, b| smooth_line(a, b, f))
+    by_line(x, |a, b| smooth_line(a, b, f).map(|line| (line, None)))
 }
 
-/// `x` through the line `line(a, b)` gives for its range `[a, b]`; `None` for
-/// the entire form, a constant, or a range the line refuses.
-fn by_line<F: Form>(x: &F, line: impl FnOnce(f64, f64) -> Option<(f64, f64, f64)>) -> Option<F> {
+/// A line `(alpha, zeta, delta)` and, where known, an enclosure of the
+/// function's image over the range (mixed mode's clip).
+type Line = ((f64, f64, f64), Option<(f64, f64)>);
+
+/// `x` through the line `line(a, b)` gives for its range `[a, b]`, clipped to
+/// the image it gives with it; `None` for the entire form, a constant, or a
+/// range the line refuses.
+fn by_line<F: Form>(x: &F, line: impl FnOnce(f64, f64) -> Option<Line>) -> Option<F> {
     if x.is_entire() || x.is_point() {
         return None;
     }
     let (a, b) = x.lo_hi();
-    let (alpha, zeta, delta) = line(a, b)?;
-    Some(F::affine_approx(x, alpha, zeta, delta, x.dec()))
+    let ((alpha, zeta, delta), image) = line(a, b)?;
+    let y = F::affine_approx(x, alpha, zeta, delta, x.dec());
+    Some(match image {
+        Some((lo, hi)) => y.clip_to(lo, hi),
+        None => y,
+    })
 }
 
 /// `sin(x)` (`cos = false`) or `cos(x)` when `x`'s range has radius at most
 /// [`SMALL_SINUSOID`] (the module docs); `None` otherwise, and for the entire form or a
 /// constant (the caller's own cases).
 pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
-    if x.is_entire() || x.is_point() {
-        return None;
-    }
-    let (a, b) = x.lo_hi();
-    let ((alpha, zeta, delta), image) = sinusoid_line(a, b, cos)?;
-    let y = F::affine_approx(x, alpha, zeta, delta, x.dec());
-    Some(match image {
-        Some((lo, hi)) => y.clip_to(lo, hi),
-        None => y,
-    })
+    by_line(x, |a, b| sinusoid_line(a, b, cos))
 }
 
 /// `(alpha, zeta, delta)` with `|f(t) - alpha t - zeta| <= delta` for every `t`
@@ -284,8 +284,7 @@ pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
 /// cubic term), which the line's bounds keep (about `|f(m)| r^2 / 2` more);
 /// elsewhere an extremum `+-1` may lie inside, and the image runs from the
 /// lower (upper) end's value to it.
-#[allow(clippy::type_complexity)]
-fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<((f64, f64, f64), Option<(f64, f64)>)> {
+fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<Line> {
     let m = 0.5 * a + 0.5 * b;
     let r = sub_up(b, m).max(sub_up(m, a));
     if r > SMALL_SINUSOID || r.is_nan() || !m.is_finite() {
