@@ -53,13 +53,28 @@ pub fn box_cells<const D: usize>(lo: &[f64; D], hi: &[f64; D]) -> Option<[(i64, 
 }
 
 /// Every cell corner of the product of per-axis ranges, in lexicographic order.
+#[inline]
 pub fn for_each_cell<const D: usize>(cells: &[(i64, i64); D], mut f: impl FnMut(&[i64; D])) {
+    for_each_cell_until(cells, |i| {
+        f(i);
+        false
+    });
+}
+
+/// The cells as [`for_each_cell`] visits them, until `f` returns `true`
+/// (the enclosure it accumulates can no longer grow).
+pub fn for_each_cell_until<const D: usize>(
+    cells: &[(i64, i64); D],
+    mut f: impl FnMut(&[i64; D]) -> bool,
+) {
     let mut i = [0i64; D];
     for k in 0..D {
         i[k] = cells[k].0;
     }
     loop {
-        f(&i);
+        if f(&i) {
+            return;
+        }
         let mut k = 0;
         loop {
             if k == D {
@@ -108,6 +123,12 @@ mod tests {
         let mut n = 0;
         for_each_cell(&[(0, 1), (-1, 1), (5, 5)], |_| n += 1);
         assert_eq!(n, 6);
+        let mut seen = 0;
+        for_each_cell_until(&[(0, 1), (-1, 1), (5, 5)], |_| {
+            seen += 1;
+            seen == 4
+        });
+        assert_eq!(seen, 4);
         assert!(box_cells(&[0.0, 0.0], &[100.0, 0.5]).is_none());
     }
 }

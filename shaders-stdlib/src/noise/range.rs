@@ -26,8 +26,8 @@
 
 use affine_core::{Decoration, Interval};
 
-use super::bound::{INV_BOUND, RAW_GRAD_BOUND};
-use super::cell::{box_cells, for_each_cell, local};
+use super::bound::{INV_BOUND, RAW_BOUND, RAW_GRAD_BOUND};
+use super::cell::{box_cells, for_each_cell, for_each_cell_until, local};
 use super::cellnoise::{cell_value, CELL_MAX};
 use super::perlin::{raw_grad_in_cell, raw_hess_in_cell, raw_in_cell, Lattice};
 use super::rig::R;
@@ -101,20 +101,26 @@ pub fn enclose_grad_cell<const D: usize>(w: &[[usize; 2]; D], t: &[R; D]) -> [R;
 }
 
 /// Rigorous enclosures of the raw noise over the box `[lo, hi]` (per axis):
-/// the hull over the touched cells, or `None` when there are too many.
+/// the hull over the touched cells, or `None` when there are too many. Once
+/// the hull covers the proved range `[-RAW_BOUND, RAW_BOUND]` the remaining
+/// cells cannot narrow anything and that range is returned (on wide boxes the
+/// natural extension of one whole cell alone usually covers it).
 pub fn raw_box<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> Option<R> {
     let cells = box_cells(lo, hi)?;
+    let bound = RAW_BOUND[D - 1];
     let mut acc: Option<R> = None;
-    for_each_cell(&cells, |i| {
+    for_each_cell_until(&cells, |i| {
         let w = lattice.cell(i);
         let mut t = [R::point(0.0); D];
         for k in 0..D {
             t[k] = local(lo[k], hi[k], i[k]);
         }
         let e = enclose_cell(&w, &t);
-        acc = Some(acc.map_or(e, |a| a.hull(e)));
+        let a = acc.map_or(e, |a| a.hull(e));
+        acc = Some(a);
+        a.lo <= -bound && a.hi >= bound
     });
-    acc
+    acc.map(|a| a.meet(R::new(-bound, bound)))
 }
 
 /// Rigorous enclosures of the raw-noise gradient over the box, hulled over the
@@ -134,7 +140,9 @@ pub fn raw_grad_box<const D: usize>(
         return [R::new(-g, g); D];
     };
     let mut acc: Option<[R; D]> = None;
-    for_each_cell(&cells, |i| {
+    // As in `raw_box`: once every component's hull covers the global bound
+    // the remaining cells change nothing.
+    for_each_cell_until(&cells, |i| {
         let w = lattice.cell(i);
         let mut t = [R::point(0.0); D];
         for k in 0..D {
@@ -145,7 +153,7 @@ pub fn raw_grad_box<const D: usize>(
         } else {
             raw_grad_in_cell::<R, D>(&w, &t).1
         };
-        acc = Some(match acc {
+        let a = match acc {
             None => j,
             Some(mut a) => {
                 for k in 0..D {
@@ -153,7 +161,9 @@ pub fn raw_grad_box<const D: usize>(
                 }
                 a
             }
-        });
+        };
+        acc = Some(a);
+        a.iter().all(|x| x.lo <= -g && x.hi >= g)
     });
     let mut out = acc.unwrap_or([R::new(-g, g); D]);
     // Intersect with the global bound (both are sound).
@@ -227,5 +237,45 @@ impl NoiseGradient for Interval {
             out[k] = to_interval(g[k].scale(INV_BOUND[D - 1]), dec);
         }
         (v, out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use test_rng::{Random, XorShift64};
+
+    /// Every cell's enclosure hulled, with no early exit, inside the bound.
+    fn full_hull<const D: usize>(lo: &[f64; D], hi: &[f64; D], lattice: &Lattice<D>) -> R {
+        let cells = box_cells(lo, hi).expect("few cells");
+        let mut acc: Option<R> = None;
+        for_each_cell(&cells, |i| {
+            let t: [R; D] = core::array::from_fn(|k| local(lo[k], hi[k], i[k]));
+            let e = enclose_cell(&lattice.cell(i), &t);
+            acc = Some(acc.map_or(e, |a| a.hull(e)));
+        });
+        let b = RAW_BOUND[D - 1];
+        acc.expect("one cell at least").meet(R::new(-b, b))
+    }
+
+    /// The early exit returns what the hull of every cell would, from narrow
+    /// boxes (one cell) to boxes of up to four cells per axis.
+    #[test]
+    fn stopping_at_the_bound_changes_no_box() {
+        let mut rng = XorShift64::new(0x5eed_0b0c);
+        let lattice = Lattice::<3>::shifted([3, 1, 4]);
+        let mut stopped = 0;
+        for n in 0..600 {
+            let side = [0.01, 0.3, 1.2, 2.7][n % 4];
+            let lo: [f64; 3] = core::array::from_fn(|_| rng.range(-20.0, 20.0));
+            let hi: [f64; 3] = core::array::from_fn(|k| lo[k] + side * rng.range(0.5, 1.0));
+            let got = raw_box(&lo, &hi, &lattice).expect("few cells");
+            let want = full_hull(&lo, &hi, &lattice);
+            assert_eq!((got.lo, got.hi), (want.lo, want.hi), "box {lo:?} {hi:?}");
+            let b = RAW_BOUND[2];
+            stopped += usize::from(got.lo == -b && got.hi == b);
+        }
+        // The wide boxes do reach the bound (the exit is exercised).
+        assert!(stopped > 100, "{stopped}");
     }
 }
