@@ -41,6 +41,7 @@ mod refine;
 pub mod rng;
 mod run;
 pub mod shard;
+mod spread;
 mod texel;
 
 use std::fmt;
@@ -52,6 +53,7 @@ use serde::Serialize;
 use shaders_stdlib::DynShader;
 
 use crate::Scene;
+use spread::LazySpread;
 pub use texel::{affine_texel, interval_texel, raa_texel, restrict, InputSymbol, Texel};
 
 /// How a texel is evaluated.
@@ -85,8 +87,9 @@ pub enum Method {
     /// octaves of turbulence they are often the narrower), then `affine` where
     /// some channel is still at least the threshold (or 5 times it) wide and the
     /// sparse form may get it under that (its part along the inputs is not
-    /// already at the limit); per channel the intersection of the guaranteed
-    /// results. The default.
+    /// already at the limit, and the `f64` values at a 3 x 3 grid over the
+    /// cell do not already spread over it: [`spread`]); per channel the
+    /// intersection of the guaranteed results. The default.
     ///
     /// Shaders whose derivatives are divided differences (`Deriv`, the default
     /// of `calculatenormal`, `Du`, ...) go to `affine` directly (then `interval`
@@ -585,6 +588,21 @@ impl Ctx<'_> {
     /// The region `a x b` (a cell or a part of one, with the bake's derivative
     /// step) on a guaranteed method, with the evaluations it took.
     pub(crate) fn region_counted(&self, a: [f64; 2], b: [f64; 2]) -> (Texel, Evals) {
+        self.staged(a, b, None)
+    }
+
+    /// [`Ctx::region_counted`]; with a `gate` (the region's sampled spread, for
+    /// whole cells) a cascade skips its sparse stage where the spread shows that
+    /// stage cannot bring any bounded channel under a limit it misses
+    /// ([`spread`]): there the `raa` and interval stages' sound result is kept
+    /// (measured at 256^2: mean bound width granite +3 %, blue marble +0.5 %).
+    /// Parts of a refined cell take no gate: a part that cannot pass on its own
+    /// still narrows the cell's hull. Divided-difference shaders take none
+    /// either: there `raa` and intervals are far looser than the sparse form
+    /// (bump's mean bound width 0.107 -> 0.284 with `raa` on its gated cells,
+    /// 6.6 with intervals), and the bounds' tightness comes first.
+    fn staged(&self, a: [f64; 2], b: [f64; 2], gate: Option<&mut LazySpread>) -> (Texel, Evals) {
+        let thr = self.cascade_threshold;
         match self.method {
             Method::Cascade if self.cascade_sparse_only => {
                 let sparse = Evals {
@@ -602,9 +620,22 @@ impl Ctx<'_> {
                 } else {
                     (fast, Evals::cell(self.method, false))
                 };
-                let worth =
-                    (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, self.cascade_threshold));
-                if !worth {
+                let mut worth = [thr, 5.0 * thr]
+                    .map(|limit| [0, 1, 2].map(|c| second_stage_may_pass(&ci[c], &fast, c, limit)));
+                // An unbounded channel always gets the sparse stage (a bound at
+                // all is worth it); a bounded one only where it may pass.
+                if let Some(g) = gate {
+                    if worth.iter().flatten().any(|&w| w) {
+                        let s = g.get(self);
+                        for (l, limit) in [thr, 5.0 * thr].into_iter().enumerate() {
+                            for (c, w) in worth[l].iter_mut().enumerate() {
+                                let bounded = (fast.hi[c] - fast.lo[c]).is_finite();
+                                *w = *w && (s.below(c, limit) || !bounded);
+                            }
+                        }
+                    }
+                }
+                if !worth.iter().flatten().any(|&w| w) {
                     return (fast, evals);
                 }
                 evals.total += 1;
@@ -628,8 +659,9 @@ impl Ctx<'_> {
             return (self.cell(i, j), Evals::cell(self.method, false));
         }
         let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
-        let (t, e) = self.region_counted(a, b);
-        refine::refined(self, a, b, t, e)
+        let mut spread = LazySpread::new(a, b);
+        let (t, e) = self.staged(a, b, Some(&mut spread));
+        refine::refined(self, a, b, t, e, &mut spread)
     }
 
     /// Cell `(i, j)` on the flat method.
@@ -665,26 +697,25 @@ impl Ctx<'_> {
 }
 
 /// Whether the cascade's second stage (the sparse form) may bring channel `c`
-/// of a cell under one of the limits `thr` and `5 thr` (the `within_1` and
-/// `within_5` limits for the default threshold) that its first stage misses.
+/// of a cell under `limit` (one of the bake's two, the threshold and 5 times
+/// it: the `within_1` and `within_5` limits for the default threshold) that its
+/// first stage misses.
 ///
 /// The sparse form's gain is in the error term only: its coefficients along the
 /// inputs are those of the same approximations (up to their slightly different
 /// ranges), so a channel whose part along the inputs, `width - 2 err`, is
-/// already at a limit cannot get under it. Measured at 128^2 on bump,
+/// already at the limit cannot get under it. Measured at 128^2 on bump,
 /// bluemarble, wood and eroded: `within_1` and `within_5` as with the second
 /// stage on every failing cell, at 10 to 60 % of its second-stage evaluations.
 /// A margin of 10 % covers the difference of the coefficients.
-fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, thr: f64) -> bool {
+fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, limit: f64) -> bool {
     let w = fast.hi[c] - fast.lo[c];
     if x.is_entire() || !w.is_finite() {
         // Unbounded here says nothing of the sparse form: try it.
         return true;
     }
     let along_inputs = w - 2.0 * x.err();
-    [thr, 5.0 * thr].into_iter().any(|limit| {
-        (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
-    })
+    (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
 }
 
 /// Whether the interval stage may narrow channel `c` of a `raa` texel: only
