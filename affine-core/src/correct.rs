@@ -92,6 +92,13 @@ pub fn cos(x: f64) -> f64 {
     core_math::cos(x)
 }
 
+/// Sine and cosine of one argument, each correctly rounded (one argument
+/// reduction for both: about the cost of one of them).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    core_math::sincos(x)
+}
+
 /// Tangent (radians).
 #[inline]
 pub fn tan(x: f64) -> f64 {
@@ -149,5 +156,30 @@ mod tests {
         assert_eq!(sin(0.0), 0.0);
         assert_eq!(cos(0.0), 1.0);
         assert!(sin(f64::INFINITY).is_nan() && tan(f64::NAN).is_nan());
+    }
+
+    /// The joint sine and cosine are the separate ones, bit for bit (both are
+    /// correctly rounded), on small, large and special arguments.
+    #[test]
+    fn sin_cos_is_sin_and_cos() {
+        let mut x = 1.0e-300f64;
+        let mut n = 0;
+        while x < 1.0e300 {
+            for y in [x, -x, x * 1.0000001, 0.5 * x + 0.7] {
+                let (s, c) = sin_cos(y);
+                assert_eq!(
+                    (s.to_bits(), c.to_bits()),
+                    (sin(y).to_bits(), cos(y).to_bits()),
+                    "{y}"
+                );
+                n += 1;
+            }
+            x *= 1.37;
+        }
+        assert!(n > 4000);
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
     }
 }

@@ -290,10 +290,8 @@ fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<Line> {
     if r > SMALL_SINUSOID || r.is_nan() || !m.is_finite() {
         return None;
     }
-    let (s, c) = (
-        Iv::new(widen(correct::sin(m))),
-        Iv::new(widen(correct::cos(m))),
-    );
+    let (s, c) = correct::sin_cos(m);
+    let (s, c) = (Iv::new(widen(s)), Iv::new(widen(c)));
     let (f, d1) = if cos { (c, s.neg()) } else { (s, c) };
     let slope = d1.lo.abs().max(d1.hi.abs());
     let drift = add_up(mul_up(slope, r), mul_up(0.5, mul_up(r, r)));
