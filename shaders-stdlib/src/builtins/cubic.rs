@@ -7,7 +7,10 @@
 //! product adds `rad(a) rad(t)` per step), so the result can be several times
 //! wider than `p`'s variation. Treating `p` as one univariate function instead:
 //!
-//! - **Range** ([`cubic_range`]): `[l, h]` is cut into [`PIECES`] equal parts; on
+//! - **Range** ([`cubic_range`]): `[l, h]` cut at the roots of `p'` into parts on
+//!   which `p` is monotone (checked on an exact-range form of `p'`): the range is
+//!   the hull of the parts' ends' values and of a tiny centered form around each
+//!   root, exact but for rounding. Where a check fails, `[l, h]` is cut into [`PIECES`] equal parts; on
 //!   each part `X` with midpoint `m` the mean value theorem gives
 //!   `p(X) in p(m) + p'(X) (X - m)` (the *centered form*, every operation in
 //!   outward-rounded interval arithmetic), and the range is the hull of the parts.
@@ -38,6 +41,85 @@ fn slope(c: &[Interval; 4], x: Interval) -> Interval {
     (c[0].mul_f32(3.0) * x + c[1].mul_f32(2.0)) * x + c[2]
 }
 
+/// `p'` over `x`, exact but for rounding where `c3 != 0`: in the vertex form
+/// `A (t + v)^2 + (C - A v^2)` with `A = 3 c3`, `v = 2 c2 / (2 A)`, `C = c1`,
+/// where `t` occurs once (Horner's form, [`slope`], holds it twice). Where
+/// `A`'s enclosure holds 0, Horner's (exact for a line).
+fn slope_range(c: &[Interval; 4], x: Interval) -> Interval {
+    let a = c[0].mul_f32(3.0);
+    if a.contains(0.0) {
+        return slope(c, x);
+    }
+    let v = c[1].mul_f32(2.0) / a.mul_f32(2.0);
+    a * (x + v).sqr() + (c[2] - a * v.sqr())
+}
+
+/// The range of `p` from its monotone parts, or `None` where that fails.
+///
+/// `[l, h]` is cut at the float roots of `p'` in or near it (at most two);
+/// each root `s` gets the part `S = [s - e, s + e]` (`e = 10^-6 (h - l)`,
+/// clipped to `[l, h]`, merged with the other root's where they overlap), on
+/// which the centered form `p(m) + p'(S) (S - m)` is within about `|p''| e^2`
+/// of the range; every part between them is monotone when [`slope_range`]
+/// keeps one sign there (checked, as the float roots are only approximate),
+/// and then its ends' values span its range. The usual case on a texel's part of a
+/// segment, and (but for rounding) exact, where the equal parts of the
+/// centered form leave `|p''| (w / PIECES)^2`.
+fn by_monotone_parts(c: &[Interval; 4], l: f64, h: f64) -> Option<Interval> {
+    let e = 1e-6 * (h - l);
+    // The roots of A t^2 + B t + C (float coefficients: they only place cuts).
+    let (qa, qb, qc) = (3.0 * c[0].mid(), 2.0 * c[1].mid(), c[2].mid());
+    let mut roots = [f64::NAN; 2];
+    if qa != 0.0 {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            // The stable pair: q = -(B + sign(B) sqrt(disc)) / 2, roots q / A, C / q.
+            let q = -0.5 * (qb + disc.sqrt().copysign(qb));
+            roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
+        }
+    } else if qb != 0.0 {
+        roots[0] = -qc / qb;
+    }
+    // The critical parts `[s - e, s + e]` of the roots near `[l, h]`, clipped
+    // to it, in order, overlapping ones merged.
+    roots.sort_by(f64::total_cmp);
+    let mut critical: [(f64, f64); 2] = [(0.0, 0.0); 2];
+    let mut n = 0;
+    for s in roots {
+        if !(s.is_finite() && s > l - e && s < h + e) {
+            continue;
+        }
+        let (a, b) = ((s - e).max(l), (s + e).min(h));
+        if n > 0 && a <= critical[n - 1].1 {
+            critical[n - 1].1 = b;
+        } else {
+            critical[n] = (a, b);
+            n += 1;
+        }
+    }
+    let value = |t: f64| horner(c, Interval::point(t));
+    let monotone = |a: f64, b: f64| {
+        let d = slope_range(c, Interval::new(a, b));
+        (d.lo() >= 0.0 || d.hi() <= 0.0).then(|| value(a).hull(value(b)))
+    };
+    let mut out = value(l);
+    let mut a = l;
+    for &(s0, s1) in &critical[..n] {
+        if s0 > a {
+            out = out.hull(monotone(a, s0)?);
+        }
+        let part = Interval::new(s0, s1);
+        let m = 0.5 * s0 + 0.5 * s1;
+        let centered = value(m) + slope_range(c, part) * (part - Interval::point(m));
+        out = out.hull(centered);
+        a = s1;
+    }
+    if h > a {
+        out = out.hull(monotone(a, h)?);
+    }
+    Some(out)
+}
+
 /// An enclosure of `{ p(t) : t in [l, h] }` for `p(t) = c[0] t^3 + c[1] t^2 +
 /// c[2] t + c[3]` (the centered form on [`PIECES`] parts; see the module docs).
 /// `l <= h`, both finite; otherwise the entire line.
@@ -47,6 +129,9 @@ pub fn cubic_range(c: &[Interval; 4], l: f64, h: f64) -> Interval {
     }
     if l == h {
         return horner(c, Interval::point(l));
+    }
+    if let Some(r) = by_monotone_parts(c, l, h) {
+        return r;
     }
     let mut out: Option<Interval> = None;
     let mut a = l;
@@ -133,6 +218,7 @@ mod tests {
 
     #[test]
     fn the_range_encloses_dense_samples_and_is_tight() {
+        let mut monotone = 0;
         for c in CUBICS {
             for (l, h) in [(0.0, 1.0), (0.2, 0.35), (0.5, 0.5), (-1.0, 2.0), (0.9, 1.0)] {
                 let r = cubic_range(&coeffs(c), l, h);
@@ -147,13 +233,39 @@ mod tests {
                     lo = lo.min(v);
                     hi = hi.max(v);
                 }
-                // Within a few percent of the true variation (plus rounding).
+                // The true variation but for rounding and the samples' gaps
+                // on the monotone parts; within a few per cent on the equal
+                // parts (here only the double root of [4, -6, 3, 0] at 1/2).
                 let extra = r.width() - (hi - lo);
+                let exact = l < h && by_monotone_parts(&coeffs(c), l, h).is_some();
+                monotone += usize::from(exact);
+                let allowed = if exact {
+                    1e-6 * (hi - lo) + 1e-12 + 1e-6 * (h - l).powi(2)
+                } else {
+                    0.02 * (hi - lo) + 1e-12 + 0.02 * (h - l).powi(2)
+                };
                 assert!(
-                    extra <= 0.02 * (hi - lo) + 1e-12 + 0.02 * (h - l).powi(2),
+                    extra <= allowed,
                     "{c:?} on [{l}, {h}]: {r:?} against [{lo}, {hi}]"
                 );
             }
+        }
+        assert!(monotone >= 18, "{monotone} of 20 ranges");
+    }
+
+    #[test]
+    fn a_monotone_part_gets_the_ends_values() {
+        // p' = 3 t^2 - 3 t + 0.5 > 0 below 0.211 and above 0.789; its Horner
+        // enclosure keeps the sign on these parts.
+        let c = CUBICS[0];
+        for (l, h) in [(0.0, 0.1), (0.05, 0.06), (0.9, 1.0)] {
+            let r = cubic_range(&coeffs(c), l, h);
+            let (a, b) = (p(c, l).min(p(c, h)), p(c, l).max(p(c, h)));
+            assert!(r.lo() <= a && r.hi() >= b, "{r:?}");
+            assert!(
+                r.lo() >= a - 1e-15 && r.hi() <= b + 1e-15,
+                "{r:?} vs [{a}, {b}]"
+            );
         }
     }
 
