@@ -84,6 +84,25 @@ pub trait Scalar:
     /// affine centre (the mean over the noise symbols). Not a bound.
     fn center(&self) -> f64;
 
+    /// `self + o` by reference: carriers that are not `Copy` (the sparse form,
+    /// the derivative carriers over it) compute it without copying either
+    /// operand; the default copies both into the operator.
+    fn add_ref(&self, o: &Self) -> Self {
+        self.clone() + o.clone()
+    }
+    /// `self - o` by reference (as [`Scalar::add_ref`]).
+    fn sub_ref(&self, o: &Self) -> Self {
+        self.clone() - o.clone()
+    }
+    /// `self * o` by reference (as [`Scalar::add_ref`]).
+    fn mul_ref(&self, o: &Self) -> Self {
+        self.clone() * o.clone()
+    }
+    /// `self / o` by reference (as [`Scalar::add_ref`]).
+    fn div_ref(&self, o: &Self) -> Self {
+        self.clone() / o.clone()
+    }
+
     /// `self + c` for a uniform constant.
     fn add_f32(&self, c: f32) -> Self {
         self.clone() + Self::cst(c)

@@ -94,7 +94,7 @@ impl<S: Scalar> Vec3<S> {
     /// generically).
     #[inline]
     pub fn scale(&self, s: &S) -> Self {
-        self.map(|c| c.clone() * s.clone())
+        self.map(|c| c.mul_ref(s))
     }
 
     /// `self * c` for a uniform constant.
@@ -113,25 +113,28 @@ impl<S: Scalar> Vec3<S> {
     #[inline]
     pub fn mul_elem(&self, o: &Self) -> Self {
         Vec3 {
-            x: self.x.clone() * o.x.clone(),
-            y: self.y.clone() * o.y.clone(),
-            z: self.z.clone() * o.z.clone(),
+            x: self.x.mul_ref(&o.x),
+            y: self.y.mul_ref(&o.y),
+            z: self.z.mul_ref(&o.z),
         }
     }
 
     /// The dot product `x1 x2 + y1 y2 + z1 z2` (RenderMan's `.`).
     #[inline]
     pub fn dot(&self, o: &Self) -> S {
-        self.x.clone() * o.x.clone() + self.y.clone() * o.y.clone() + self.z.clone() * o.z.clone()
+        self.x
+            .mul_ref(&o.x)
+            .add_ref(&self.y.mul_ref(&o.y))
+            .add_ref(&self.z.mul_ref(&o.z))
     }
 
     /// The cross product (RenderMan's `^`), right-handed: `x × y = z`.
     #[inline]
     pub fn cross(&self, o: &Self) -> Self {
         Vec3 {
-            x: self.y.clone() * o.z.clone() - self.z.clone() * o.y.clone(),
-            y: self.z.clone() * o.x.clone() - self.x.clone() * o.z.clone(),
-            z: self.x.clone() * o.y.clone() - self.y.clone() * o.x.clone(),
+            x: self.y.mul_ref(&o.z).sub_ref(&self.z.mul_ref(&o.y)),
+            y: self.z.mul_ref(&o.x).sub_ref(&self.x.mul_ref(&o.z)),
+            z: self.x.mul_ref(&o.y).sub_ref(&self.y.mul_ref(&o.x)),
         }
     }
 

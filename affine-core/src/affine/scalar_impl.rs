@@ -15,8 +15,12 @@ use super::Affine;
 /// [`Raa`](crate::Raa).
 macro_rules! scalar_via_form {
     ($t:ident, correlated: $c:expr) => {
+        $crate::affine::scalar_impl::scalar_via_form!($t, correlated: $c, by_ref: {});
+    };
+    ($t:ident, correlated: $c:expr, by_ref: { $($by_ref:item)* }) => {
         impl $crate::Scalar for $t {
             const CORRELATED: bool = $c;
+            $($by_ref)*
 
             /// The exact constant: the f64 value of `x`.
             #[inline]
@@ -194,7 +198,25 @@ macro_rules! scalar_via_form {
 }
 pub(crate) use scalar_via_form;
 
-scalar_via_form!(Affine, correlated: true);
+// The sparse form is not `Copy`: its operators by reference copy nothing.
+scalar_via_form!(Affine, correlated: true, by_ref: {
+    #[inline]
+    fn add_ref(&self, o: &Affine) -> Affine {
+        self + o
+    }
+    #[inline]
+    fn sub_ref(&self, o: &Affine) -> Affine {
+        self - o
+    }
+    #[inline]
+    fn mul_ref(&self, o: &Affine) -> Affine {
+        self * o
+    }
+    #[inline]
+    fn div_ref(&self, o: &Affine) -> Affine {
+        self / o
+    }
+});
 
 #[cfg(test)]
 mod tests {

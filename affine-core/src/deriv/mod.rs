@@ -98,14 +98,14 @@ impl<S: Scalar> Deriv<S> {
     #[inline]
     pub fn du(&self, du: &S) -> S {
         count(Op::Deriv);
-        (self.fu.clone() - self.f.clone()) / du.clone()
+        self.fu.sub_ref(&self.f).div_ref(du)
     }
 
     /// RenderMan's `Dv`: `(fv - f)/dv`.
     #[inline]
     pub fn dv(&self, dv: &S) -> S {
         count(Op::Deriv);
-        (self.fv.clone() - self.f.clone()) / dv.clone()
+        self.fv.sub_ref(&self.f).div_ref(dv)
     }
 }
 
@@ -122,7 +122,7 @@ impl<S: Scalar> Deriv<S> {
         let y = g(&self.f);
         let at = |xs: &S| {
             shift::shifted(&self.f, xs, &y, &g, |d, r| {
-                y.clone() + correction(&self.f, xs, &y, d, r)
+                y.add_ref(&correction(&self.f, xs, &y, d, r))
             })
         };
         let fu = at(&self.fu);
@@ -165,17 +165,58 @@ macro_rules! deriv_binop {
 deriv_binop!(Add, add, +);
 deriv_binop!(Sub, sub, -);
 
+impl<S: Scalar> Deriv<S> {
+    /// `self + o` by reference, per component.
+    #[inline]
+    fn add_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        Deriv {
+            f: self.f.add_ref(&o.f),
+            fu: self.fu.add_ref(&o.fu),
+            fv: self.fv.add_ref(&o.fv),
+        }
+    }
+
+    /// `self - o` by reference, per component.
+    #[inline]
+    fn sub_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        Deriv {
+            f: self.f.sub_ref(&o.f),
+            fu: self.fu.sub_ref(&o.fu),
+            fv: self.fv.sub_ref(&o.fv),
+        }
+    }
+
+    /// `self * o` by reference: the shifted components by difference identity
+    /// on correlated carriers (`deriv/shift.rs`).
+    #[inline]
+    fn mul_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        let y = self.f.mul_ref(&o.f);
+        let fu = shift::product(&self.f, &o.f, &self.fu, &o.fu, &y);
+        let fv = shift::product(&self.f, &o.f, &self.fv, &o.fv, &y);
+        Deriv { f: y, fu, fv }
+    }
+
+    /// `self / o` by reference (as [`Deriv::mul_by_ref`]).
+    #[inline]
+    fn div_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
+        count(Op::Deriv);
+        let y = self.f.div_ref(&o.f);
+        let fu = shift::quotient(&self.f, &o.f, &self.fu, &o.fu, &y);
+        let fv = shift::quotient(&self.f, &o.f, &self.fv, &o.fv, &y);
+        Deriv { f: y, fu, fv }
+    }
+}
+
 impl<S: Scalar> Mul for Deriv<S> {
     type Output = Deriv<S>;
     /// The product per component, the shifted ones by difference identity on
     /// correlated carriers (`deriv/shift.rs`).
     #[inline]
     fn mul(self, o: Deriv<S>) -> Deriv<S> {
-        count(Op::Deriv);
-        let y = self.f.clone() * o.f.clone();
-        let fu = shift::product(&self.f, &o.f, &self.fu, &o.fu, &y);
-        let fv = shift::product(&self.f, &o.f, &self.fv, &o.fv, &y);
-        Deriv { f: y, fu, fv }
+        self.mul_by_ref(&o)
     }
 }
 
@@ -185,11 +226,7 @@ impl<S: Scalar> Div for Deriv<S> {
     /// correlated carriers (`deriv/shift.rs`).
     #[inline]
     fn div(self, o: Deriv<S>) -> Deriv<S> {
-        count(Op::Deriv);
-        let y = self.f.clone() / o.f.clone();
-        let fu = shift::quotient(&self.f, &o.f, &self.fu, &o.fu, &y);
-        let fv = shift::quotient(&self.f, &o.f, &self.fv, &o.fv, &y);
-        Deriv { f: y, fu, fv }
+        self.div_by_ref(&o)
     }
 }
 
@@ -267,6 +304,23 @@ impl<S: Scalar> Scalar for Deriv<S> {
     const CORRELATED: bool = S::CORRELATED;
 
     #[inline]
+    fn add_ref(&self, o: &Self) -> Self {
+        self.add_by_ref(o)
+    }
+    #[inline]
+    fn sub_ref(&self, o: &Self) -> Self {
+        self.sub_by_ref(o)
+    }
+    #[inline]
+    fn mul_ref(&self, o: &Self) -> Self {
+        self.mul_by_ref(o)
+    }
+    #[inline]
+    fn div_ref(&self, o: &Self) -> Self {
+        self.div_by_ref(o)
+    }
+
+    #[inline]
     fn cst(x: f32) -> Self {
         Deriv::constant(S::cst(x))
     }
@@ -294,21 +348,19 @@ impl<S: Scalar> Scalar for Deriv<S> {
     /// `xs^2 = y + d (x + xs)`.
     #[inline]
     fn sqr(&self) -> Self {
-        self.lift(S::sqr, |x, xs, _, d, _| {
-            d.clone() * (x.clone() + xs.clone())
-        })
+        self.lift(S::sqr, |x, xs, _, d, _| d.mul_ref(&x.add_ref(xs)))
     }
 
     /// `1/xs = y - d y r`.
     #[inline]
     fn recip(&self) -> Self {
-        self.lift(S::recip, |_, _, y, d, r| -(d.clone() * y.clone() * r()))
+        self.lift(S::recip, |_, _, y, d, r| -(d.mul_ref(y).mul_ref(&r())))
     }
 
     /// `sqrt(xs) = y + d / (y + r)`.
     #[inline]
     fn sqrt(&self) -> Self {
-        self.lift(S::sqrt, |_, _, y, d, r| d.clone() / (y.clone() + r()))
+        self.lift(S::sqrt, |_, _, y, d, r| d.div_ref(&y.add_ref(&r())))
     }
 
     /// `1/sqrt(xs) = y - d (y r)^2 / (y + r)`.
@@ -316,21 +368,21 @@ impl<S: Scalar> Scalar for Deriv<S> {
     fn inversesqrt(&self) -> Self {
         self.lift(S::inversesqrt, |_, _, y, d, r| {
             let r = r();
-            -(d.clone() * (y.clone() * r.clone()).sqr() / (y.clone() + r))
+            -(d.mul_ref(&y.mul_ref(&r).sqr()).div_ref(&y.add_ref(&r)))
         })
     }
 
     /// `exp(xs) = y exp(d)`, written `y + y (exp(d) - 1)`.
     #[inline]
     fn exp(&self) -> Self {
-        self.lift(S::exp, |_, _, y, d, _| y.clone() * d.exp().sub_f32(1.0))
+        self.lift(S::exp, |_, _, y, d, _| y.mul_ref(&d.exp().sub_f32(1.0)))
     }
 
     /// `ln(xs) = y + ln(1 + d / x)`.
     #[inline]
     fn ln(&self) -> Self {
         self.lift(S::ln, |x, _, _, d, _| {
-            (d.clone() * x.recip()).add_f32(1.0).ln()
+            d.mul_ref(&x.recip()).add_f32(1.0).ln()
         })
     }
 
@@ -340,7 +392,8 @@ impl<S: Scalar> Scalar for Deriv<S> {
         let c = S::CORRELATED.then(|| self.f.cos());
         self.lift(S::sin, |_, _, y, d, _| {
             let c = c.clone().unwrap_or_else(|| self.f.cos());
-            y.clone() * d.cos().sub_f32(1.0) + c * d.sin()
+            y.mul_ref(&d.cos().sub_f32(1.0))
+                .add_ref(&c.mul_ref(&d.sin()))
         })
     }
 
@@ -350,7 +403,8 @@ impl<S: Scalar> Scalar for Deriv<S> {
         let s = S::CORRELATED.then(|| self.f.sin());
         self.lift(S::cos, |_, _, y, d, _| {
             let s = s.clone().unwrap_or_else(|| self.f.sin());
-            y.clone() * d.cos().sub_f32(1.0) - s * d.sin()
+            y.mul_ref(&d.cos().sub_f32(1.0))
+                .sub_ref(&s.mul_ref(&d.sin()))
         })
     }
 

@@ -44,8 +44,8 @@ use crate::{Interval, Scalar};
 /// unbounded).
 #[inline]
 pub(super) fn pick<S: Scalar>(y: &S, direct: S, identity: S) -> S {
-    let wd = (direct.clone() - y.clone()).bounds().width();
-    let wi = (identity.clone() - y.clone()).bounds().width();
+    let wd = direct.sub_ref(y).bounds().width();
+    let wi = identity.sub_ref(y).bounds().width();
     if wi < wd {
         identity
     } else {
@@ -88,7 +88,7 @@ pub(super) fn shifted<S: Scalar>(
     if !S::CORRELATED {
         return g(xs);
     }
-    let d = xs.clone() - x.clone();
+    let d = xs.sub_ref(x);
     let bd = d.bounds();
     if is_zero(&bd) {
         return y.clone();
@@ -117,8 +117,8 @@ pub(super) fn shifted2<S: Scalar>(
     if !S::CORRELATED {
         return g(a_s, b_s);
     }
-    let da = a_s.clone() - a.clone();
-    let db = b_s.clone() - b.clone();
+    let da = a_s.sub_ref(a);
+    let db = b_s.sub_ref(b);
     // Each difference's bounds once (a sparse form's radius is a sum over its terms).
     let (bda, bdb) = (da.bounds(), db.bounds());
     if is_zero(&bda) && is_zero(&bdb) {
@@ -152,7 +152,7 @@ fn same_constant<S: Scalar>(x: &S, xs: &S) -> bool {
 #[inline]
 pub(super) fn product<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
     if same_constant(b, b_s) || same_constant(a, a_s) {
-        return a_s.clone() * b_s.clone();
+        return a_s.mul_ref(b_s);
     }
     shifted2(
         a,
@@ -160,8 +160,8 @@ pub(super) fn product<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
         b,
         b_s,
         y,
-        |p, q| p.clone() * q.clone(),
-        |da, db| y.clone() + a.clone() * db.clone() + da.clone() * b_s.clone(),
+        |p, q| p.mul_ref(q),
+        |da, db| y.add_ref(&a.mul_ref(db)).add_ref(&da.mul_ref(b_s)),
     )
 }
 
@@ -171,7 +171,7 @@ pub(super) fn product<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
 #[inline]
 pub(super) fn quotient<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
     if same_constant(b, b_s) {
-        return a_s.clone() / b_s.clone();
+        return a_s.div_ref(b_s);
     }
     shifted2(
         a,
@@ -179,7 +179,7 @@ pub(super) fn quotient<S: Scalar>(a: &S, b: &S, a_s: &S, b_s: &S, y: &S) -> S {
         b,
         b_s,
         y,
-        |p, q| p.clone() / q.clone(),
-        |da, db| y.clone() + (da.clone() - y.clone() * db.clone()) / b_s.clone(),
+        |p, q| p.div_ref(q),
+        |da, db| y.add_ref(&da.sub_ref(&y.mul_ref(db)).div_ref(b_s)),
     )
 }

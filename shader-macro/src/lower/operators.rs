@@ -153,7 +153,14 @@ impl Emitter<'_> {
                 let a = self.convert(a, level, reads(l));
                 let b = self.convert(b, level, reads(r));
                 let (x, y) = (&a.tokens, &b.tokens);
-                quote!((#x.clone() #sym #y.clone()))
+                // By reference: no operand copied (the sparse form is not `Copy`).
+                let m = match op {
+                    BinOp::Add => quote!(add_ref),
+                    BinOp::Sub => quote!(sub_ref),
+                    BinOp::Mul => quote!(mul_ref),
+                    BinOp::Div => quote!(div_ref),
+                };
+                quote_spanned!(sp=> <#t as #rt::Scalar>::#m(&#x, &#y))
             }
             (false, false) => {
                 let a = self.expr_at(l, level);

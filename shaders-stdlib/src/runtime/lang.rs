@@ -42,23 +42,31 @@ macro_rules! value_impl {
         impl<T: Real> Value for $ty<T> {
             type S = T;
             fn add(&self, o: &Self) -> Self {
-                self.clone() + o.clone()
+                $ty::new(
+                    self.$a.add_ref(&o.$a),
+                    self.$b.add_ref(&o.$b),
+                    self.$c.add_ref(&o.$c),
+                )
             }
             fn sub(&self, o: &Self) -> Self {
-                self.clone() - o.clone()
+                $ty::new(
+                    self.$a.sub_ref(&o.$a),
+                    self.$b.sub_ref(&o.$b),
+                    self.$c.sub_ref(&o.$c),
+                )
             }
             fn mul(&self, o: &Self) -> Self {
                 $ty::new(
-                    self.$a.clone() * o.$a.clone(),
-                    self.$b.clone() * o.$b.clone(),
-                    self.$c.clone() * o.$c.clone(),
+                    self.$a.mul_ref(&o.$a),
+                    self.$b.mul_ref(&o.$b),
+                    self.$c.mul_ref(&o.$c),
                 )
             }
             fn div(&self, o: &Self) -> Self {
                 $ty::new(
-                    self.$a.clone() / o.$a.clone(),
-                    self.$b.clone() / o.$b.clone(),
-                    self.$c.clone() / o.$c.clone(),
+                    self.$a.div_ref(&o.$a),
+                    self.$b.div_ref(&o.$b),
+                    self.$c.div_ref(&o.$c),
                 )
             }
             fn neg(&self) -> Self {
@@ -71,11 +79,7 @@ macro_rules! value_impl {
                 $ty::mul_f32(self, k)
             }
             fn div_by(&self, k: &T) -> Self {
-                $ty::new(
-                    self.$a.clone() / k.clone(),
-                    self.$b.clone() / k.clone(),
-                    self.$c.clone() / k.clone(),
-                )
+                $ty::new(self.$a.div_ref(k), self.$b.div_ref(k), self.$c.div_ref(k))
             }
             fn div_f32(&self, k: f32) -> Self {
                 $ty::div_f32(self, k)
