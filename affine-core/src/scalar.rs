@@ -87,18 +87,22 @@ pub trait Scalar:
     /// `self + o` by reference: carriers that are not `Copy` (the sparse form,
     /// the derivative carriers over it) compute it without copying either
     /// operand; the default copies both into the operator.
+    #[inline]
     fn add_ref(&self, o: &Self) -> Self {
         self.clone() + o.clone()
     }
     /// `self - o` by reference (as [`Scalar::add_ref`]).
+    #[inline]
     fn sub_ref(&self, o: &Self) -> Self {
         self.clone() - o.clone()
     }
     /// `self * o` by reference (as [`Scalar::add_ref`]).
+    #[inline]
     fn mul_ref(&self, o: &Self) -> Self {
         self.clone() * o.clone()
     }
     /// `self / o` by reference (as [`Scalar::add_ref`]).
+    #[inline]
     fn div_ref(&self, o: &Self) -> Self {
         self.clone() / o.clone()
     }
