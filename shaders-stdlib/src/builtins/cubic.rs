@@ -253,6 +253,55 @@ mod tests {
         assert!(monotone >= 18, "{monotone} of 20 ranges");
     }
 
+    /// Random cubics over random ranges (roots of `p'` inside, at the ends,
+    /// double, none): the range holds every sampled value, and is within
+    /// rounding and the samples' gaps of the sampled span where the monotone
+    /// parts apply.
+    #[test]
+    fn random_cubics_are_enclosed() {
+        use test_rng::{Random, XorShift64};
+        let mut rng = XorShift64::new(0xc0b1c);
+        let mut exact = 0;
+        for n in 0..3000 {
+            let mut c: [f64; 4] = core::array::from_fn(|_| rng.range(-5.0, 5.0));
+            if n % 5 == 0 {
+                // A double root of p' at t0: p' = 3 c3 (t - t0)^2.
+                let t0 = rng.range(-1.0, 2.0);
+                c[1] = -3.0 * c[0] * t0;
+                c[2] = 3.0 * c[0] * t0 * t0;
+            }
+            let l = rng.range(-2.0, 2.0);
+            let h = l + [1e-9, 1e-4, 0.1, 1.0, 3.0][n % 5] * rng.range(0.0, 1.0);
+            let r = cubic_range(&coeffs(c), l, h);
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for k in 0..=400 {
+                let t = l + (h - l) * k as f64 / 400.0;
+                // The f64 Horner value is within a few ulps of p(t).
+                let v = p(c, t);
+                let slack = 1e-13 * (1.0 + v.abs());
+                assert!(
+                    r.lo() <= v + slack && r.hi() >= v - slack,
+                    "{c:?} on [{l}, {h}]: p({t}) = {v} outside {r:?}"
+                );
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+            if by_monotone_parts(&coeffs(c), l, h).is_some() {
+                exact += 1;
+                // Between samples 1/400 apart the span can miss |p''| (w/400)^2 / 8.
+                let scale = 1.0 + 27.0 * c.iter().map(|x| x.abs()).sum::<f64>();
+                let gap = 1e-5 * (h - l) * (h - l) * scale;
+                assert!(
+                    r.width() <= (hi - lo) + gap + 1e-12 * scale,
+                    "{c:?} on [{l}, {h}]: {r:?} against [{lo}, {hi}]"
+                );
+            }
+        }
+        assert!(exact > 2000, "{exact} of 3000 by monotone parts");
+    }
+
+    /// On a part where `p` is monotone the range is the ends' values, to
+    /// rounding (the parts' centered forms were a few per cent wider).
     #[test]
     fn a_monotone_part_gets_the_ends_values() {
         // p' = 3 t^2 - 3 t + 0.5 > 0 below 0.211 and above 0.789; its Horner
