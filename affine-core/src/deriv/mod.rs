@@ -150,44 +150,47 @@ impl<S: Scalar> Differential<S> for Deriv<S> {
     }
 }
 
+/// `Add` and `Sub` per component, by reference (`add_ref`, `sub_ref`), and the
+/// operators by value through them.
 macro_rules! deriv_binop {
-    ($tr:ident, $m:ident, $op:tt) => {
+    ($tr:ident, $m:ident, $by_ref:ident, $scalar_ref:ident, $doc:literal) => {
+        impl<S: Scalar> Deriv<S> {
+            #[doc = $doc]
+            #[inline]
+            fn $by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
+                count(Op::Deriv);
+                Deriv {
+                    f: self.f.$scalar_ref(&o.f),
+                    fu: self.fu.$scalar_ref(&o.fu),
+                    fv: self.fv.$scalar_ref(&o.fv),
+                }
+            }
+        }
         impl<S: Scalar> $tr for Deriv<S> {
             type Output = Deriv<S>;
             #[inline]
             fn $m(self, o: Deriv<S>) -> Deriv<S> {
-                count(Op::Deriv);
-                Deriv { f: self.f $op o.f, fu: self.fu $op o.fu, fv: self.fv $op o.fv }
+                self.$by_ref(&o)
             }
         }
     };
 }
-deriv_binop!(Add, add, +);
-deriv_binop!(Sub, sub, -);
+deriv_binop!(
+    Add,
+    add,
+    add_by_ref,
+    add_ref,
+    "`self + o` by reference, per component."
+);
+deriv_binop!(
+    Sub,
+    sub,
+    sub_by_ref,
+    sub_ref,
+    "`self - o` by reference, per component."
+);
 
 impl<S: Scalar> Deriv<S> {
-    /// `self + o` by reference, per component.
-    #[inline]
-    fn add_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
-        count(Op::Deriv);
-        Deriv {
-            f: self.f.add_ref(&o.f),
-            fu: self.fu.add_ref(&o.fu),
-            fv: self.fv.add_ref(&o.fv),
-        }
-    }
-
-    /// `self - o` by reference, per component.
-    #[inline]
-    fn sub_by_ref(&self, o: &Deriv<S>) -> Deriv<S> {
-        count(Op::Deriv);
-        Deriv {
-            f: self.f.sub_ref(&o.f),
-            fu: self.fu.sub_ref(&o.fu),
-            fv: self.fv.sub_ref(&o.fv),
-        }
-    }
-
     /// `self * o` by reference: the shifted components by difference identity
     /// on correlated carriers (`deriv/shift.rs`).
     #[inline]
