@@ -15,7 +15,7 @@
 use super::{Ctx, Texel};
 
 /// Point samples per side of the grid over a region.
-pub(crate) const SAMPLE_SIDE: u32 = 3;
+const SAMPLE_SIDE: u32 = 3;
 
 /// Per channel the lowest and highest sampled value of a region.
 #[derive(Clone, Copy, Debug)]
@@ -45,9 +45,11 @@ impl Spread {
         Spread { lo, hi }
     }
 
-    /// Whether an enclosure of channel `c` may be narrower than `limit`.
+    /// Whether an enclosure of channel `c` may be narrower than `limit` (a NaN
+    /// spread, from infinite samples, says nothing: it may).
     pub(crate) fn below(&self, c: usize, limit: f64) -> bool {
-        self.hi[c] - self.lo[c] < limit
+        let spread = self.hi[c] - self.lo[c];
+        spread < limit || spread.is_nan()
     }
 
     /// Whether some channel that `t` has at `limit` or wider (or `5 limit`)

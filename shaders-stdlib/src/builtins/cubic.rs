@@ -102,22 +102,23 @@ fn by_monotone_parts(c: &[Interval; 4], l: f64, h: f64) -> Option<Interval> {
         let d = slope_range(c, Interval::new(a, b));
         (d.lo() >= 0.0 || d.hi() <= 0.0).then(|| value(a).hull(value(b)))
     };
-    let mut out = value(l);
+    // Every part's enclosure, hulled (the parts cover [l, h] end to end).
+    let mut out: Option<Interval> = None;
+    let mut add = |x: Interval| out = Some(out.map_or(x, |o| o.hull(x)));
     let mut a = l;
     for &(s0, s1) in &critical[..n] {
         if s0 > a {
-            out = out.hull(monotone(a, s0)?);
+            add(monotone(a, s0)?);
         }
         let part = Interval::new(s0, s1);
         let m = 0.5 * s0 + 0.5 * s1;
-        let centered = value(m) + slope_range(c, part) * (part - Interval::point(m));
-        out = out.hull(centered);
+        add(value(m) + slope_range(c, part) * (part - Interval::point(m)));
         a = s1;
     }
     if h > a {
-        out = out.hull(monotone(a, h)?);
+        add(monotone(a, h)?);
     }
-    Some(out)
+    out
 }
 
 /// An enclosure of `{ p(t) : t in [l, h] }` for `p(t) = c[0] t^3 + c[1] t^2 +
