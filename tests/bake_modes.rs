@@ -102,7 +102,9 @@ fn the_mean_bound_holds_the_monte_carlo_mean() {
     let scene = Scene::default();
     for name in ["wood", "bluemarble", "bump", "screen"] {
         let shader = (find(name).unwrap().make)();
-        let n = 8u32;
+        // 16 x 16: at 8 x 8 blue marble's ranges, cut by its unit normal's cosine
+        // bound (analyze/unit.rs), are no wider than its mean bounds anywhere.
+        let n = 16u32;
         let b = bake(&scene, shader.as_ref(), &opts(n, Method::Affine));
         let mut tighter = 0;
         for j in 0..n {

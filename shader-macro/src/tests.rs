@@ -446,3 +446,26 @@ fn products_of_one_value_become_powers() {
         "{b}"
     );
 }
+
+#[test]
+fn lighting_of_unit_normals_lowers_to_the_unit_forms() {
+    let b = shade_body(quote! {
+        surface a(r: f32 = 0.2) {
+            let Nf = faceforward(normalize(N), I);
+            let V = -normalize(I);
+            let w = N * 0.5;
+            Ci = diffuse(Nf) + specular(Nf, V, r) + phong(Nf, V, 8.0)
+                + diffuse(w) + specular(w, V, r) + phong(Nf, I, 8.0)
+                + color(dot(Nf, V), dot(w, V), 0.0);
+        }
+    });
+    println!("{b}");
+    for f in ["diffuse_unit", "specular_unit", "phong_unit"] {
+        assert_eq!(count(&b, &format!("rt::{f}::")), 1, "{f}");
+    }
+    // `w` is not unit, nor phong's view `I`.
+    assert_eq!(count(&b, "rt::diffuse::"), 1);
+    assert_eq!(count(&b, "rt::specular::"), 1);
+    assert_eq!(count(&b, "rt::phong::"), 1);
+    assert_eq!(count(&b, "known_within"), 1);
+}

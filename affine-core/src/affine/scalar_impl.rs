@@ -169,6 +169,15 @@ macro_rules! scalar_via_form {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::nonsmooth::clamp(self, lo as f64, hi as f64)
             }
+            /// The form kept and its bounds met with `[lo, hi]` (mixed mode's
+            /// range beside the form): the caller's knowledge cuts the bounds
+            /// without losing a correlation, as `clamp`'s new form would.
+            fn known_within(&self, lo: f32, hi: f32) -> $t {
+                if $crate::affine::form::Form::is_entire(self) || lo.is_nan() || hi.is_nan() {
+                    return self.clamp(lo, hi);
+                }
+                $crate::affine::form::Form::clip_to(self.clone(), lo as f64, hi as f64)
+            }
             fn step(edge: &$t, x: &$t) -> $t {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::nonsmooth::step(edge, x)

@@ -1,12 +1,13 @@
 //! The analyses, one per file: [`check`] (names and types), [`uniformity`],
-//! [`derivatives`] (the derivative cone) and [`needs`]; [`builtins`] is the catalogue
-//! they share.
+//! [`derivatives`] (the derivative cone), [`needs`] and [`unit`] (vectors of length at
+//! most 1); [`builtins`] is the catalogue they share.
 
 pub mod builtins;
 pub mod check;
 pub mod derivatives;
 pub mod needs;
 pub mod uniformity;
+pub mod unit;
 
 use std::collections::HashMap;
 
@@ -23,6 +24,8 @@ pub struct Analyzed {
     pub cone: derivatives::Cone,
     /// The globals read / needed with derivatives.
     pub needs: needs::NeedSets,
+    /// The vectors known to have length at most 1.
+    pub unit: unit::UnitVars,
 }
 
 /// The outcome for one surface: analyzed, or failed (its errors are in the collector).
@@ -57,6 +60,7 @@ pub fn analyze(input: &Input, errors: &mut Errors) -> Vec<Outcome> {
         let uni = uniformity::analyze(&shader, &mut local);
         let cone = derivatives::analyze(&shader, &uni, &mut local);
         let needs = needs::analyze(&shader, &cone);
+        let unit = unit::analyze(&shader);
         if !local.is_empty() {
             errors.extend(local);
             out.push(Outcome::Failed(Box::new(shader)));
@@ -67,6 +71,7 @@ pub fn analyze(input: &Input, errors: &mut Errors) -> Vec<Outcome> {
             uni,
             cone,
             needs,
+            unit,
         })));
     }
     out

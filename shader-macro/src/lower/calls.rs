@@ -110,6 +110,11 @@ impl Emitter<'_> {
                     _ => quote_spanned!(sp=> <#t as #rt::Scalar>::mix(&#x, &#y, &#w)),
                 }
             }
+            // The cosine of two vectors of length at most 1 lies in [-1, 1] (analyze/unit.rs).
+            B::Dot if self.a.unit.is_unit(&args[0]) && self.a.unit.is_unit(&args[1]) => {
+                let d = self.path_call(&vec3, b.name(), args, level, sp);
+                quote_spanned!(sp=> <#t as #rt::Scalar>::known_within(&#d, -1.0, 1.0))
+            }
             B::Dot | B::Distance | B::Cross | B::Reflect | B::Length => {
                 self.path_call(&vec3, b.name(), args, level, sp)
             }
@@ -164,14 +169,23 @@ impl Emitter<'_> {
             }
             B::Ambient => quote_spanned!(sp=> #rt::ambient::<#t>(__lights)),
             B::Diffuse | B::Specular | B::Phong => {
+                // A normal of length at most 1 (analyze/unit.rs) bounds each cosine by
+                // 1: the `_unit` forms; phong's reflected view needs `V` unit too.
+                let unit = self.a.unit.is_unit(&args[0])
+                    && (b != B::Phong || self.a.unit.is_unit(&args[1]));
+                let name = if unit {
+                    format!("{}_unit", b.name())
+                } else {
+                    b.name().to_string()
+                };
+                let m = Ident::new(&name, sp);
                 let p = self.global(Global::P, level);
                 let n = self.expr_at(&args[0], level).tokens;
                 if b == B::Diffuse {
-                    return quote_spanned!(sp=> #rt::diffuse::<#t>(__lights, &#p, &#n));
+                    return quote_spanned!(sp=> #rt::#m::<#t>(__lights, &#p, &#n));
                 }
                 let v = self.expr_at(&args[1], level).tokens;
                 let k = self.expr(&args[2]).tokens;
-                let m = Ident::new(b.name(), sp);
                 quote_spanned!(sp=> #rt::#m::<#t>(__lights, &#p, &#n, &#v, #k))
             }
             B::Du | B::Dv => {

@@ -166,15 +166,38 @@ pub fn ambient<T: Real>(lights: &Lights) -> Color<T> {
 /// assert_eq!(diffuse(&lights, &p, &n(-1.0)).r.hi(), 0.0); // facing away: black
 /// ```
 pub fn diffuse<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
+    diffuse_of(lights, p, n, false)
+}
+
+/// [`diffuse`] for a normal of length at most 1 (the shader compiler's
+/// `analyze/unit.rs` proves it, e.g. of `faceforward(normalize(N), I)`): the
+/// same function, but range carriers bound each cosine by 1.
+pub fn diffuse_unit<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color<T> {
+    diffuse_of(lights, p, n, true)
+}
+
+fn diffuse_of<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, unit: bool) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
         let Some(dir) = l.direction_from(p) else {
             continue;
         };
-        let k = n.dot(&dir.normalize()).max(&T::cst(0.0));
+        let k = cosine(n, &dir.normalize(), unit).max(&T::cst(0.0));
         c += lift_c::<T>(&l.color).scale(&k);
     }
     c
+}
+
+/// `n . w` for `w` of length at most 1; with `unit` (`n` of length at most 1
+/// too) it lies in `[-1, 1]` (Cauchy-Schwarz), and range carriers drop what
+/// their enclosure has past that (`Scalar::known_within`; points keep theirs).
+fn cosine<T: Real>(n: &Vec3<T>, w: &Vec3<T>, unit: bool) -> T {
+    let d = n.dot(w);
+    if unit {
+        d.known_within(-1.0, 1.0)
+    } else {
+        d
+    }
 }
 
 /// `specular(N, V, roughness)`: RenderMan's Blinn model,
@@ -186,6 +209,31 @@ pub fn specular<T: Real>(
     v: &Vec3<T>,
     roughness: f32,
 ) -> Color<T> {
+    specular_of(lights, p, n, v, roughness, false)
+}
+
+/// [`specular`] for a normal of length at most 1 (as [`diffuse_unit`]): the
+/// same function; on ranges `N . H` is bounded by 1, so a normal of unknown
+/// direction gives at most `Cl` rather than `(N . H)^(1/roughness)` of a box
+/// reaching `sqrt 3`.
+pub fn specular_unit<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    roughness: f32,
+) -> Color<T> {
+    specular_of(lights, p, n, v, roughness, true)
+}
+
+fn specular_of<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    roughness: f32,
+    unit: bool,
+) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
         let Some(dir) = l.direction_from(p) else {
@@ -194,7 +242,7 @@ pub fn specular<T: Real>(
         let ln = dir.normalize();
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         let h = (ln + v.clone()).normalize();
-        let k = n.dot(&h).max(&T::cst(0.0)).powf(1.0 / roughness) * facing;
+        let k = cosine(n, &h, unit).max(&T::cst(0.0)).powf(1.0 / roughness) * facing;
         c += lift_c::<T>(&l.color).scale(&k);
     }
     c
@@ -209,6 +257,29 @@ pub fn phong<T: Real>(
     v: &Vec3<T>,
     size: f32,
 ) -> Color<T> {
+    phong_of(lights, p, n, v, size, false)
+}
+
+/// [`phong`] for `N` and `V` both of length at most 1 (as [`diffuse_unit`]),
+/// so that `R` is too: on ranges `R . L` is bounded by 1.
+pub fn phong_unit<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    size: f32,
+) -> Color<T> {
+    phong_of(lights, p, n, v, size, true)
+}
+
+fn phong_of<T: Real>(
+    lights: &Lights,
+    p: &Vec3<T>,
+    n: &Vec3<T>,
+    v: &Vec3<T>,
+    size: f32,
+    unit: bool,
+) -> Color<T> {
     let mut c = zero::<T>();
     let r = (-v.clone()).reflect(n);
     for l in &lights.lights {
@@ -217,7 +288,7 @@ pub fn phong<T: Real>(
         };
         let ln = dir.normalize();
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
-        let k = r.dot(&ln).max(&T::cst(0.0)).powf(size) * facing;
+        let k = cosine(&r, &ln, unit).max(&T::cst(0.0)).powf(size) * facing;
         c += lift_c::<T>(&l.color).scale(&k);
     }
     c

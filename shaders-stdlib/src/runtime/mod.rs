@@ -22,7 +22,10 @@ mod surface;
 pub use crate::builtins::transform::{SharedSpaces, Space, Spaces, Xform};
 pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
-pub use lights::{ambient, diffuse, phong, specular, Light, LightKind, Lights};
+pub use lights::{
+    ambient, diffuse, diffuse_unit, phong, phong_unit, specular, specular_unit, Light, LightKind,
+    Lights,
+};
 pub use shader::{DynShader, ShadeInput, Shaded, Shader};
 pub use sphere::Sphere;
 pub use surface::{add_lights, reads_lights, shade, shade_input, Plane, Surface};
