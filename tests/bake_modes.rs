@@ -196,6 +196,28 @@ fn hierarchical_agrees_with_flat_where_flat_is_within_the_threshold() {
     assert_eq!(hier.stats.sound, Some(1.0));
 }
 
+/// Eroded's `2 x 2` blocks hand no cell a value (its wide octaves' error part does
+/// not shrink with the block): after a few in a row, a tile stops trying them,
+/// so the hierarchy costs about its flat bake (it tried every one: 1.25x).
+#[test]
+fn futile_two_by_two_blocks_stop_being_tried() {
+    let hier = run(
+        "eroded",
+        &BakeOptions {
+            threshold: Some(0.01),
+            ..opts(64, Method::Affine)
+        },
+    );
+    let s = &hier.stats;
+    assert_eq!(s.sound, Some(1.0));
+    assert!(
+        (s.evaluations as f64) <= 1.03 * s.flat_evaluations as f64,
+        "{} evaluations against the flat bake's {}",
+        s.evaluations,
+        s.flat_evaluations
+    );
+}
+
 affine_shaders::shader! {
     /// Constant red for s < 0.5, a gradient in t beyond.
     pub surface half_flat() {

@@ -19,7 +19,10 @@
 //! where not even single cells are predicted to pass does the block go to
 //! them at once: eroded's 2 x 2 blocks, whose error part is that wide, passed
 //! nothing and cost an eighth of its flat bake's evaluations), and
-//! only the sub-blocks holding a cell that still needs a value are evaluated. Only the
+//! only the sub-blocks holding a cell that still needs a value are evaluated.
+//! Where a tile's `2 x 2` blocks keep handing nothing ([`FUTILE_PAIRS`] in a
+//! row: eroded's wide octaves, whose error part does not shrink with the
+//! block), its next ones go to single cells at once. Only the
 //! cost depends on the prediction, never a result: every stored texel passed
 //! its test or is the cell's own flat evaluation.
 
@@ -37,6 +40,7 @@ pub(crate) fn tile(ctx: &Ctx<'_>, tile: &Tile, e: f64) -> (Vec<Texel>, Evals) {
         tile: *tile,
         texels: vec![Texel::exact([0.0; 3]); (w * h) as usize],
         done: vec![false; (w * h) as usize],
+        futile_pairs: 0,
     };
     let mut evals = Evals::default();
     block(ctx, tile.i, tile.j, e, &mut out, &mut evals);
@@ -48,6 +52,10 @@ struct Tiled {
     tile: Tile,
     texels: Vec<Texel>,
     done: Vec<bool>,
+    /// How many `2 x 2` blocks in a row (in the tile's order) handed none of
+    /// their cells a value, or were skipped and none of their cells passes on
+    /// its own ([`FUTILE_PAIRS`]).
+    futile_pairs: u32,
 }
 
 impl Tiled {
@@ -171,6 +179,38 @@ fn leaf(ctx: &Ctx<'_>, i: u32, j: u32, out: &mut Tiled, evals: &mut Evals) {
     out.put(i, j, t);
 }
 
+/// After this many `2 x 2` blocks in a row that handed no cell a value, a
+/// tile's next `2 x 2` blocks go to single cells at once, until one of those
+/// cells passes on its own (its block might then have paid too, so the next
+/// one is tried). Measured at 512^2, threshold 0.01, evaluations before ->
+/// after (BENCHMARKS.md, "The hierarchy stops trying futile `2 x 2` blocks"):
+/// eroded 564731 -> 513134, blue marble 302451 -> 291969, screen 188942 ->
+/// 189100 (its strip edges, where the blocks fail, lie beside cells that
+/// pass); 8 in a row saved less on eroded and blue marble.
+const FUTILE_PAIRS: u32 = 4;
+
+/// The cells of `[i0, i1) x [j0, j1)` that have no value yet, each on its own;
+/// whether one of them passes the threshold `e` alone.
+fn leaves(
+    ctx: &Ctx<'_>,
+    i: [u32; 2],
+    j: [u32; 2],
+    e: f64,
+    out: &mut Tiled,
+    evals: &mut Evals,
+) -> bool {
+    let mut passes = false;
+    for jj in j[0]..j[1] {
+        for ii in i[0]..i[1] {
+            if !out.done(ii, jj) {
+                leaf(ctx, ii, jj, out, evals);
+                passes |= out.texels[out.index(ii, jj)].max_error() < e;
+            }
+        }
+    }
+    passes
+}
+
 /// The cells of the block `[i0, i1) x [j0, j1)` that have no value yet (see
 /// the module docs).
 fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals: &mut Evals) {
@@ -190,6 +230,7 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
     // whether a smaller block can help them.
     let mut lin_refine = 0.0f64;
     let mut refine = false;
+    let mut handed = false;
     for (k, t) in coarse.texels.iter().enumerate() {
         let (ii, jj) = (i[0] + k as u32 % bw, j[0] + k as u32 / bw);
         if out.done(ii, jj) {
@@ -198,12 +239,16 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
         let lin = coarse.lin[k];
         if t.max_error() < e {
             out.put(ii, jj, *t);
+            handed = true;
         } else if lin >= e || lin.is_nan() {
             leaf(ctx, ii, jj, out, evals);
         } else {
             refine = true;
             lin_refine = lin_refine.max(lin);
         }
+    }
+    if bw.max(j[1] - j[0]) == 2 {
+        out.futile_pairs = if handed { 0 } else { out.futile_pairs + 1 };
     }
     if coarse.texels.is_empty() {
         // (Validated away: no coarse carrier. Every cell on its own.)
@@ -234,7 +279,14 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
     for wj in cj.windows(2) {
         for wi in ci.windows(2) {
             let pending = (wj[0]..wj[1]).any(|jj| (wi[0]..wi[1]).any(|ii| !out.done(ii, jj)));
-            if pending {
+            if !pending {
+                continue;
+            }
+            let pair = (wi[1] - wi[0]).max(wj[1] - wj[0]) == 2;
+            if pair && out.futile_pairs >= FUTILE_PAIRS {
+                let passes = leaves(ctx, [wi[0], wi[1]], [wj[0], wj[1]], e, out, evals);
+                out.futile_pairs = if passes { 0 } else { out.futile_pairs + 1 };
+            } else {
                 block(ctx, [wi[0], wi[1]], [wj[0], wj[1]], e, out, evals);
             }
         }
