@@ -177,13 +177,18 @@ pub fn diffuse_unit<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color
 }
 
 fn diffuse_of<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, unit: bool) -> Color<T> {
+    over_lights(lights, p, |ln| cosine(n, ln, unit).max(&T::cst(0.0)))
+}
+
+/// `sum Cl * k(Ln)` over the non-ambient lights, `Ln = normalize(L)` the
+/// direction from `p` towards each.
+fn over_lights<T: Real>(lights: &Lights, p: &Vec3<T>, k: impl Fn(&Vec3<T>) -> T) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
         let Some(dir) = l.direction_from(p) else {
             continue;
         };
-        let k = cosine(n, &dir.normalize(), unit).max(&T::cst(0.0));
-        c += lift_c::<T>(&l.color).scale(&k);
+        c += lift_c::<T>(&l.color).scale(&k(&dir.normalize()));
     }
     c
 }
@@ -234,18 +239,11 @@ fn specular_of<T: Real>(
     roughness: f32,
     unit: bool,
 ) -> Color<T> {
-    let mut c = zero::<T>();
-    for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else {
-            continue;
-        };
-        let ln = dir.normalize();
-        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
-        let h = (ln + v.clone()).normalize();
-        let k = cosine(n, &h, unit).max(&T::cst(0.0)).powf(1.0 / roughness) * facing;
-        c += lift_c::<T>(&l.color).scale(&k);
-    }
-    c
+    over_lights(lights, p, |ln| {
+        let facing = T::step(&T::cst(0.0), &n.dot(ln));
+        let h = (ln.clone() + v.clone()).normalize();
+        cosine(n, &h, unit).max(&T::cst(0.0)).powf(1.0 / roughness) * facing
+    })
 }
 
 /// `phong(N, V, size)`: `sum Cl * [N.L > 0] * max(0, R . normalize(L))^size`,
@@ -280,16 +278,9 @@ fn phong_of<T: Real>(
     size: f32,
     unit: bool,
 ) -> Color<T> {
-    let mut c = zero::<T>();
     let r = (-v.clone()).reflect(n);
-    for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else {
-            continue;
-        };
-        let ln = dir.normalize();
-        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
-        let k = cosine(&r, &ln, unit).max(&T::cst(0.0)).powf(size) * facing;
-        c += lift_c::<T>(&l.color).scale(&k);
-    }
-    c
+    over_lights(lights, p, |ln| {
+        let facing = T::step(&T::cst(0.0), &n.dot(ln));
+        cosine(&r, ln, unit).max(&T::cst(0.0)).powf(size) * facing
+    })
 }
