@@ -252,11 +252,7 @@ fn block(ctx: &Ctx<'_>, i: [u32; 2], j: [u32; 2], e: f64, out: &mut Tiled, evals
     }
     if coarse.texels.is_empty() {
         // (Validated away: no coarse carrier. Every cell on its own.)
-        for jj in j[0]..j[1] {
-            for ii in i[0]..i[1] {
-                leaf(ctx, ii, jj, out, evals);
-            }
-        }
+        leaves(ctx, i, j, e, out, evals);
         return;
     }
     if !refine {
