@@ -16,6 +16,9 @@
 
 use std::process::ExitCode;
 
+#[path = "support/anatomy.rs"]
+mod anatomy;
+
 use affine_shaders::bake::floor::sampled_floor;
 use affine_shaders::paper::figures::{FLOOR_CELLS, FLOOR_GRID};
 use affine_shaders::prelude::*;
@@ -70,13 +73,6 @@ shader! {
     }
 }
 
-/// The value of `--flag`'s argument, or a one-line error.
-fn parse<T: std::str::FromStr>(flag: &str, value: Option<String>) -> Result<T, String> {
-    value
-        .and_then(|v| v.parse().ok())
-        .ok_or_else(|| format!("error: {flag} needs a value"))
-}
-
 /// The turbulence's enclosure width over its sampled variation, every 97th
 /// texel of `b` (a bake of stage 0) where the variation is not 0: the 10th,
 /// 50th and 90th percentiles.
@@ -112,9 +108,9 @@ fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--size" => size = parse("--size", args.next())?,
+            "--size" => size = anatomy::parse("--size", args.next())?,
             "--method" => {
-                let m: String = parse("--method", args.next())?;
+                let m: String = anatomy::parse("--method", args.next())?;
                 method = m.parse().map_err(|e| format!("error: {e}"))?;
             }
             _ => return Err(format!("error: unknown argument '{a}'")),
@@ -153,22 +149,7 @@ fn run() -> Result<(), String> {
         };
         let b = bake(&scene, &sh, &options);
         let f = sampled_floor(&scene, &sh, &b, FLOOR_CELLS, FLOOR_GRID);
-        let of = |ours: f64, floor: f64| {
-            if floor > 0.0 {
-                format!("{:.2}", ours / floor)
-            } else {
-                "-".to_string()
-            }
-        };
-        println!(
-            "| {name} | {:.1} / {:.1} | {:.1} / {:.1} | {} / {} |",
-            100.0 * f.ours_5,
-            100.0 * f.ours_1,
-            100.0 * f.floor_5,
-            100.0 * f.floor_1,
-            of(f.ours_5, f.floor_5),
-            of(f.ours_1, f.floor_1),
-        );
+        println!("| {name} | {} |", anatomy::floor_columns(&f));
         if k == 0 {
             turbulence = Some(b);
         }
@@ -183,11 +164,5 @@ fn run() -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(2)
-        }
-    }
+    anatomy::exit(run())
 }

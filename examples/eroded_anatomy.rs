@@ -14,6 +14,9 @@
 
 use std::process::ExitCode;
 
+#[path = "support/anatomy.rs"]
+mod anatomy;
+
 use affine_shaders::bake::floor::sampled_floor;
 use affine_shaders::paper::figures::{FLOOR_CELLS, FLOOR_GRID};
 use affine_shaders::prelude::*;
@@ -53,24 +56,17 @@ shader! {
     }
 }
 
-/// The value of `--flag`'s argument, or a one-line error.
-fn parse<T: std::str::FromStr>(flag: &str, value: Option<String>) -> Result<T, String> {
-    value
-        .and_then(|v| v.parse().ok())
-        .ok_or_else(|| format!("error: {flag} needs a value"))
-}
-
 fn run() -> Result<(), String> {
     let (mut size, mut method, mut scale) = (256u32, Method::Affine, 4.0f32);
     let mut only: Vec<String> = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--size" => size = parse("--size", args.next())?,
-            "--scale" => scale = parse("--scale", args.next())?,
-            "--stage" => only.push(parse("--stage", args.next())?),
+            "--size" => size = anatomy::parse("--size", args.next())?,
+            "--scale" => scale = anatomy::parse("--scale", args.next())?,
+            "--stage" => only.push(anatomy::parse("--stage", args.next())?),
             "--method" => {
-                let m: String = parse("--method", args.next())?;
+                let m: String = anatomy::parse("--method", args.next())?;
                 method = m.parse().map_err(|e| format!("error: {e}"))?;
             }
             _ => return Err(format!("error: unknown argument '{a}'")),
@@ -118,22 +114,9 @@ fn run() -> Result<(), String> {
         let f = sampled_floor(&scene, shader.as_ref(), &b, FLOOR_CELLS, FLOOR_GRID);
         let mut widths: Vec<f64> = b.cells.iter().flat_map(|t| t.error()).collect();
         widths.sort_by(f64::total_cmp);
-        // Ours over the floor, where the floor is not 0.
-        let of = |ours: f64, floor: f64| {
-            if floor > 0.0 {
-                format!("{:.2}", ours / floor)
-            } else {
-                "-".to_string()
-            }
-        };
         println!(
-            "| {name} | {:.1} / {:.1} | {:.1} / {:.1} | {} / {} | {:.4} | {:.1} |",
-            100.0 * f.ours_5,
-            100.0 * f.ours_1,
-            100.0 * f.floor_5,
-            100.0 * f.floor_1,
-            of(f.ours_5, f.floor_5),
-            of(f.ours_1, f.floor_1),
+            "| {name} | {} | {:.4} | {:.1} |",
+            anatomy::floor_columns(&f),
             widths[widths.len() / 2],
             b.stats.seconds
         );
@@ -142,11 +125,5 @@ fn run() -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(2)
-        }
-    }
+    anatomy::exit(run())
 }

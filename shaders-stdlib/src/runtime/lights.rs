@@ -177,18 +177,18 @@ pub fn diffuse_unit<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>) -> Color
 }
 
 fn diffuse_of<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, unit: bool) -> Color<T> {
-    over_lights(lights, p, |ln| cosine(n, ln, unit).max(&T::cst(0.0)))
+    over_lights(lights, p, |ln| cosine(n, &ln, unit).max(&T::cst(0.0)))
 }
 
 /// `sum Cl * k(Ln)` over the non-ambient lights, `Ln = normalize(L)` the
 /// direction from `p` towards each.
-fn over_lights<T: Real>(lights: &Lights, p: &Vec3<T>, k: impl Fn(&Vec3<T>) -> T) -> Color<T> {
+fn over_lights<T: Real>(lights: &Lights, p: &Vec3<T>, k: impl Fn(Vec3<T>) -> T) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
         let Some(dir) = l.direction_from(p) else {
             continue;
         };
-        c += lift_c::<T>(&l.color).scale(&k(&dir.normalize()));
+        c += lift_c::<T>(&l.color).scale(&k(dir.normalize()));
     }
     c
 }
@@ -240,8 +240,8 @@ fn specular_of<T: Real>(
     unit: bool,
 ) -> Color<T> {
     over_lights(lights, p, |ln| {
-        let facing = T::step(&T::cst(0.0), &n.dot(ln));
-        let h = (ln.clone() + v.clone()).normalize();
+        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+        let h = (ln + v.clone()).normalize();
         cosine(n, &h, unit).max(&T::cst(0.0)).powf(1.0 / roughness) * facing
     })
 }
@@ -280,7 +280,7 @@ fn phong_of<T: Real>(
 ) -> Color<T> {
     let r = (-v.clone()).reflect(n);
     over_lights(lights, p, |ln| {
-        let facing = T::step(&T::cst(0.0), &n.dot(ln));
-        cosine(&r, ln, unit).max(&T::cst(0.0)).powf(size) * facing
+        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+        cosine(&r, &ln, unit).max(&T::cst(0.0)).powf(size) * facing
     })
 }
