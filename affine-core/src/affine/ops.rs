@@ -271,6 +271,32 @@ mod tests {
         }
     }
 
+    /// `known_within` on a form whose bounds pass what its values reach
+    /// (`u^2 - u/4` over `u` in `[-1, 1]`, real range `[-1/64, 1.25]`): the
+    /// bounds meet the limits, every sampled value stays inside, and the form
+    /// itself is kept (its difference from the unclipped form is exactly 0,
+    /// which a clamped new form's would not be).
+    #[test]
+    fn known_within_meets_the_bounds_and_keeps_the_form() {
+        let u = Affine::from_range(-1.0, 1.0);
+        let x = &u * &u - u.mul_f32(0.25);
+        let (lo, hi) = (x.bounds().lo(), x.bounds().hi());
+        // x = u^2 - u/4 over [-1, 1]: its real range is [-1/64, 1.25].
+        let y = x.known_within(-1.0 / 64.0, 1.25);
+        let b = y.bounds();
+        assert!(b.lo() >= -1.0 / 64.0 && b.hi() <= 1.25 && b.lo() >= lo && b.hi() <= hi);
+        assert!(
+            lo < -1.0 / 64.0,
+            "the test needs a form reaching past the range: {lo}"
+        );
+        for t in samples(-1.0, 1.0, 400) {
+            let v = t * t - 0.25 * t;
+            assert!(inside(b, v, slack(4, v, 1.0)), "{v} outside {b:?}");
+        }
+        let d = &y - &x;
+        assert_eq!((d.bounds().lo(), d.bounds().hi()), (0.0, 0.0), "{d:?}");
+    }
+
     #[test]
     fn mix_contains_samples() {
         let t = Affine::from_range(0.0, 1.0);
