@@ -28,7 +28,7 @@
 
 use affine_core::Interval;
 
-use super::texel::Linear;
+use super::texel::{Linear, SubRect};
 use super::{edge, interval_texel, Ctx, Evals, InputSymbol, Method, Texel, Tile};
 
 /// Bakes one tile hierarchically with threshold `e`: returns its cells (row-major)
@@ -106,12 +106,13 @@ fn restricted(
         for ii in i[0]..i[1] {
             let a = [edge(ii, ctx.m), edge(ii + 1, ctx.m)];
             let b = [edge(jj, ctx.m), edge(jj + 1, ctx.m)];
+            let sub = SubRect::of(su, sv, a, b);
             let mut t = Texel::exact([0.0; 3]);
             let mut lin = 0.0f64;
             for (c, p) in parts.iter().enumerate() {
                 let (est, range, mean) = match p {
                     Some((l, bounds)) => {
-                        let r = l.restrict(su, sv, a, b, *bounds);
+                        let r = l.restrict(&sub, *bounds);
                         lin = lin.max(r.1.width() - 2.0 * l.rest);
                         r
                     }

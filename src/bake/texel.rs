@@ -192,6 +192,27 @@ impl InputSymbol {
     }
 }
 
+/// A sub-rectangle `[a0, a1] x [b0, b1]` of a region as its input symbols see it:
+/// the ranges `eu`, `ev` of the symbols over it and their means `mu`, `mv`
+/// ([`InputSymbol::range_and_mean`]). The same for every channel of a texel, so
+/// computed once per texel.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SubRect {
+    eu: Interval,
+    mu: Interval,
+    ev: Interval,
+    mv: Interval,
+}
+
+impl SubRect {
+    /// The sub-rectangle `a x b` of the region whose inputs are `su`, `sv`.
+    pub(crate) fn of(su: &InputSymbol, sv: &InputSymbol, a: [f64; 2], b: [f64; 2]) -> SubRect {
+        let (eu, mu) = su.range_and_mean(a[0], a[1]);
+        let (ev, mv) = sv.range_and_mean(b[0], b[1]);
+        SubRect { eu, mu, ev, mv }
+    }
+}
+
 /// A form restricted to the sub-rectangle `[a0, a1] x [b0, b1]` of the region its
 /// inputs `u` (symbol `su`) and `v` (symbol `sv`) span: `(estimate, enclosure,
 /// mean bound)`.
@@ -214,7 +235,8 @@ pub fn restrict(
     if x.is_entire() {
         return (0.0, Interval::entire(), Interval::entire());
     }
-    Linear::of_affine(x, su, sv).restrict(su, sv, [a0, a1], [b0, b1], x.bounds())
+    let sub = SubRect::of(su, sv, [a0, a1], [b0, b1]);
+    Linear::of_affine(x, su, sv).restrict(&sub, x.bounds())
 }
 
 /// A form as seen from one region: `center + cu eu + cv ev +- rest`, the input
@@ -263,16 +285,8 @@ impl Linear {
     /// `(estimate, enclosure, mean bound)` over the sub-rectangle (see
     /// [`restrict`]); `bounds` is the form's own enclosure, which holds on every
     /// sub-rectangle too.
-    pub(crate) fn restrict(
-        &self,
-        su: &InputSymbol,
-        sv: &InputSymbol,
-        a: [f64; 2],
-        b: [f64; 2],
-        bounds: Interval,
-    ) -> (f64, Interval, Interval) {
-        let (eu, mu) = su.range_and_mean(a[0], a[1]);
-        let (ev, mv) = sv.range_and_mean(b[0], b[1]);
+    pub(crate) fn restrict(&self, sub: &SubRect, bounds: Interval) -> (f64, Interval, Interval) {
+        let SubRect { eu, mu, ev, mv } = *sub;
         let (ku, kv) = (Interval::point(self.cu), Interval::point(self.cv));
         let c = Interval::point(self.center);
         let rest = Interval::new(-self.rest, self.rest);
@@ -298,12 +312,13 @@ pub fn raa_texel(
     a: [f64; 2],
     b: [f64; 2],
 ) -> Texel {
+    let sub = SubRect::of(su, sv, a, b);
     let mut t = Texel::exact([0.0; 3]);
     for (c, x) in ci.into_iter().enumerate() {
         let (est, range, mean) = if x.is_entire() {
             (0.0, Interval::entire(), Interval::entire())
         } else {
-            Linear::of_raa(x).restrict(su, sv, a, b, x.bounds())
+            Linear::of_raa(x).restrict(&sub, x.bounds())
         };
         t.set(c, est, range, mean);
     }
@@ -318,9 +333,14 @@ pub fn affine_texel(
     a: [f64; 2],
     b: [f64; 2],
 ) -> Texel {
+    let sub = SubRect::of(su, sv, a, b);
     let mut t = Texel::exact([0.0; 3]);
     for (c, x) in ci.into_iter().enumerate() {
-        let (est, range, mean) = restrict(x, su, sv, a, b);
+        let (est, range, mean) = if x.is_entire() {
+            (0.0, Interval::entire(), Interval::entire())
+        } else {
+            Linear::of_affine(x, su, sv).restrict(&sub, x.bounds())
+        };
         t.set(c, est, range, mean);
     }
     t
