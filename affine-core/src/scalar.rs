@@ -161,6 +161,12 @@ pub trait Scalar:
     fn sin(&self) -> Self;
     /// Cosine (radians).
     fn cos(&self) -> Self;
+    /// `(sin, cos)` of the same value: what `sin` and `cos` give, for
+    /// carriers that share the work of the two (one `sincos` of a form's
+    /// centre).
+    fn sin_cos(&self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// Tangent (radians); entire over a range that contains a pole.
     fn tan(&self) -> Self;
     /// Arc sine; domain `[-1, 1]`.

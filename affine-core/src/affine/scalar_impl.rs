@@ -109,6 +109,11 @@ macro_rules! scalar_via_form {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::trig::cos(self)
             }
+            fn sin_cos(&self) -> ($t, $t) {
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::counter::count($crate::counter::Op::AffineNonlinear);
+                $crate::affine::trig::sin_cos(self)
+            }
             fn tan(&self) -> $t {
                 $crate::counter::count($crate::counter::Op::AffineNonlinear);
                 $crate::affine::trig::tan(self)

@@ -249,12 +249,16 @@ fn by_line<F: Form>(x: &F, line: impl FnOnce(f64, f64) -> Option<Line>) -> Optio
         return None;
     }
     let (a, b) = x.lo_hi();
-    let ((alpha, zeta, delta), image) = line(a, b)?;
+    Some(through_line(x, line(a, b)?))
+}
+
+/// `x` through the line, clipped to its image where one is given.
+fn through_line<F: Form>(x: &F, ((alpha, zeta, delta), image): Line) -> F {
     let y = F::affine_approx(x, alpha, zeta, delta, x.dec());
-    Some(match image {
+    match image {
         Some((lo, hi)) => y.clip_to(lo, hi),
         None => y,
-    })
+    }
 }
 
 /// `sin(x)` (`cos = false`) or `cos(x)` when `x`'s range has radius at most
@@ -285,14 +289,72 @@ pub(crate) fn sinusoid<F: Form>(x: &F, cos: bool) -> Option<F> {
 /// elsewhere an extremum `+-1` may lie inside, and the image runs from the
 /// lower (upper) end's value to it.
 fn sinusoid_line(a: f64, b: f64, cos: bool) -> Option<Line> {
-    let m = 0.5 * a + 0.5 * b;
-    let r = sub_up(b, m).max(sub_up(m, a));
-    if r > SMALL_SINUSOID || r.is_nan() || !m.is_finite() {
+    let centre = SinusoidCentre::of(a, b)?;
+    if cos {
+        centre.cos_line()
+    } else {
+        centre.sin_line()
+    }
+}
+
+/// What the lines of `sin` and `cos` over one range share: the middle `m`,
+/// the radius `r`, and enclosures of `sin m` and `cos m` from one correctly
+/// rounded `sincos` (a caller that wants both functions of the same argument
+/// pays for it once: [`sinusoid_pair`]).
+struct SinusoidCentre {
+    a: f64,
+    b: f64,
+    m: f64,
+    r: f64,
+    s: Iv,
+    c: Iv,
+}
+
+impl SinusoidCentre {
+    /// The centre of `[a, b]` when its radius is at most [`SMALL_SINUSOID`].
+    fn of(a: f64, b: f64) -> Option<SinusoidCentre> {
+        let m = 0.5 * a + 0.5 * b;
+        let r = sub_up(b, m).max(sub_up(m, a));
+        if r > SMALL_SINUSOID || r.is_nan() || !m.is_finite() {
+            return None;
+        }
+        let (s, c) = correct::sin_cos(m);
+        let (s, c) = (Iv::new(widen(s)), Iv::new(widen(c)));
+        Some(SinusoidCentre { a, b, m, r, s, c })
+    }
+
+    /// `sin`'s line: value `sin m`, slope `cos m`.
+    fn sin_line(&self) -> Option<Line> {
+        self.line(self.s, self.c)
+    }
+
+    /// `cos`'s line: value `cos m`, slope `-sin m`.
+    fn cos_line(&self) -> Option<Line> {
+        self.line(self.c, self.s.neg())
+    }
+
+    /// The line of the sinusoid with value `f` and slope `d1` at `m`
+    /// ([`sinusoid_line`]'s docs).
+    fn line(&self, f: Iv, d1: Iv) -> Option<Line> {
+        let SinusoidCentre { a, b, m, r, .. } = *self;
+        sinusoid_line_at(a, b, m, r, f, d1)
+    }
+}
+
+/// `sin(x)` and `cos(x)` together, from one [`SinusoidCentre`]: the same
+/// forms as [`sinusoid`] gives for each, for one `sincos` and one range.
+pub(crate) fn sinusoid_pair<F: Form>(x: &F) -> Option<(F, F)> {
+    if x.is_entire() || x.is_point() {
         return None;
     }
-    let (s, c) = correct::sin_cos(m);
-    let (s, c) = (Iv::new(widen(s)), Iv::new(widen(c)));
-    let (f, d1) = if cos { (c, s.neg()) } else { (s, c) };
+    let (a, b) = x.lo_hi();
+    let centre = SinusoidCentre::of(a, b)?;
+    let (sin, cos) = (centre.sin_line(), centre.cos_line());
+    Some((through_line(x, sin?), through_line(x, cos?)))
+}
+
+/// The body of [`sinusoid_line`] once the centre is known.
+fn sinusoid_line_at(a: f64, b: f64, m: f64, r: f64, f: Iv, d1: Iv) -> Option<Line> {
     let slope = d1.lo.abs().max(d1.hi.abs());
     let drift = add_up(mul_up(slope, r), mul_up(0.5, mul_up(r, r)));
     let d2 = Iv {

@@ -206,6 +206,12 @@ pub(crate) fn cos<F: Form>(x: &F) -> F {
     sinusoid(x, 0.5)
 }
 
+/// `(sin(x), cos(x))`: the same forms as [`sin`] and [`cos`], from one
+/// `sincos` of the range's middle where both take the Taylor line.
+pub(crate) fn sin_cos<F: Form>(x: &F) -> (F, F) {
+    super::taylor::sinusoid_pair(x).unwrap_or_else(|| (sin(x), cos(x)))
+}
+
 /// `tan`: increasing on each branch `((k - 1/2) pi, (k + 1/2) pi)`, concave
 /// below `k pi`, convex above; `f' = 1 + tan^2`, so the tangent point of slope
 /// `alpha >= 1` is `k pi +- atan(sqrt(alpha - 1))`.
@@ -512,6 +518,35 @@ mod tests {
             let x = Affine::from_range(c, c + w);
             check_unary(&x, &sin(&x), f64::sin, 0);
             check_unary(&x, &cos(&x), f64::cos, 0);
+        }
+    }
+
+    /// `sin_cos` gives the forms `sin` and `cos` give, on the sparse form and
+    /// on `Raa`, Taylor ranges and pieces alike (the pair shares one `sincos`).
+    #[test]
+    fn sin_cos_is_sin_and_cos() {
+        use crate::Raa;
+        let mut rng = Rng::new(23);
+        for k in 0..3000 {
+            let c = rng.uniform(-20.0, 20.0);
+            // Radii from 1e-9 to 1: both sides of the Taylor path's 1/32.
+            let w = 10f64.powf(rng.uniform(-9.0, 0.0));
+            let x = Affine::from_range(c, c + w);
+            let (s, co) = sin_cos(&x);
+            assert_eq!(s.bounds(), sin(&x).bounds(), "{k}: sin of [{c}, +{w}]");
+            assert_eq!(co.bounds(), cos(&x).bounds(), "{k}: cos of [{c}, +{w}]");
+            assert_eq!(
+                (s.center(), co.center()),
+                (sin(&x).center(), cos(&x).center())
+            );
+            check_unary(&x, &s, f64::sin, 0);
+            check_unary(&x, &co, f64::cos, 0);
+            let y = Raa::from_range_u(c, c + w);
+            let (s, co) = sin_cos(&y);
+            let (s1, c1) = (sin(&y), cos(&y));
+            assert_eq!((s.lo_hi(), s.center()), (s1.lo_hi(), s1.center()));
+            assert_eq!((co.lo_hi(), co.center()), (c1.lo_hi(), c1.center()));
+            assert_eq!((s.err(), co.err()), (s1.err(), c1.err()));
         }
     }
 

@@ -395,8 +395,8 @@ impl<S: Scalar> Scalar for Deriv<S> {
         let c = S::CORRELATED.then(|| self.f.cos());
         self.lift(S::sin, |_, _, y, d, _| {
             let c = c.clone().unwrap_or_else(|| self.f.cos());
-            y.mul_ref(&d.cos().sub_f32(1.0))
-                .add_ref(&c.mul_ref(&d.sin()))
+            let (sd, cd) = d.sin_cos();
+            y.mul_ref(&cd.sub_f32(1.0)).add_ref(&c.mul_ref(&sd))
         })
     }
 
@@ -406,8 +406,8 @@ impl<S: Scalar> Scalar for Deriv<S> {
         let s = S::CORRELATED.then(|| self.f.sin());
         self.lift(S::cos, |_, _, y, d, _| {
             let s = s.clone().unwrap_or_else(|| self.f.sin());
-            y.mul_ref(&d.cos().sub_f32(1.0))
-                .sub_ref(&s.mul_ref(&d.sin()))
+            let (sd, cd) = d.sin_cos();
+            y.mul_ref(&cd.sub_f32(1.0)).sub_ref(&s.mul_ref(&sd))
         })
     }
 

@@ -394,12 +394,20 @@ impl<S: Scalar> Scalar for Grad<S> {
     /// `(sin f)' = cos(f) f'`.
     #[inline]
     fn sin(&self) -> Self {
-        self.chain(self.f.sin(), self.f.cos())
+        let (s, c) = self.f.sin_cos();
+        self.chain(s, c)
     }
     /// `(cos f)' = -sin(f) f'`.
     #[inline]
     fn cos(&self) -> Self {
-        self.chain(self.f.cos(), -self.f.sin())
+        let (s, c) = self.f.sin_cos();
+        self.chain(c, -s)
+    }
+    /// Both from one `sin_cos` of the value.
+    #[inline]
+    fn sin_cos(&self) -> (Self, Self) {
+        let (s, c) = self.f.sin_cos();
+        (self.chain(s.clone(), c.clone()), self.chain(c, -s))
     }
     /// `(tan f)' = (1 + tan^2 f) f'`.
     #[inline]

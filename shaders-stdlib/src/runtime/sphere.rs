@@ -86,8 +86,8 @@ impl<T: Real> Trig<T> {
         // the rounding of the constants, which every number type accounts for itself.
         let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
         let phi = v.sub_f32(0.5).mul_f32(PI);
-        let (st, ct) = (theta.sin(), theta.cos());
-        let (sp, cp) = (phi.sin(), phi.cos());
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = phi.sin_cos();
         Trig {
             a: cp.clone() * st.clone(),
             b: cp.clone() * ct.clone(),
