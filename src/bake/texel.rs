@@ -287,6 +287,49 @@ impl Linear {
     /// sub-rectangle too.
     pub(crate) fn restrict(&self, sub: &SubRect, bounds: Interval) -> (f64, Interval, Interval) {
         let SubRect { eu, mu, ev, mv } = *sub;
+        let Some(slack) = self.rounding_slack() else {
+            return self.restrict_by_intervals(sub, bounds);
+        };
+        // The range and the mean as two sums of four terms in round to nearest,
+        // each widened by the same bound of its rounding (`rounding_slack`).
+        let ends = |e: Interval, k: f64| {
+            let (p, q) = (k * e.lo(), k * e.hi());
+            (p.min(q), p.max(q))
+        };
+        let sum = |x: Interval, y: Interval| {
+            let ((ul, uh), (vl, vh)) = (ends(x, self.cu), ends(y, self.cv));
+            let lo = ((self.center + ul) + vl) - self.rest;
+            let hi = ((self.center + uh) + vh) + self.rest;
+            Interval::new(lo - slack, hi + slack)
+        };
+        let (range, mean) = (sum(eu, ev), sum(mu, mv));
+        let est = self.center + self.cu * mu.mid() + self.cv * mv.mid();
+        let range = range.intersect(bounds).unwrap_or(range);
+        let mean = mean.intersect(range).unwrap_or(range);
+        (est.clamp(range.lo(), range.hi()), range, mean)
+    }
+
+    /// A bound of the rounding error of [`restrict`](Linear::restrict)'s sums,
+    /// when every part is finite: with `m = |center| + |cu| + |cv| + rest`, each of the two
+    /// products `cu e`, `cv e` (`|e| <= 1`, the symbols' ranges and means are
+    /// clipped to `[-1, 1]`) rounds by at most `u m`, each of the three sums by
+    /// at most `u` times a partial sum, itself at most `m (1 + 2u)`, and the
+    /// final widening `lo - slack` by `u (m + slack)`: in all under `6.01 u m`,
+    /// plus twice the underflow floor of a product (`2^-1074`). `m` computed in
+    /// round to nearest is at least `(1 - 3u)` of itself, so `8 u m + 2^-1070`
+    /// (two more roundings of its own, at most `2u`) covers it. `None` where a
+    /// part is not finite or `m` is near overflow, where a partial sum could
+    /// (the interval path takes those).
+    fn rounding_slack(&self) -> Option<f64> {
+        let m = self.center.abs() + self.cu.abs() + self.cv.abs() + self.rest;
+        let slack = m * (8.0 * f64::EPSILON / 2.0) + f64::from_bits(1 << 4);
+        (m < 1e300 && self.rest >= 0.0).then_some(slack)
+    }
+
+    /// [`restrict`](Linear::restrict) in outward-rounded interval arithmetic:
+    /// the path for parts that are not all finite, and the test's reference.
+    fn restrict_by_intervals(&self, sub: &SubRect, bounds: Interval) -> (f64, Interval, Interval) {
+        let SubRect { eu, mu, ev, mv } = *sub;
         let (ku, kv) = (Interval::point(self.cu), Interval::point(self.cv));
         let c = Interval::point(self.center);
         let rest = Interval::new(-self.rest, self.rest);
@@ -363,4 +406,113 @@ pub fn interval_texel(ci: [Interval; 3]) -> Texel {
         t.mean_hi[c] = b.hi();
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `a + b` as an unevaluated pair (TwoSum).
+    fn two_sum(a: f64, b: f64) -> (f64, f64) {
+        let s = a + b;
+        let bb = s - a;
+        (s, (a - (s - bb)) + (b - bb))
+    }
+
+    /// A double-double value `hi + lo`, enough for sums of four products of
+    /// doubles here (the test's exact reference).
+    fn dd_add((h, l): (f64, f64), x: f64) -> (f64, f64) {
+        let (s, e) = two_sum(h, x);
+        let (h2, l2) = two_sum(s, e + l);
+        (h2, l2)
+    }
+
+    /// The restriction in round to nearest with its slack encloses the exact
+    /// extremes `center + cu e_u + cv e_v -+ rest` (double-double reference) on
+    /// random parts of mixed magnitudes and random sub-rectangles; and the
+    /// sums do round past those extremes without the slack, so the slack is
+    /// what the test checks.
+    #[test]
+    fn the_round_to_nearest_restriction_holds_the_exact_extremes() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut rounded_past = 0;
+        for _ in 0..20_000 {
+            let mut mag = |e: f64| (next() - 0.5) * 10f64.powf(e * (next() - 0.5));
+            let lin = Linear {
+                center: mag(8.0),
+                cu: mag(12.0),
+                cv: mag(12.0),
+                rest: mag(12.0).abs(),
+            };
+            let side = |next: &mut dyn FnMut() -> f64| {
+                let (c, r) = (next() * 4.0, 10f64.powf(-6.0 * next()));
+                InputSymbol {
+                    symbol: None,
+                    center: c,
+                    radius: r,
+                }
+            };
+            let (su, sv) = (side(&mut next), side(&mut next));
+            // A sub-interval of the side `center +- radius`.
+            let corner = |s: &InputSymbol, t: f64, w: f64| {
+                let a = s.center + s.radius * (2.0 * t - 1.0);
+                [a, a + (s.center + s.radius - a) * w]
+            };
+            let a = corner(&su, next(), next());
+            let b = corner(&sv, next(), next());
+            let sub = SubRect::of(&su, &sv, a, b);
+            let (est, range, mean) = lin.restrict(&sub, Interval::entire());
+            let exact = |eu: Interval, ev: Interval, lower: bool| {
+                let pick = |e: Interval, k: f64| {
+                    let (p, q) = (k * e.lo(), k * e.hi());
+                    let e = if (p < q) == lower { e.lo() } else { e.hi() };
+                    // k e exactly as a pair (FMA).
+                    let h = k * e;
+                    (h, k.mul_add(e, -h))
+                };
+                let ((uh, ul), (vh, vl)) = (pick(eu, lin.cu), pick(ev, lin.cv));
+                let rest = if lower { -lin.rest } else { lin.rest };
+                let mut acc = (lin.center, 0.0);
+                for x in [uh, ul, vh, vl, rest] {
+                    acc = dd_add(acc, x);
+                }
+                acc
+            };
+            for (got, eu, ev) in [(range, sub.eu, sub.ev), (mean, sub.mu, sub.mv)] {
+                let (lo, lo_tail) = exact(eu, ev, true);
+                let (hi, hi_tail) = exact(eu, ev, false);
+                assert!(
+                    got.lo() < lo || (got.lo() == lo && lo_tail >= 0.0),
+                    "{lin:?}: lower end {} above the exact {lo} + {lo_tail}",
+                    got.lo()
+                );
+                assert!(
+                    got.hi() > hi || (got.hi() == hi && hi_tail <= 0.0),
+                    "{lin:?} {sub:?}: upper end {} below the exact {hi} + {hi_tail}",
+                    got.hi()
+                );
+                // Without the slack: the plain sum of the lower end.
+                let slack = lin.rounding_slack().unwrap();
+                if got.lo() + slack > lo || (got.lo() + slack == lo && lo_tail < 0.0) {
+                    rounded_past += 1;
+                }
+            }
+            assert!(range.contains(est) && range.contains(mean.lo()) && range.contains(mean.hi()));
+            // As tight as the interval path to a few ulps of the parts' magnitude.
+            let (_, r2, m2) = lin.restrict_by_intervals(&sub, Interval::entire());
+            let m = lin.center.abs() + lin.cu.abs() + lin.cv.abs() + lin.rest;
+            assert!(range.width() <= r2.width() + 16.0 * f64::EPSILON * m);
+            assert!(mean.width() <= m2.width() + 16.0 * f64::EPSILON * m);
+        }
+        assert!(
+            rounded_past > 100,
+            "only {rounded_past} sums rounded past the exact end"
+        );
+    }
 }
