@@ -389,6 +389,16 @@ impl Raa {
         if self.entire {
             return self;
         }
+        // The common case (a unit vector's components against `[-1, 1]`): the
+        // form lies inside `known`, so there is nothing to cut. Decided in round
+        // to nearest, without the outward steps: where a rounding makes it
+        // wrong, the form is kept as it is, which is sound, and the cut it
+        // skips is a few floats (under KEEP_FRACTION of the width, so kept as
+        // well, unless the form is itself only a few floats wide).
+        let r = self.u.abs() + self.v.abs() + self.err;
+        if self.x0 - r > known.lo && self.x0 + r < known.hi {
+            return self;
+        }
         let (lo, hi) = self.own_lo_hi();
         if known.worth_keeping(lo, hi) {
             let own = Range::new(lo, hi).meet(self.range);
