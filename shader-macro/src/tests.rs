@@ -447,6 +447,33 @@ fn products_of_one_value_become_powers() {
     );
 }
 
+/// `normalize(N)` of the surface's own normal takes `N` itself where the surface
+/// promises it is unit (`Globals::unit_normal`); `normalize` of anything else,
+/// and of a normal the body assigns (a variable from then on), divides as before.
+#[test]
+fn normalize_of_the_surface_normal_lowers_to_the_unit_normal_branch() {
+    let b = shade_body(quote! {
+        surface a() {
+            let Nf = faceforward(normalize(N), I);
+            let V = -normalize(I);
+            Ci = diffuse(Nf) + color(dot(Nf, V), 0.0, 0.0);
+        }
+    });
+    println!("{b}");
+    assert_eq!(count(&b, "__g.unit_normal"), 1);
+    assert_eq!(count(&b, "lang::unit_normal"), 1);
+    // The fallback branch and normalize(I).
+    assert_eq!(count(&b, "::normalize("), 2);
+    let assigned = shade_body(quote! {
+        surface a() {
+            N = N * 2.0;
+            Ci = diffuse(normalize(N));
+        }
+    });
+    assert_eq!(count(&assigned, "unit_normal"), 0, "{assigned}");
+    assert_eq!(count(&assigned, "::normalize("), 1, "{assigned}");
+}
+
 #[test]
 fn lighting_of_unit_normals_lowers_to_the_unit_forms() {
     let b = shade_body(quote! {

@@ -130,6 +130,16 @@ impl Emitter<'_> {
                     n
                 }
             }
+            // The surface's own N, where the surface promises it is unit, is its own
+            // normalization (Globals::unit_normal): no division by its length.
+            B::Normalize if matches!(args[0].kind, ExprKind::Global(Global::N)) => {
+                let n = &self.args_at(args, level)[0];
+                quote_spanned!(sp=> if __g.unit_normal {
+                    #rt::lang::unit_normal(&#n)
+                } else {
+                    #vec3::normalize(&#n)
+                })
+            }
             B::Normalize => self.path_call(&vec3, b.name(), args, level, sp),
             B::Faceforward => {
                 let vals = self.args_at(args, level);

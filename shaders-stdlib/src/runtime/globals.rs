@@ -145,6 +145,13 @@ pub struct Globals<S> {
     pub l: Vec3<S>,
     /// `Cl`: that light's colour.
     pub cl: Color<S>,
+    /// The surface's promise that `N` has length 1 at every point (the sphere's
+    /// and the plane's do; `false`, the default, promises nothing). Then
+    /// `normalize(N)` is `N` itself in exact arithmetic, and the generated code
+    /// takes `N` with its components known to lie in `[-1, 1]`
+    /// ([`unit_normal`](crate::runtime::lang::unit_normal)) instead of dividing
+    /// by an enclosure of its length, which only widens it.
+    pub unit_normal: bool,
 }
 
 impl<S: Real> Globals<S> {
@@ -171,6 +178,7 @@ impl<S: Real> Globals<S> {
             os: Color::cst(1.0, 1.0, 1.0),
             l: v(),
             cl: Color::cst(0.0, 0.0, 0.0),
+            unit_normal: false,
         }
     }
 }

@@ -90,6 +90,20 @@ macro_rules! value_impl {
 value_impl!(Vec3, x, y, z);
 value_impl!(Color, r, g, b);
 
+/// `normalize(N)` of the surface's own normal where the surface promises it
+/// is unit ([`Globals::unit_normal`]): `N` itself, each component known to lie
+/// in `[-1, 1]` as `normalize`'s are. Dividing the exact normal by its length
+/// changes nothing; over a range it would divide by an enclosure of that
+/// length (and on points round once more).
+#[inline]
+pub fn unit_normal<T: Real>(n: &Vec3<T>) -> Vec3<T> {
+    Vec3::new(
+        n.x.known_within(-1.0, 1.0),
+        n.y.known_within(-1.0, 1.0),
+        n.z.known_within(-1.0, 1.0),
+    )
+}
+
 /// A uniform point as a `T` point (exact constants).
 pub fn lift_v<T: Real>(v: &Vec3<f32>) -> Vec3<T> {
     Vec3::new(T::cst(v.x), T::cst(v.y), T::cst(v.z))

@@ -128,6 +128,8 @@ impl Sphere {
         g.p = p;
         g.ng = n.clone();
         g.n = n;
+        // N = (cos phi sin theta, sin phi, cos phi cos theta): unit.
+        g.unit_normal = true;
         g.dpdu = dpdu;
         g.dpdv = dpdv;
     }

@@ -98,6 +98,7 @@ impl Surface for Plane {
         g.e = e;
         g.n = Vec3::cst(0.0, 0.0, 1.0);
         g.ng = Vec3::cst(0.0, 0.0, 1.0);
+        g.unit_normal = true;
         g.s = u.clone();
         g.t = v.clone();
         g.u = u.clone();
