@@ -181,16 +181,57 @@ fn diffuse_of<T: Real>(lights: &Lights, p: &Vec3<T>, n: &Vec3<T>, unit: bool) ->
 }
 
 /// `sum Cl * k(Ln)` over the non-ambient lights, `Ln = normalize(L)` the
-/// direction from `p` towards each.
+/// direction from `p` towards each (a distant light's from [`unit_towards`]).
 fn over_lights<T: Real>(lights: &Lights, p: &Vec3<T>, k: impl Fn(Vec3<T>) -> T) -> Color<T> {
     let mut c = zero::<T>();
     for l in &lights.lights {
-        let Some(dir) = l.direction_from(p) else {
-            continue;
+        // Range types take a distant light's direction as an enclosure; points
+        // normalize the constant themselves (a few f32 operations, cheaper than
+        // the f64 divisions).
+        let distant = match l.kind {
+            LightKind::Distant { direction } if T::RANGE => unit_towards(direction),
+            _ => None,
         };
-        c += lift_c::<T>(&l.color).scale(&k(dir.normalize()));
+        let ln = match distant {
+            Some(ln) => ln,
+            None => {
+                let Some(dir) = l.direction_from(p) else {
+                    continue;
+                };
+                dir.normalize()
+            }
+        };
+        c += lift_c::<T>(&l.color).scale(&k(ln));
     }
     c
+}
+
+/// `normalize(L)` of a distant light travelling along `direction`: the same
+/// unit vector at every point, so computed once in `f64` and lifted as an
+/// enclosure of the exact one ([`Real::enclosing`]: a point's value, a range
+/// type's range), instead of normalizing the constant on the carrier.
+///
+/// The direction's components are `f32`, so their squares are exact in `f64`;
+/// the sum rounds twice, the square root and each quotient once, so each
+/// component is within `3.01 u` of the exact one (`u = 2^-53`, components at
+/// most 1); the enclosure is `c -+ 8u`, clipped to `[-1, 1]`, whose rounding
+/// keeps it outside `c -+ 7u`. `None` for a zero direction, or one so small or
+/// large that the sum is not a normal number (the caller normalizes those).
+/// Only range types take it: on points the carrier's own `normalize` of the
+/// constant is cheaper.
+fn unit_towards<T: Real>(direction: Vec3<f32>) -> Option<Vec3<T>> {
+    let d = [direction.x, direction.y, direction.z].map(|x| -f64::from(x));
+    let s = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if !s.is_normal() {
+        return None;
+    }
+    let len = s.sqrt();
+    const E: f64 = 8.0 * (f64::EPSILON / 2.0);
+    let [x, y, z] = d.map(|di| {
+        let c = di / len;
+        T::enclosing((c - E).max(-1.0), (c + E).min(1.0))
+    });
+    Some(Vec3::new(x, y, z))
 }
 
 /// `n . w` for `w` of length at most 1; with `unit` (`n` of length at most 1
@@ -283,4 +324,70 @@ fn phong_of<T: Real>(
         let facing = T::step(&T::cst(0.0), &n.dot(&ln));
         cosine(&r, &ln, unit).max(&T::cst(0.0)).powf(size) * facing
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use affine_core::Interval;
+
+    /// [`unit_towards`] encloses the exact unit vector: over integer directions
+    /// `(a, b, c)` (exact in `f32`) each component's interval holds
+    /// `-x / sqrt(a^2 + b^2 + c^2)`, checked by squaring in double-double (so the
+    /// check itself does not round), and is a few ulps wide. It fails with the
+    /// enclosure's margin taken away.
+    #[test]
+    fn distant_light_directions_enclose_the_exact_unit_vector() {
+        // x^2 k as a double-double, compared with the integer m.
+        let sq_times = |x: f64, k: f64| {
+            let (h, l) = (x * x, x.mul_add(x, -(x * x)));
+            (h * k, h.mul_add(k, -(h * k)) + l * k)
+        };
+        let cmp = |(h, l): (f64, f64), m: f64| ((h - m) + l).partial_cmp(&0.0).unwrap();
+        use core::cmp::Ordering::*;
+        let mut inexact = 0;
+        for a in -6i32..=6 {
+            for b in -6i32..=6 {
+                for c in -6i32..=6 {
+                    let norm2 = (a * a + b * b + c * c) as f64;
+                    let Some(u) = unit_towards::<Interval>(Vec3::new(a as f32, b as f32, c as f32))
+                    else {
+                        assert_eq!(norm2, 0.0);
+                        continue;
+                    };
+                    for (x, iv) in [(a, u.x), (b, u.y), (c, u.z)] {
+                        // The exact component is -x / sqrt(norm2): its sign is -x's, its
+                        // square x^2 / norm2.
+                        let (x, m) = (-(x as f64), (x * x) as f64);
+                        assert!(iv.width() < 1e-14, "({a}, {b}, {c}): {iv:?}");
+                        inexact += (iv.lo() != iv.hi()) as usize;
+                        let (lo, hi) = (iv.lo(), iv.hi());
+                        if x > 0.0 {
+                            // lo <= sqrt(m / norm2) <= hi.
+                            assert!(
+                                lo <= 0.0 || cmp(sq_times(lo, norm2), m) != Greater,
+                                "{iv:?}"
+                            );
+                            assert!(
+                                cmp(sq_times(hi, norm2), m) != Less,
+                                "({a}, {b}, {c}) {iv:?}"
+                            );
+                        } else if x < 0.0 {
+                            assert!(
+                                cmp(sq_times(lo, norm2), m) != Less,
+                                "({a}, {b}, {c}) {iv:?}"
+                            );
+                            assert!(
+                                hi >= 0.0 || cmp(sq_times(hi, norm2), m) != Greater,
+                                "{iv:?}"
+                            );
+                        } else {
+                            assert!(lo <= 0.0 && hi >= 0.0, "{iv:?}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(inexact > 3000);
+    }
 }
