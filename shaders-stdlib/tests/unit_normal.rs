@@ -38,6 +38,19 @@ fn every() -> GlobalSet {
         .fold(GlobalSet::EMPTY, |s, (g, _)| s.union(*g))
 }
 
+/// `unit_n`'s colour on the figures' sphere at `(u, v)` (points or ranges).
+fn on_sphere<S: Real>(u: S, v: S) -> [S; 3] {
+    rgb(&shade(
+        &UnitN,
+        &Sphere::default(),
+        u,
+        v,
+        DU,
+        DV,
+        &Lights::default(),
+    ))
+}
+
 fn rgb<S: Clone>(s: &Shaded<S>) -> [S; 3] {
     [s.ci.r.clone(), s.ci.g.clone(), s.ci.b.clone()]
 }
@@ -61,7 +74,7 @@ fn the_figures_surfaces_promise_unit_normals() {
 
 #[test]
 fn points_and_regions_of_the_sphere_enclose_the_normal() {
-    let (sh, sphere, lights) = (UnitN, Sphere::default(), Lights::default());
+    let sphere = Sphere::default();
     let mut rng = XorShift64Star::new(0x5eed_0001);
     let mut narrower_regions = 0;
     for k in 0..300 {
@@ -69,34 +82,10 @@ fn points_and_regions_of_the_sphere_enclose_the_normal() {
         let side = 10f64.powf(rng.range(-2.7, -1.0));
         let (u0, v0) = (rng.range(0.0, 1.0 - side), rng.range(0.05, 0.95 - side));
         let (u1, v1) = (u0 + side, v0 + side);
-        let iv = shade(
-            &sh,
-            &sphere,
-            Interval::new(u0, u1),
-            Interval::new(v0, v1),
-            DU,
-            DV,
-            &lights,
-        );
-        let af = shade(
-            &sh,
-            &sphere,
-            Affine::from_range(u0, u1),
-            Affine::from_range(v0, v1),
-            DU,
-            DV,
-            &lights,
-        );
-        let ra = shade(
-            &sh,
-            &sphere,
-            Raa::from_range_u(u0, u1),
-            Raa::from_range_v(v0, v1),
-            DU,
-            DV,
-            &lights,
-        );
-        let (iv, af, ra) = (rgb(&iv), rgb(&af), rgb(&ra));
+        let iv = on_sphere(Interval::new(u0, u1), Interval::new(v0, v1));
+        let af = on_sphere(Affine::from_range(u0, u1), Affine::from_range(v0, v1));
+        let ra = on_sphere(Raa::from_range_u(u0, u1), Raa::from_range_v(v0, v1));
+
         // Dividing the same enclosure of N by its length, as before.
         let g = sphere.globals(
             &Affine::from_range(u0, u1),
@@ -119,10 +108,9 @@ fn points_and_regions_of_the_sphere_enclose_the_normal() {
         narrower_regions += narrower as usize;
         for _ in 0..25 {
             let (u, v) = (rng.range(u0, u1), rng.range(v0, v1));
-            let p = shade(&sh, &sphere, u, v, DU, DV, &lights);
             let n = sphere.globals(&u, &v, DU, DV, every()).n;
             let n = [n.x, n.y, n.z];
-            for (c, x) in rgb(&p).into_iter().enumerate() {
+            for (c, x) in on_sphere(u, v).into_iter().enumerate() {
                 assert!(
                     (x - n[c]).abs() < 1e-12,
                     "{k}: the point value {x} is not N's {}",
