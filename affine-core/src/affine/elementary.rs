@@ -348,6 +348,15 @@ pub(crate) fn powf<F: Form>(x: &F, p: f64) -> F {
         };
         return F::entire_with(dec);
     }
+    // A range small relative to its middle (so positive): the Taylor line.
+    taylor::pow(x, p).unwrap_or_else(|| powf_by_pieces(x, p))
+}
+
+/// `x^p` by pieces, for a finite `p` other than the cases `powf` maps to
+/// other functions, and `x` not entire (the Taylor line's reference in its
+/// tests).
+pub(crate) fn powf_by_pieces<F: Form>(x: &F, p: f64) -> F {
+    let integer = p.fract() == 0.0;
     let (a, b) = x.lo_hi();
     if integer {
         let even = (p / 2.0).fract() == 0.0;

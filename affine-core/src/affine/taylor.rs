@@ -1,4 +1,4 @@
-//! Texel-sized ranges: `sin`, `cos`, `sqrt`, `inversesqrt`, `exp` and `ln` by a
+//! Texel-sized ranges: `sin`, `cos`, `sqrt`, `inversesqrt`, `exp`, `ln` and `x^p` by a
 //! second-order Taylor bound instead of the convex/concave pieces of `approx.rs`.
 //!
 //! With `m` the middle of the range and `r` its radius, for every `x` in it
@@ -28,6 +28,10 @@
 //! | `inversesqrt` | `q = 1 / s`, `-q^3 / 2` | `3 q^5 / 4 * [1 - 2.5 rho, 1 + 2.6 rho]` |
 //! | `exp` | `e = exp(m)`, `e` | `e * [1 - r, 1 + 1.01 r]` |
 //! | `ln` | `ln(m)`, `1 / m` | `-m^(-2) * [1 - 2 rho, 1 + 2.1 rho]` |
+//!
+//! `x^p` (`powf` with a constant exponent, [`pow`]) takes the same kind of line
+//! with `f'' = p (p - 1) m^(p-2) (t / m)^(p-2)` bounded for `|p - 2| rho <= 1/2`,
+//! and the image's clip from the ends' expansions ([`pow_line`]).
 
 use super::form::Form;
 use crate::correct;
@@ -110,6 +114,26 @@ impl Iv {
         Iv {
             lo: -self.hi,
             hi: -self.lo,
+        }
+    }
+    /// `self * o` for intervals of any sign: the hull of the four corners.
+    fn mul(self, o: Iv) -> Iv {
+        let (a, b, c, d) = (self.lo, self.hi, o.lo, o.hi);
+        Iv {
+            lo: mul_down(a, c)
+                .min(mul_down(a, d))
+                .min(mul_down(b, c).min(mul_down(b, d))),
+            hi: mul_up(a, c)
+                .max(mul_up(a, d))
+                .max(mul_up(b, c).max(mul_up(b, d))),
+        }
+    }
+    /// `self / m` for `m > 0`.
+    fn over_pos(self, m: f64) -> Iv {
+        debug_assert!(m > 0.0);
+        Iv {
+            lo: div_down(self.lo, m),
+            hi: div_up(self.hi, m),
         }
     }
 }
@@ -240,6 +264,70 @@ pub(crate) fn smooth<F: Form>(x: &F, f: Smooth) -> Option<F> {
 /// A line `(alpha, zeta, delta)` and, where known, an enclosure of the
 /// function's image over the range (mixed mode's clip).
 type Line = ((f64, f64, f64), Option<(f64, f64)>);
+
+/// `x^p` (`p` finite, not 0 or 1) by the Taylor line when `x`'s range is
+/// small relative to its middle ([`relative_range`], so `x > 0`); `None`
+/// otherwise. One correctly rounded `m^p` instead of the pieces' three.
+pub(crate) fn pow<F: Form>(x: &F, p: f64) -> Option<F> {
+    by_line(x, |a, b| pow_line(a, b, p))
+}
+
+/// The line of `x^p` over `[a, b]` and the image's enclosure.
+///
+/// With `f = m^p` (correctly rounded), `f' = p m^(p-1) = p f / m`, and over
+/// the range `f'' = p (p - 1) t^(p-2) = p (p - 1) f / m^2 (t / m)^q`, `q = p - 2`,
+/// `t / m` in `[1 - rho, 1 + rho]`. The factor `(1 + s)^q`, `|s| <= rho`, lies in
+/// `[1 - q rho, 1 + q rho + (q rho)^2]` for `q >= 1` (Bernoulli below, `e^y <=
+/// 1 + y + y^2` for `0 <= y <= 1` above), in `[1 - rho, 1 + rho]` for `0 <= q < 1`,
+/// and in `[1 + q rho, 1 + y + y^2]` with `y = |q| rho / (1 - rho)` for `q < 0`;
+/// `|q| rho <= 1/2` is required. `x^p` is monotone for `x > 0`, so its image is
+/// the hull of the ends' values, each enclosed by the expansion
+/// `f -+ f' t + f'' t^2 / 2` at its distance `t` from `m` (nearly the exact
+/// image, as the pieces give, without their two further powers).
+fn pow_line(a: f64, b: f64, p: f64) -> Option<Line> {
+    if !p.is_finite() || p == 0.0 || p == 1.0 {
+        return None;
+    }
+    let (m, r, rho) = relative_range(a, b)?;
+    let q = p - 2.0;
+    let qr = mul_up(q.abs(), rho);
+    if qr.is_nan() || qr > 0.5 {
+        return None;
+    }
+    let factor = if q >= 1.0 {
+        Iv::new((sub_down(1.0, qr), add_up(add_up(1.0, qr), mul_up(qr, qr))))
+    } else if q >= 0.0 {
+        near_one(rho, 1.0, 1.0)
+    } else {
+        let y = div_up(qr, sub_down(1.0, rho));
+        Iv::new((sub_down(1.0, qr), add_up(add_up(1.0, y), mul_up(y, y))))
+    };
+    let f = Iv::new(widen(correct::pow(m, p)));
+    let d1 = f.mul(Iv::point(p)).over_pos(m);
+    let pm1 = Iv::new((sub_down(p, 1.0), sub_up(p, 1.0)));
+    let d2 = f
+        .mul(Iv::point(p))
+        .mul(pm1)
+        .over_pos(m)
+        .over_pos(m)
+        .mul(factor);
+    let line = line(m, r, f, d1, d2)?;
+    // The ends' values, at distances ta = m - a, tb = b - m (each within a float of r).
+    let end = |t: Iv, sign: f64| {
+        let half_sq = Iv::new((
+            mul_down(0.5, mul_down(t.lo, t.lo)),
+            mul_up(0.5, mul_up(t.hi, t.hi)),
+        ));
+        let slope_part = d1.mul(t.mul(Iv::point(sign)));
+        f.add(slope_part).add(d2.mul(half_sq))
+    };
+    let ta = Iv::new((sub_down(m, a).max(0.0), sub_up(m, a)));
+    let tb = Iv::new((sub_down(b, m).max(0.0), sub_up(b, m)));
+    let (fa, fb) = (end(ta, -1.0), end(tb, 1.0));
+    let (lo, hi) = (fa.lo.min(fb.lo), fa.hi.max(fb.hi));
+    let image = (lo.is_finite() && hi.is_finite()).then_some((lo.max(0.0), hi));
+    Some((line, image))
+}
 
 /// `x` through the line `line(a, b)` gives for its range `[a, b]`, clipped to
 /// the image it gives with it; `None` for the entire form, a constant, or a
@@ -414,6 +502,26 @@ mod tests {
     use super::*;
     use crate::Affine;
 
+    /// A double-double value `(hi, lo)`, for comparisons that must not round.
+    type Dd = (f64, f64);
+
+    fn dd_sum(a: Dd, b: Dd) -> Dd {
+        let s = a.0 + b.0;
+        let bb = s - a.0;
+        let e = (a.0 - (s - bb)) + (b.0 - bb) + a.1 + b.1;
+        let h = s + e;
+        (h, e - (h - s))
+    }
+
+    fn dd_prod(a: f64, b: f64) -> Dd {
+        let p = a * b;
+        (p, a.mul_add(b, -p))
+    }
+
+    fn dd_neg(a: Dd) -> Dd {
+        (-a.0, -a.1)
+    }
+
     /// The Taylor line against the pieces' minimax line on texel-sized ranges
     /// over several periods: never more than 1 % wider, and it holds the exact
     /// values at dense points (`|f(t) - alpha t - zeta| <= delta`).
@@ -515,6 +623,79 @@ mod tests {
                 }
             }
             eprintln!("{f:?}: Taylor / pieces width, worst {worst:.5}");
+        }
+    }
+
+    /// `x^p` by the Taylor line on ranges small relative to their middle,
+    /// from 1e-3 to 1e3, for the exponents shaders use (`1 / roughness` among
+    /// them): the values at dense points within the line's `delta` and inside
+    /// its image; the bounds and the radius within 1 % of the pieces' (the
+    /// minimax line), and the bounds within 5 % of the exact image (the
+    /// interval power of the range).
+    #[test]
+    fn pow_lines_are_sound_and_as_tight_as_the_pieces() {
+        use crate::Interval;
+        for p in [
+            3.0,
+            4.0,
+            5.0,
+            10.0,
+            1.0 / 0.3,
+            2.5,
+            1.5,
+            0.3,
+            -0.7,
+            -2.0,
+            -3.0,
+            7.0,
+        ] {
+            let (mut worst_bounds, mut worst_radius): (f64, f64) = (0.0, 0.0);
+            for k in 0..3000 {
+                let w = (k as f64 * 0.618_033_988_75).fract();
+                let m = 10f64.powf(-3.0 + 6.0 * w);
+                let r = SMALL * m * ((k % 7) as f64 + 0.5) / 7.5;
+                let x = Affine::from_range(m - r, m + r);
+                let Some(fast) = pow(&x, p) else {
+                    continue;
+                };
+                let slow = super::super::elementary::powf_by_pieces(&x, p);
+                let (bf, bs) = (fast.bounds().width(), slow.bounds().width());
+                worst_bounds = worst_bounds.max(bf / bs);
+                assert!(
+                    bf <= 1.01 * bs + 1e-300,
+                    "{p}: {m} +- {r}: bounds {bf} vs {bs}"
+                );
+                worst_radius = worst_radius.max(fast.radius() / slow.radius());
+                assert!(
+                    fast.radius() <= 1.01 * slow.radius() + 1e-300,
+                    "{p}: {m} +- {r}"
+                );
+                // Never wider than the exact image by more than the line's curvature
+                // part (mixed mode keeps an image that cuts at least 1/16).
+                let exact = Interval::new(m - r, m + r).powf(p);
+                assert!(
+                    bf <= 1.05 * exact.width() + 1e-300,
+                    "{p}: {m} +- {r}: {bf} vs {exact:?}"
+                );
+                let ((alpha, zeta, delta), image) = pow_line(m - r, m + r, p).unwrap();
+                let (lo, hi) = image.unwrap();
+                for j in 0..=32 {
+                    let t = m - r + 2.0 * r * j as f64 / 32.0;
+                    let v = correct::pow(t, p);
+                    // `v` is within half an ulp of the exact value; the line's value in
+                    // double-double.
+                    let gap = dd_sum((v, 0.0), dd_neg(dd_sum(dd_prod(alpha, t), (zeta, 0.0))));
+                    let slack = v.abs() * f64::EPSILON / 2.0 + 1e-300;
+                    assert!(gap.0.abs() <= delta + slack, "{p}: {m} +- {r} at {t}");
+                    assert!(
+                        lo <= v * (1.0 + f64::EPSILON) && v * (1.0 - f64::EPSILON) <= hi,
+                        "{p}: {v} outside [{lo}, {hi}]"
+                    );
+                }
+            }
+            eprintln!(
+                "pow {p}: bounds / pieces {worst_bounds:.5}, radius / pieces {worst_radius:.5}"
+            );
         }
     }
 
