@@ -286,12 +286,23 @@ impl Linear {
     /// [`restrict`]); `bounds` is the form's own enclosure, which holds on every
     /// sub-rectangle too.
     pub(crate) fn restrict(&self, sub: &SubRect, bounds: Interval) -> (f64, Interval, Interval) {
-        let SubRect { eu, mu, ev, mv } = *sub;
-        let Some(slack) = self.rounding_slack() else {
-            return self.restrict_by_intervals(sub, bounds);
+        let (range, mean) = match self.rounding_slack() {
+            Some(slack) => self.sums_rounded(sub, slack),
+            None => self.sums_by_intervals(sub),
         };
-        // The range and the mean as two sums of four terms in round to nearest,
-        // each widened by the same bound of its rounding (`rounding_slack`).
+        let est = self.center + self.cu * sub.mu.mid() + self.cv * sub.mv.mid();
+        // The form's own bounds also hold on every sub-rectangle: keep the tighter.
+        let range = range.intersect(bounds).unwrap_or(range);
+        // A mean of values in `range` lies in `range` too.
+        let mean = mean.intersect(range).unwrap_or(range);
+        (est.clamp(range.lo(), range.hi()), range, mean)
+    }
+
+    /// The range and the mean, `center + cu [e_u] + cv [e_v] +- rest` over the
+    /// symbols' ranges and over their means, as two sums of four terms in round
+    /// to nearest, each widened by the same bound of its rounding
+    /// ([`rounding_slack`](Linear::rounding_slack)).
+    fn sums_rounded(&self, sub: &SubRect, slack: f64) -> (Interval, Interval) {
         let ends = |e: Interval, k: f64| {
             let (p, q) = (k * e.lo(), k * e.hi());
             (p.min(q), p.max(q))
@@ -302,14 +313,10 @@ impl Linear {
             let hi = ((self.center + uh) + vh) + self.rest;
             Interval::new(lo - slack, hi + slack)
         };
-        let (range, mean) = (sum(eu, ev), sum(mu, mv));
-        let est = self.center + self.cu * mu.mid() + self.cv * mv.mid();
-        let range = range.intersect(bounds).unwrap_or(range);
-        let mean = mean.intersect(range).unwrap_or(range);
-        (est.clamp(range.lo(), range.hi()), range, mean)
+        (sum(sub.eu, sub.ev), sum(sub.mu, sub.mv))
     }
 
-    /// A bound of the rounding error of [`restrict`](Linear::restrict)'s sums,
+    /// A bound of the rounding error of [`sums_rounded`](Linear::sums_rounded),
     /// when every part is finite: with `m = |center| + |cu| + |cv| + rest`, each of the two
     /// products `cu e`, `cv e` (`|e| <= 1`, the symbols' ranges and means are
     /// clipped to `[-1, 1]`) rounds by at most `u m`, each of the three sums by
@@ -326,22 +333,17 @@ impl Linear {
         (m < 1e300 && self.rest >= 0.0).then_some(slack)
     }
 
-    /// [`restrict`](Linear::restrict) in outward-rounded interval arithmetic:
-    /// the path for parts that are not all finite, and the test's reference.
-    fn restrict_by_intervals(&self, sub: &SubRect, bounds: Interval) -> (f64, Interval, Interval) {
-        let SubRect { eu, mu, ev, mv } = *sub;
+    /// [`sums_rounded`](Linear::sums_rounded) in outward-rounded interval
+    /// arithmetic: the path for parts that are not all finite, and the test's
+    /// reference.
+    fn sums_by_intervals(&self, sub: &SubRect) -> (Interval, Interval) {
         let (ku, kv) = (Interval::point(self.cu), Interval::point(self.cv));
         let c = Interval::point(self.center);
         let rest = Interval::new(-self.rest, self.rest);
-        let range = c + ku * eu + kv * ev + rest;
-        let mean = c + ku * mu + kv * mv + rest;
-        let est = self.center + self.cu * mu.mid() + self.cv * mv.mid();
-        // The form's own bounds also hold on every sub-rectangle: keep the tighter.
-        let range = range.intersect(bounds).unwrap_or(range);
-        // A mean of values in `range` lies in `range` too.
-        let mean = mean.intersect(range).unwrap_or(range);
-        let est = est.clamp(range.lo(), range.hi());
-        (est, range, mean)
+        (
+            c + ku * sub.eu + kv * sub.ev + rest,
+            c + ku * sub.mu + kv * sub.mv + rest,
+        )
     }
 }
 
@@ -505,7 +507,8 @@ mod tests {
             }
             assert!(range.contains(est) && range.contains(mean.lo()) && range.contains(mean.hi()));
             // As tight as the interval path to a few ulps of the parts' magnitude.
-            let (_, r2, m2) = lin.restrict_by_intervals(&sub, Interval::entire());
+            let (r2, m2) = lin.sums_by_intervals(&sub);
+            let m2 = m2.intersect(r2).unwrap_or(r2);
             let m = lin.center.abs() + lin.cu.abs() + lin.cv.abs() + lin.rest;
             assert!(range.width() <= r2.width() + 16.0 * f64::EPSILON * m);
             assert!(mean.width() <= m2.width() + 16.0 * f64::EPSILON * m);
