@@ -246,6 +246,14 @@ fn cosine<T: Real>(n: &Vec3<T>, w: &Vec3<T>, unit: bool) -> T {
     }
 }
 
+/// A highlight lobe `max(0, c)^k` masked by `[N . Ln > 0]` (RenderMan's
+/// `illuminance` cone; on ranges the mask encloses both cases), the mask
+/// taken before the cosine `c(Ln)`, as the two models always did.
+fn facing_lobe<T: Real>(n: &Vec3<T>, ln: Vec3<T>, k: f32, c: impl FnOnce(Vec3<T>) -> T) -> T {
+    let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+    c(ln).max(&T::cst(0.0)).powf(k) * facing
+}
+
 /// `specular(N, V, roughness)`: RenderMan's Blinn model,
 /// `sum Cl * [N.L > 0] * max(0, N . H)^(1/roughness)`, `H = normalize(normalize(L) + V)`.
 pub fn specular<T: Real>(
@@ -281,9 +289,9 @@ fn specular_of<T: Real>(
     unit: bool,
 ) -> Color<T> {
     over_lights(lights, p, |ln| {
-        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
-        let h = (ln + v.clone()).normalize();
-        cosine(n, &h, unit).max(&T::cst(0.0)).powf(1.0 / roughness) * facing
+        facing_lobe(n, ln, 1.0 / roughness, |ln| {
+            cosine(n, &(ln + v.clone()).normalize(), unit)
+        })
     })
 }
 
@@ -321,8 +329,7 @@ fn phong_of<T: Real>(
 ) -> Color<T> {
     let r = (-v.clone()).reflect(n);
     over_lights(lights, p, |ln| {
-        let facing = T::step(&T::cst(0.0), &n.dot(&ln));
-        cosine(&r, &ln, unit).max(&T::cst(0.0)).powf(size) * facing
+        facing_lobe(n, ln, size, |ln| cosine(&r, &ln, unit))
     })
 }
 
