@@ -109,16 +109,11 @@ fn run() -> Result<(), String> {
     while let Some(a) = args.next() {
         match a.as_str() {
             "--size" => size = anatomy::parse("--size", args.next())?,
-            "--method" => {
-                let m: String = anatomy::parse("--method", args.next())?;
-                method = m.parse().map_err(|e| format!("error: {e}"))?;
-            }
+            "--method" => method = anatomy::method(args.next())?,
             _ => return Err(format!("error: unknown argument '{a}'")),
         }
     }
-    if !(1..=4096).contains(&size) {
-        return Err("error: --size needs a whole number from 1 to 4096".into());
-    }
+    let size = anatomy::check_size(size)?;
     if !method.guaranteed() {
         return Err("error: --method needs a guaranteed method".into());
     }

@@ -65,16 +65,11 @@ fn run() -> Result<(), String> {
             "--size" => size = anatomy::parse("--size", args.next())?,
             "--scale" => scale = anatomy::parse("--scale", args.next())?,
             "--stage" => only.push(anatomy::parse("--stage", args.next())?),
-            "--method" => {
-                let m: String = anatomy::parse("--method", args.next())?;
-                method = m.parse().map_err(|e| format!("error: {e}"))?;
-            }
+            "--method" => method = anatomy::method(args.next())?,
             _ => return Err(format!("error: unknown argument '{a}'")),
         }
     }
-    if !(1..=4096).contains(&size) {
-        return Err("error: --size needs a whole number from 1 to 4096".into());
-    }
+    let size = anatomy::check_size(size)?;
     let eroded = affine_shaders::shaders_stdlib::shaders::eroded::Eroded {
         scale,
         ..Default::default()
