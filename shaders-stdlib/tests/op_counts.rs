@@ -136,3 +136,66 @@ fn products_of_one_value_are_one_power() {
     // And sound: dense points of the region lie inside, on every carrier.
     check_enclosures(&PowersByProducts, 23, 40, 200, 0.2);
 }
+
+#[test]
+fn the_sphere_makes_its_tangents_only_where_read() {
+    use shaders_stdlib::{Affine, GlobalSet, Sphere, Surface};
+    let sphere = Sphere::default();
+    let (u, v) = (Affine::from_range(0.3, 0.31), Affine::from_range(0.6, 0.61));
+    let normal_only = GlobalSet::N.union(GlobalSet::P);
+    let with_tangents = normal_only.union(GlobalSet::DPDU).union(GlobalSet::DPDV);
+    let (lean, lean_ops) = measure(|| sphere.globals(&u, &v, 0.01, 0.01, normal_only));
+    let (full, full_ops) = measure(|| sphere.globals(&u, &v, 0.01, 0.01, with_tangents));
+    // Two products (sin phi sin theta, sin phi cos theta) and five scalings fewer.
+    assert!(
+        lean_ops.affine_ops + 7 <= full_ops.affine_ops,
+        "{lean_ops:?} vs {full_ops:?}"
+    );
+    // The normal is the same either way, and the tangents are there where read:
+    // dPdv = PI (-sin phi sin theta, cos phi, -sin phi cos theta).
+    assert_eq!(lean.n.x.bounds(), full.n.x.bounds());
+    assert_eq!(lean.n.z.bounds(), full.n.z.bounds());
+    let (th, ph) = (
+        2.0 * std::f64::consts::PI * (0.305 - 0.5),
+        std::f64::consts::PI * (0.605 - 0.5),
+    );
+    let want = [
+        -std::f64::consts::PI * ph.sin() * th.sin(),
+        std::f64::consts::PI * ph.cos(),
+        -std::f64::consts::PI * ph.sin() * th.cos(),
+    ];
+    let got = [&full.dpdv.x, &full.dpdv.y, &full.dpdv.z];
+    for (g, w) in got.iter().zip(want) {
+        assert!(g.bounds().contains(w), "{:?} misses {w}", g.bounds());
+    }
+}
+
+#[test]
+fn a_highlight_facing_away_from_every_light_costs_no_power() {
+    use shaders_stdlib::{specular, Affine, Scalar, Vec3};
+    let lights = Lights::default(); // the distant light comes from (-1, 1, 1)
+    let p = Vec3::new(
+        Affine::from_range(0.0, 0.01),
+        Affine::cst(0.0),
+        Affine::cst(0.0),
+    );
+    // Around (-0.59, 0.57, 0.57) (towards the light) and its opposite.
+    let around = |c: f64| Affine::from_range(c - 0.01, c + 0.01);
+    let n = |k: f64| Vec3::new(around(-0.59 * k), around(0.57 * k), around(0.57 * k));
+    let view = Vec3::new(Affine::cst(0.0), Affine::cst(0.0), Affine::cst(1.0));
+    let (lit, lit_ops) = measure(|| specular(&lights, &p, &n(1.0), &view, 0.1));
+    let (dark, dark_ops) = measure(|| specular(&lights, &p, &n(-1.0), &view, 0.1));
+    // Facing the light: a lobe; facing away: exactly 0, without the lobe's work.
+    assert!(lit.r.bounds().hi() > 0.1, "{:?}", lit.r.bounds());
+    assert_eq!((dark.r.bounds().lo(), dark.r.bounds().hi()), (0.0, 0.0));
+    assert!(
+        dark_ops.affine_nonlinear < lit_ops.affine_nonlinear,
+        "{dark_ops:?} vs {lit_ops:?}"
+    );
+    // Points take the same branch.
+    let pn = |k: f32| Vec3::new(-0.59 * k, 0.57 * k, 0.57 * k);
+    let pp = Vec3::new(0.0f32, 0.0, 0.0);
+    let pv = Vec3::new(0.0f32, 0.0, 1.0);
+    assert_eq!(specular(&lights, &pp, &pn(-1.0), &pv, 0.1).r, 0.0);
+    assert!(specular(&lights, &pp, &pn(1.0), &pv, 0.1).r > 0.1);
+}

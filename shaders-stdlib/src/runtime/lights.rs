@@ -7,7 +7,7 @@
 //! from the mask `step(0, N . L)` (on ranges the mask encloses both cases).
 //! `N` and `V` are expected to be unit vectors, as in RenderMan's definitions.
 
-use affine_core::{Color, Vec3};
+use affine_core::{Color, Truth, Vec3};
 
 use super::Real;
 
@@ -248,9 +248,17 @@ fn cosine<T: Real>(n: &Vec3<T>, w: &Vec3<T>, unit: bool) -> T {
 
 /// A highlight lobe `max(0, c)^k` masked by `[N . Ln > 0]` (RenderMan's
 /// `illuminance` cone; on ranges the mask encloses both cases), the mask
-/// taken before the cosine `c(Ln)`, as the two models always did.
+/// taken before the cosine `c(Ln)`, as the two models always did. Where the
+/// mask is 0 over the whole value (a point, or a range, facing away from the
+/// light) the lobe is 0 and neither the cosine nor the power is evaluated:
+/// the lobe is finite wherever it is defined, so `0 * lobe` is exactly 0, and
+/// so are its derivatives (`Grad`: the masked branch's; `Deriv`: every
+/// shifted evaluation is masked too, [`decide`](affine_core::Scalar::decide)).
 fn facing_lobe<T: Real>(n: &Vec3<T>, ln: Vec3<T>, k: f32, c: impl FnOnce(Vec3<T>) -> T) -> T {
     let facing = T::step(&T::cst(0.0), &n.dot(&ln));
+    if facing.decide() == Truth::False {
+        return T::cst(0.0);
+    }
     c(ln).max(&T::cst(0.0)).powf(k) * facing
 }
 

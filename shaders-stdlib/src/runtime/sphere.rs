@@ -68,14 +68,15 @@ impl Sphere {
 
 /// The trigonometry of one shading point or region, computed once: `st, ct` =
 /// `sin, cos(theta)`, `sp, cp` = `sin, cos(phi)`, and the products `a = cp*st`,
-/// `b = cp*ct`, `c = sp*st`, `d = sp*ct` every global is a linear combination of.
+/// `b = cp*ct` of the normal; `c = sp*st` and `d = sp*ct`, which only the
+/// tangent `dPdv` and the shifted points need, on request ([`Trig::c`], [`Trig::d`]).
 struct Trig<T> {
+    st: T,
+    ct: T,
     sp: T,
     cp: T,
     a: T,
     b: T,
-    c: T,
-    d: T,
 }
 
 impl<T: Real> Trig<T> {
@@ -91,26 +92,51 @@ impl<T: Real> Trig<T> {
         Trig {
             a: cp.clone() * st.clone(),
             b: cp.clone() * ct.clone(),
-            c: sp.clone() * st,
-            d: sp.clone() * ct,
+            st,
+            ct,
             sp,
             cp,
         }
+    }
+
+    /// `sin(phi) sin(theta)`.
+    #[inline]
+    fn c(&self) -> T {
+        self.sp.clone() * self.st.clone()
+    }
+
+    /// `sin(phi) cos(theta)`.
+    #[inline]
+    fn d(&self) -> T {
+        self.sp.clone() * self.ct.clone()
+    }
+
+    /// `N` (the unit normal, `P / radius`).
+    #[inline]
+    fn normal(&self) -> Vec3<T> {
+        Vec3::new(self.a.clone(), self.sp.clone(), self.b.clone())
     }
 }
 
 /// The geometry at one point from `(a, b, c, d, sp, cp)`: `(N, dPdu, dPdv)`.
 #[inline]
 fn frame<T: Real>(r: f32, a: &T, b: &T, c: &T, d: &T, sp: &T, cp: &T) -> [Vec3<T>; 3] {
-    use std::f32::consts::PI;
     let n = Vec3::new(a.clone(), sp.clone(), b.clone());
+    let [dpdu, dpdv] = tangents(r, a, b, c, d, cp);
+    [n, dpdu, dpdv]
+}
+
+/// `(dPdu, dPdv)` from `(a, b, c, d, cp)`.
+#[inline]
+fn tangents<T: Real>(r: f32, a: &T, b: &T, c: &T, d: &T, cp: &T) -> [Vec3<T>; 2] {
+    use std::f32::consts::PI;
     let dpdu = Vec3::new(
         b.mul_f32(2.0 * PI * r),
         T::cst(0.0),
         a.mul_f32(-2.0 * PI * r),
     );
     let dpdv = Vec3::new(c.mul_f32(-PI * r), cp.mul_f32(PI * r), d.mul_f32(-PI * r));
-    [n, dpdu, dpdv]
+    [dpdu, dpdv]
 }
 
 impl Sphere {
@@ -172,24 +198,25 @@ impl Sphere {
         rot: &[[T; 2]; 2],
     ) -> (Globals<T>, Globals<Deriv<T>>) {
         let k = Trig::new(u, v);
+        let (kc, kd) = (k.c(), k.d());
         let (cu, su) = (&rot[0][0], &rot[0][1]);
         let (cv, sv) = (&rot[1][0], &rot[1][1]);
         let r = self.radius;
         let mut plain = self.base(u, v, du, dv);
-        let here = frame(r, &k.a, &k.b, &k.c, &k.d, &k.sp, &k.cp);
+        let here = frame(r, &k.a, &k.b, &kc, &kd, &k.sp, &k.cp);
         self.fill(&mut plain, here.clone(), needs.read);
         // Rotation about the axis by du_angle: (a, b) and (c, d) turn, sp and cp stay.
         let au = k.a.clone() * cu.clone() + k.b.clone() * su.clone();
         let bu = k.b.clone() * cu.clone() - k.a.clone() * su.clone();
-        let cu_ = k.c.clone() * cu.clone() + k.d.clone() * su.clone();
-        let du_ = k.d.clone() * cu.clone() - k.c.clone() * su.clone();
+        let cu_ = kc.clone() * cu.clone() + kd.clone() * su.clone();
+        let du_ = kd.clone() * cu.clone() - kc.clone() * su.clone();
         let at_u = frame(r, &au, &bu, &cu_, &du_, &k.sp, &k.cp);
         // Latitude shift by dv_angle: cp' = cp cv - sp sv, sp' = sp cv + cp sv, so
         // a' = a cv - c sv, b' = b cv - d sv, c' = c cv + a sv, d' = d cv + b sv.
-        let av = k.a.clone() * cv.clone() - k.c.clone() * sv.clone();
-        let bv = k.b.clone() * cv.clone() - k.d.clone() * sv.clone();
-        let cv_ = k.c.clone() * cv.clone() + k.a.clone() * sv.clone();
-        let dv_ = k.d.clone() * cv.clone() + k.b.clone() * sv.clone();
+        let av = k.a.clone() * cv.clone() - kc.clone() * sv.clone();
+        let bv = k.b.clone() * cv.clone() - kd.clone() * sv.clone();
+        let cv_ = kc.clone() * cv.clone() + k.a.clone() * sv.clone();
+        let dv_ = kd.clone() * cv.clone() + k.b.clone() * sv.clone();
         let spv = k.sp.clone() * cv.clone() + k.cp.clone() * sv.clone();
         let cpv = k.cp.clone() * cv.clone() - k.sp.clone() * sv.clone();
         let at_v = frame(r, &av, &bv, &cv_, &dv_, &spv, &cpv);
@@ -233,8 +260,14 @@ impl Surface for Sphere {
         .any(|&x| needs.contains(x));
         if geometry {
             let k = Trig::new(u, v);
-            let f = frame(self.radius, &k.a, &k.b, &k.c, &k.d, &k.sp, &k.cp);
-            self.fill(&mut g, f, needs);
+            // The tangents (and the products c, d only they use) where read.
+            let [dpdu, dpdv] = if needs.contains(GlobalSet::DPDU) || needs.contains(GlobalSet::DPDV)
+            {
+                tangents(self.radius, &k.a, &k.b, &k.c(), &k.d(), &k.cp)
+            } else {
+                [Vec3::zero(), Vec3::zero()]
+            };
+            self.fill(&mut g, [k.normal(), dpdu, dpdv], needs);
         }
         g
     }
