@@ -14,7 +14,8 @@ use criterion::{black_box, Criterion, Throughput};
 
 use affine_shaders::shaders_stdlib::noise::Noise;
 use affine_shaders::shaders_stdlib::shaders::{
-    checker::Checker, matte::Matte, metal::Metal, plastic::Plastic, screen::Screen, wood::Wood,
+    bluemarble::Bluemarble, checker::Checker, matte::Matte, metal::Metal, plastic::Plastic,
+    screen::Screen, wood::Wood,
 };
 use affine_shaders::shaders_stdlib::Shader;
 use affine_shaders::{Scene, Vec3};
@@ -54,6 +55,8 @@ struct Point {
     nf: V,
     /// `-normalize(I)`.
     view: V,
+    /// `cos(phi)`: the sphere's `|dPdu x dPdv| = 2 PI^2 cos(phi)`.
+    cos_phi: f32,
 }
 
 impl HandScene {
@@ -86,6 +89,7 @@ impl HandScene {
             p: n,
             nf,
             view: scale(normalize(i), -1.0),
+            cos_phi: cp,
         }
     }
 
@@ -156,6 +160,49 @@ fn hand_wood(sc: &HandScene, q: &Point) -> f32 {
         + (0.3 * r + 0.7) * ks * sc.specular(q.nf, q.view, roughness)
 }
 
+/// `bluemarble`'s red channel: the footprint from the sphere's analytic area
+/// (`2 PI^2 cos(phi)`, where the shader differentiates `P` automatically), the
+/// turbulence loop with the stdlib's `f32` noise (as the shader), RenderMan's
+/// Catmull-Rom spline through the red knots, plastic-like lighting.
+fn hand_bluemarble(sc: &HandScene, q: &Point) -> f32 {
+    use std::f32::consts::PI;
+    let (ks, kd, ka, roughness, minpixel) = (0.4, 0.6, 0.1, 0.1, 0.000_01);
+    let du = 1.0 / 512.0; // Scene::default()'s point step
+    let pp = Vec3::new(q.p[0], q.p[1], q.p[2]);
+    let area = 2.0 * PI * PI * q.cos_phi;
+    let pixelsize = (area * du * du).sqrt().max(minpixel);
+    let twice = 2.0 * pixelsize;
+    let (mut turb, mut scale) = (0.0, 1.0);
+    while scale > twice && scale > minpixel {
+        turb += scale * f32::noise3(&(pp / scale));
+        scale /= 2.0;
+    }
+    if scale > pixelsize {
+        let weight = (scale / pixelsize - 1.0).clamp(0.0, 1.0);
+        turb += weight * scale * f32::noise3(&(pp / scale));
+    }
+    let csp = (4.0 * turb - 3.0).clamp(0.0, 1.0);
+    let knots = [
+        0.25, 0.25, 0.20, 0.20, 0.20, 0.25, 0.25, 0.15, 0.15, 0.10, 0.10, 0.25, 0.10,
+    ];
+    let c = catmull_rom(csp, &knots);
+    c * (ka * sc.ambient + kd * sc.diffuse(q.nf)) + ks * sc.specular(q.nf, q.view, roughness)
+}
+
+/// RenderMan's Catmull-Rom spline at `x` in `[0, 1]`: `nseg = n - 3` segments,
+/// `[t^3 t^2 t 1] M [k_i .. k_i+3]`.
+fn catmull_rom(x: f32, k: &[f32]) -> f32 {
+    let nseg = k.len() - 3;
+    let u = x * nseg as f32;
+    let i = (u.floor() as usize).min(nseg - 1);
+    let t = u - i as f32;
+    let [k0, k1, k2, k3] = [k[i], k[i + 1], k[i + 2], k[i + 3]];
+    let a = 0.5 * (-k0 + 3.0 * k1 - 3.0 * k2 + k3);
+    let b = 0.5 * (2.0 * k0 - 5.0 * k1 + 4.0 * k2 - k3);
+    let c = 0.5 * (k2 - k0);
+    ((a * t + b) * t + c) * t + k1
+}
+
 type Hand = fn(&HandScene, &Point) -> f32;
 
 /// The 16 x 16 grid of sample points, off the texel corners.
@@ -206,6 +253,7 @@ fn points(c: &mut Criterion) {
     bench_one(c, "metal", Metal::default(), hand_metal);
     bench_one(c, "checker", Checker::default(), hand_checker);
     bench_one(c, "wood", Wood::default(), hand_wood);
+    bench_one(c, "bluemarble", Bluemarble::default(), hand_bluemarble);
 }
 
 quick_group!(benches, points);

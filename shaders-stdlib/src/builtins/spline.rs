@@ -286,12 +286,19 @@ pub fn spline_color<T: Real>(basis: Basis, x: &T, knots: &[Color<T>]) -> Color<T
     let nseg = basis.segments(knots.len());
     let (u, i0, i1) = locate(x, nseg);
     let chan: [fn(&Color<T>) -> T; 3] = [|c| c.r.clone(), |c| c.g.clone(), |c| c.b.clone()];
-    let constant = chan.map(|f| constant_knots(x, knots.iter().map(|k| f(k).bounds())));
+    // Only a true range looks at the knots' values (and a point does not move
+    // three empty inline vectors about).
+    let constant = (x.bounds().width() != 0.0)
+        .then(|| chan.map(|f| constant_knots(x, knots.iter().map(|k| f(k).bounds()))));
     let piece = |i: usize| {
         let s = i * basis.step();
         let [r, g, b] = [0, 1, 2].map(|c| {
             let k: [T; 4] = core::array::from_fn(|j| chan[c](&knots[s + j]));
-            piece(basis, &u, i, &k, constant[c].as_ref().map(|v| &v[s..s + 4]))
+            let values = constant
+                .as_ref()
+                .and_then(|v| v[c].as_ref())
+                .map(|v| &v[s..s + 4]);
+            piece(basis, &u, i, &k, values)
         });
         Color::new(r, g, b)
     };
