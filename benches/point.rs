@@ -115,39 +115,40 @@ fn smoothstep(a: f32, b: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
-fn hand_matte(sc: &HandScene, q: &Point) -> f32 {
+fn hand_matte(sc: &HandScene, q: &Point) -> Rgb {
     let (ka, kd) = (1.0, 1.0);
-    ka * sc.ambient + kd * sc.diffuse(q.nf)
+    grey(ka * sc.ambient + kd * sc.diffuse(q.nf))
 }
 
-fn hand_screen(sc: &HandScene, q: &Point) -> f32 {
+fn hand_screen(sc: &HandScene, q: &Point) -> Rgb {
     let (ks, kd, ka, roughness, density, frequency) = (0.5, 0.5, 0.1, 0.1, 0.25, 20.0);
     let on = fmod(q.s * frequency, 1.0) < density || fmod(q.t * frequency, 1.0) < density;
     let oi = if on { 1.0 } else { 0.0 };
-    oi * (ka * sc.ambient + kd * sc.diffuse(q.nf) + ks * sc.specular(q.nf, q.view, roughness))
+    grey(oi * (ka * sc.ambient + kd * sc.diffuse(q.nf) + ks * sc.specular(q.nf, q.view, roughness)))
 }
 
-fn hand_plastic(sc: &HandScene, q: &Point) -> f32 {
+fn hand_plastic(sc: &HandScene, q: &Point) -> Rgb {
     let (ks, kd, ka, roughness) = (0.5, 0.5, 1.0, 0.1);
-    ka * sc.ambient + kd * sc.diffuse(q.nf) + ks * sc.specular(q.nf, q.view, roughness)
+    grey(ka * sc.ambient + kd * sc.diffuse(q.nf) + ks * sc.specular(q.nf, q.view, roughness))
 }
 
-fn hand_metal(sc: &HandScene, q: &Point) -> f32 {
+fn hand_metal(sc: &HandScene, q: &Point) -> Rgb {
     let (ka, ks, roughness) = (1.0, 1.0, 0.25);
-    ka * sc.ambient + ks * sc.specular(q.nf, q.view, roughness)
+    grey(ka * sc.ambient + ks * sc.specular(q.nf, q.view, roughness))
 }
 
-fn hand_checker(sc: &HandScene, q: &Point) -> f32 {
+fn hand_checker(sc: &HandScene, q: &Point) -> Rgb {
     let (frequency, ka, kd) = (8.0, 1.0, 0.8);
     let white = (fmod(q.s * frequency, 1.0) < 0.5) == (fmod(q.t * frequency, 1.0) < 0.5);
     let c = if white { 1.0 } else { 0.05 };
-    c * (ka * sc.ambient + kd * sc.diffuse(q.nf))
+    grey(c * (ka * sc.ambient + kd * sc.diffuse(q.nf)))
 }
 
-/// `wood`'s red channel, with the stdlib's `f32` noise (the part no hand-written
-/// version would write again).
-fn hand_wood(sc: &HandScene, q: &Point) -> f32 {
-    let (ringscale, light, dark, ka, kd, ks, roughness) = (10.0, 0.3, 0.05, 0.2, 0.4, 0.6, 0.1);
+/// `wood`, with the stdlib's `f32` noise (the part no hand-written version would
+/// write again).
+fn hand_wood(sc: &HandScene, q: &Point) -> Rgb {
+    let (ringscale, ka, kd, ks, roughness) = (10.0, 0.2, 0.4, 0.6, 0.1);
+    let (light, dark) = ([0.3, 0.12, 0.03], [0.05, 0.01, 0.005]);
     let pv = Vec3::new(q.p[0], q.p[1], q.p[2]);
     let n = f32::vnoise3(&pv);
     let pp = [q.p[0] + n.x, q.p[1] + n.y, q.p[2] + n.z];
@@ -155,16 +156,16 @@ fn hand_wood(sc: &HandScene, q: &Point) -> f32 {
     r += f32::noise1(&r).abs();
     r -= r.floor();
     r = smoothstep(0.0, 0.8, r) - smoothstep(0.83, 1.0, r);
-    let c = light + (dark - light) * r;
-    c * (ka * sc.ambient + kd * sc.diffuse(q.nf))
-        + (0.3 * r + 0.7) * ks * sc.specular(q.nf, q.view, roughness)
+    let lit = ka * sc.ambient + kd * sc.diffuse(q.nf);
+    let highlight = (0.3 * r + 0.7) * ks * sc.specular(q.nf, q.view, roughness);
+    std::array::from_fn(|c| (light[c] + (dark[c] - light[c]) * r) * lit + highlight)
 }
 
-/// `bluemarble`'s red channel: the footprint from the sphere's analytic area
-/// (`2 PI^2 cos(phi)`, where the shader differentiates `P` automatically), the
-/// turbulence loop with the stdlib's `f32` noise (as the shader), RenderMan's
-/// Catmull-Rom spline through the red knots, plastic-like lighting.
-fn hand_bluemarble(sc: &HandScene, q: &Point) -> f32 {
+/// `bluemarble`: the footprint from the sphere's analytic area (`2 PI^2 cos(phi)`,
+/// where the shader differentiates `P` automatically), the turbulence loop with
+/// the stdlib's `f32` noise (as the shader), RenderMan's Catmull-Rom spline per
+/// channel through the colour knots, plastic-like lighting.
+fn hand_bluemarble(sc: &HandScene, q: &Point) -> Rgb {
     use std::f32::consts::PI;
     let (ks, kd, ka, roughness, minpixel) = (0.4, 0.6, 0.1, 0.1, 0.000_01);
     let du = 1.0 / 512.0; // Scene::default()'s point step
@@ -182,11 +183,15 @@ fn hand_bluemarble(sc: &HandScene, q: &Point) -> f32 {
         turb += weight * scale * f32::noise3(&(pp / scale));
     }
     let csp = (4.0 * turb - 3.0).clamp(0.0, 1.0);
-    let knots = [
+    let rg = [
         0.25, 0.25, 0.20, 0.20, 0.20, 0.25, 0.25, 0.15, 0.15, 0.10, 0.10, 0.25, 0.10,
     ];
-    let c = catmull_rom(csp, &knots);
-    c * (ka * sc.ambient + kd * sc.diffuse(q.nf)) + ks * sc.specular(q.nf, q.view, roughness)
+    let b = [
+        0.35, 0.35, 0.30, 0.30, 0.30, 0.35, 0.35, 0.26, 0.26, 0.20, 0.20, 0.35, 0.20,
+    ];
+    let lit = ka * sc.ambient + kd * sc.diffuse(q.nf);
+    let highlight = ks * sc.specular(q.nf, q.view, roughness);
+    [&rg, &rg, &b].map(|k| catmull_rom(csp, k) * lit + highlight)
 }
 
 /// RenderMan's Catmull-Rom spline at `x` in `[0, 1]`: `nseg = n - 3` segments,
@@ -203,7 +208,15 @@ fn catmull_rom(x: f32, k: &[f32]) -> f32 {
     ((a * t + b) * t + c) * t + k1
 }
 
-type Hand = fn(&HandScene, &Point) -> f32;
+/// A colour as the hand-written versions return it.
+type Rgb = [f32; 3];
+
+/// A grey colour (the shaders whose colours are all white).
+fn grey(x: f32) -> Rgb {
+    [x; 3]
+}
+
+type Hand = fn(&HandScene, &Point) -> Rgb;
 
 /// The 16 x 16 grid of sample points, off the texel corners.
 fn grid() -> Vec<(f32, f32)> {
@@ -212,18 +225,22 @@ fn grid() -> Vec<(f32, f32)> {
         .collect()
 }
 
-/// Checks that the hand-written version gives the generated shader's red channel.
+/// Checks that the hand-written version gives the generated shader's colour.
 fn confirm<Sh: Shader>(name: &str, scene: &Scene, sh: &Sh, hand: Hand, hs: &HandScene) {
     for &(u, v) in &grid() {
-        let got = scene.shade_point(sh, u, v).ci.r;
+        let ci = scene.shade_point(sh, u, v).ci;
         let want = hand(hs, &hs.point(u, v));
-        assert!(
-            (got - want).abs() <= 1e-4 * (1.0 + want.abs()),
-            "{name} at ({u}, {v}): generated {got}, hand-written {want}"
-        );
+        for (got, want) in [ci.r, ci.g, ci.b].into_iter().zip(want) {
+            assert!(
+                (got - want).abs() <= 1e-4 * (1.0 + want.abs()),
+                "{name} at ({u}, {v}): generated {got}, hand-written {want}"
+            );
+        }
     }
 }
 
+/// The generated point sample and the hand-written one over the grid, each
+/// summing every channel of its colour (so neither skips a channel's work).
 fn bench_one<Sh: Shader>(c: &mut Criterion, name: &str, sh: Sh, hand: Hand) {
     let (scene, hs, pts) = (Scene::default(), HandScene::new(), grid());
     confirm(name, &scene, &sh, hand, &hs);
@@ -232,14 +249,21 @@ fn bench_one<Sh: Shader>(c: &mut Criterion, name: &str, sh: Sh, hand: Hand) {
     g.bench_function("generated", |b| {
         b.iter(|| {
             pts.iter()
-                .map(|&(u, v)| scene.shade_point(&sh, black_box(u), black_box(v)).ci.r)
+                .map(|&(u, v)| {
+                    let ci = scene.shade_point(&sh, black_box(u), black_box(v)).ci;
+                    ci.r + ci.g + ci.b
+                })
                 .sum::<f32>()
         })
     });
     g.bench_function("hand", |b| {
         b.iter(|| {
             pts.iter()
-                .map(|&(u, v)| hand(&hs, &hs.point(black_box(u), black_box(v))))
+                .map(|&(u, v)| {
+                    hand(&hs, &hs.point(black_box(u), black_box(v)))
+                        .iter()
+                        .sum::<f32>()
+                })
                 .sum::<f32>()
         })
     });
