@@ -1,5 +1,6 @@
 //! The texel record and the affine restriction that fills it.
 
+use affine_core::round::two_sum;
 use affine_core::{affine::Affine, affine::Symbol, Interval, Raa};
 
 /// One texel (or one sample cell) of a bake, per colour channel `r, g, b` of `Ci`.
@@ -182,6 +183,9 @@ impl InputSymbol {
         if self.radius == 0.0 {
             return (unit, Interval::point(0.0));
         }
+        if self.spans_exactly(a, b) {
+            return (unit, Interval::point(0.0));
+        }
         let c = Interval::point(self.center);
         let r = Interval::point(self.radius);
         let clip = |x: Interval| x.intersect(unit).unwrap_or(unit);
@@ -189,6 +193,16 @@ impl InputSymbol {
         let mid = (Interval::point(a) + Interval::point(b)) * Interval::point(0.5);
         let mean = clip((mid - c) / r);
         (range, mean)
+    }
+
+    /// Whether `[a, b]` is exactly `[center - radius, center + radius]` (the whole
+    /// input: every texel of a flat bake, whose ends are `f32`s, so that the
+    /// centre and radius the bake makes of them are exact). Then the symbol's
+    /// range over it is exactly `[-1, 1]` and its mean exactly 0; both ends are
+    /// checked by TwoSum, so a rounded coincidence does not pass.
+    fn spans_exactly(&self, a: f64, b: f64) -> bool {
+        let exact = |(s, e): (f64, f64), end: f64| s == end && e == 0.0;
+        exact(two_sum(self.center, -self.radius), a) && exact(two_sum(self.center, self.radius), b)
     }
 }
 
@@ -414,19 +428,50 @@ pub fn interval_texel(ci: [Interval; 3]) -> Texel {
 mod tests {
     use super::*;
 
-    /// `a + b` as an unevaluated pair (TwoSum).
-    fn two_sum(a: f64, b: f64) -> (f64, f64) {
-        let s = a + b;
-        let bb = s - a;
-        (s, (a - (s - bb)) + (b - bb))
-    }
-
     /// A double-double value `hi + lo`, enough for sums of four products of
     /// doubles here (the test's exact reference).
     fn dd_add((h, l): (f64, f64), x: f64) -> (f64, f64) {
         let (s, e) = two_sum(h, x);
         let (h2, l2) = two_sum(s, e + l);
         (h2, l2)
+    }
+
+    /// A flat texel's range, `f32` ends in `f64`, is exactly the input's whole
+    /// span, so its symbol's range is `[-1, 1]` and its mean 0, inside what the
+    /// interval quotients give; a centre and radius whose sum only rounds to the end
+    /// do not pass, and a texel of the hierarchy's children keeps the quotients.
+    #[test]
+    fn a_whole_texel_is_the_unit_range_and_a_rounded_one_is_not() {
+        let texels: [(f32, f32); 3] = [(0.25, 0.25 + 1.0 / 512.0), (0.3, 0.301), (0.0, 1.0 / 3.0)];
+        for (s0, s1) in texels {
+            let (a, b) = (f64::from(s0), f64::from(s1));
+            let sym = InputSymbol {
+                symbol: None,
+                center: 0.5 * (a + b),
+                radius: 0.5 * (b - a),
+            };
+            assert!(sym.spans_exactly(a, b), "{s0} {s1}");
+            let (range, mean) = sym.range_and_mean(a, b);
+            assert_eq!(
+                (range.lo(), range.hi(), mean.lo(), mean.hi()),
+                (-1.0, 1.0, 0.0, 0.0)
+            );
+            // The outward-rounded quotients hold the same (clipped, the range is it).
+            let (c, r) = (Interval::point(sym.center), Interval::point(sym.radius));
+            let q = ((interval_of(a, b) - c) / r).intersect(Interval::new(-1.0, 1.0));
+            assert_eq!(q.map(|q| (q.lo(), q.hi())), Some((-1.0, 1.0)));
+            let mid = (Interval::point(a) + Interval::point(b)) * Interval::point(0.5);
+            assert!(((mid - c) / r).contains(0.0));
+            // A quarter of the texel (a child's) is not the whole span.
+            assert!(!sym.spans_exactly(a, 0.5 * (a + b)));
+        }
+        // `1 + 2^-60` rounds to 1: a radius that small passes by rounding only.
+        let sym = InputSymbol {
+            symbol: None,
+            center: 1.0,
+            radius: 2f64.powi(-60),
+        };
+        assert!(!sym.spans_exactly(1.0, 1.0));
     }
 
     /// The restriction in round to nearest with its slack encloses the exact
