@@ -1,7 +1,10 @@
 //! [`Scene`]: a surface, its eye and its lights; shading at points and over regions.
 
 use affine_core::{affine::Affine, Interval, Raa, Slot};
-use shaders_stdlib::{shade, DynShader, Lights, Needs, Real, ShadeInput, Shaded, Shader, Surface};
+use shaders_stdlib::{
+    shade, AngleMemo, DynShader, Lights, Needs, PureCarrier, Real, ShadeInput, Shaded, Shader,
+    Surface,
+};
 
 use crate::surface::{SceneSurface, Sphere};
 
@@ -183,6 +186,31 @@ impl Scene {
         dv: f32,
     ) -> Shaded<S> {
         S::run(shader, &self.input(u, v, du, dv, shader.needs()))
+    }
+
+    /// [`Scene::shade_dyn`] with the sphere's angle functions taken from `memo`
+    /// where it holds them ([`AngleMemo`]): the same result bit for bit, for a
+    /// caller that shades many regions sharing their `u` or `v` ranges (a bake's
+    /// rows and columns). The plane has no angles and ignores it.
+    pub fn shade_dyn_memo<S: DynEval + PureCarrier>(
+        &self,
+        shader: &dyn DynShader,
+        u: &S,
+        v: &S,
+        du: f32,
+        dv: f32,
+        memo: &mut AngleMemo<S>,
+    ) -> Shaded<S> {
+        match &self.surface {
+            SceneSurface::Sphere(sphere) => {
+                let (u, v, l) = (u.clone(), v.clone(), &self.lights);
+                S::run(
+                    shader,
+                    &sphere.input_memo(shader.needs(), u, v, du, dv, l, memo),
+                )
+            }
+            SceneSurface::Plane(_) => self.shade_dyn(shader, u, v, du, dv),
+        }
     }
 
     /// The input of a shader with needs `needs` at `(u, v)` with steps `du`, `dv`:

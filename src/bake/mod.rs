@@ -47,10 +47,11 @@ mod texel;
 use std::fmt;
 use std::io::IsTerminal;
 use std::str::FromStr;
+use std::sync::Mutex;
 
 use affine_core::{affine::Affine, Interval, Raa};
 use serde::Serialize;
-use shaders_stdlib::DynShader;
+use shaders_stdlib::{AngleMemo, DynShader};
 
 use crate::Scene;
 use spread::LazySpread;
@@ -435,6 +436,11 @@ pub(crate) struct Ctx<'a> {
     pub refine: u32,
     /// The enclosure width a refined cell aims under.
     pub refine_limit: f64,
+    /// The sphere's angle functions of the `raa` stage's recent rows and columns
+    /// (the same results, computed once: [`AngleMemo`]). Each worker thread
+    /// takes its own context ([`Ctx::for_worker`]), so the lock is never
+    /// contended.
+    pub angles: Mutex<AngleMemo<Raa>>,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -464,6 +470,15 @@ impl<'a> Ctx<'a> {
             },
             refine: options.refine,
             refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
+            angles: Mutex::new(AngleMemo::new()),
+        }
+    }
+
+    /// The same context with an empty memo of its own, for one worker thread.
+    pub(crate) fn for_worker(&self) -> Ctx<'a> {
+        Ctx {
+            angles: Mutex::new(AngleMemo::new()),
+            ..*self
         }
     }
 }
@@ -539,7 +554,10 @@ impl Ctx<'_> {
         let u = Raa::from_range_u(a0, a1);
         let v = Raa::from_range_v(b0, b1);
         let (su, sv) = (InputSymbol::of_raa(&u), InputSymbol::of_raa(&v));
-        let r = self.scene.shade_dyn(self.shader, &u, &v, self.du, self.du);
+        let mut angles = self.angles.lock().unwrap_or_else(|e| e.into_inner());
+        let r = self
+            .scene
+            .shade_dyn_memo(self.shader, &u, &v, self.du, self.du, &mut angles);
         let c = r.ci;
         ([c.r, c.g, c.b], su, sv)
     }

@@ -67,20 +67,23 @@ pub(crate) fn run_tiles(ctx: &Ctx<'_>, options: &BakeOptions, tiles: &[Tile]) ->
     let start = Instant::now();
     let results: Vec<(Vec<Texel>, Evals, u64)> = tiles
         .par_iter()
-        .map(|tile| {
-            let (mut cells, evals) = match options.threshold {
-                Some(e) => hier::tile(ctx, tile, e),
-                None => flat_tile(ctx, tile),
-            };
-            // The value a user sees: point samples where the mean bound is wide.
-            let samples = if options.method.guaranteed() {
-                estimate::refine_means(ctx, tile, &mut cells)
-            } else {
-                0
-            };
-            bar.inc(1);
-            (cells, evals, samples)
-        })
+        .map_init(
+            || ctx.for_worker(),
+            |ctx, tile| {
+                let (mut cells, evals) = match options.threshold {
+                    Some(e) => hier::tile(ctx, tile, e),
+                    None => flat_tile(ctx, tile),
+                };
+                // The value a user sees: point samples where the mean bound is wide.
+                let samples = if options.method.guaranteed() {
+                    estimate::refine_means(ctx, tile, &mut cells)
+                } else {
+                    0
+                };
+                bar.inc(1);
+                (cells, evals, samples)
+            },
+        )
         .collect();
     bar.finish_and_clear();
     let seconds = start.elapsed().as_secs_f64();

@@ -11,6 +11,7 @@
 //!   drives a shader on a surface.
 //! - [`ambient`], [`diffuse`], [`specular`], [`phong`]: the lighting built-ins.
 
+mod angle_memo;
 mod diag;
 mod globals;
 pub mod lang;
@@ -20,6 +21,7 @@ mod sphere;
 mod surface;
 
 pub use crate::builtins::transform::{SharedSpaces, Space, Spaces, Xform};
+pub use angle_memo::{AngleMemo, PureCarrier};
 pub use diag::{loop_cap_hits, reset_loop_cap_hits, LOOP_CAP};
 pub use globals::{DerivKind, GlobalSet, Globals, Needs};
 pub use lights::{

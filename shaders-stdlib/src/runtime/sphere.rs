@@ -2,6 +2,8 @@
 
 use affine_core::{Color, Deriv, Vec3};
 
+use super::angle_memo::{AngleMemo, PureCarrier};
+use super::surface::shade_input_from;
 use super::{
     add_lights, reads_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real,
     ShadeInput, SharedSpaces, Spaces, Surface,
@@ -82,13 +84,12 @@ struct Trig<T> {
 impl<T: Real> Trig<T> {
     #[inline]
     fn new(u: &T, v: &T) -> Trig<T> {
-        use std::f32::consts::PI;
-        // theta = 2 PI (u - 1/2), phi = PI (v - 1/2): affine in the inputs, exact up to
-        // the rounding of the constants, which every number type accounts for itself.
-        let theta = u.sub_f32(0.5).mul_f32(2.0 * PI);
-        let phi = v.sub_f32(0.5).mul_f32(PI);
-        let (st, ct) = theta.sin_cos();
-        let (sp, cp) = phi.sin_cos();
+        Trig::of_angles(theta_sin_cos(u), phi_sin_cos(v))
+    }
+
+    /// From `(sin, cos)` of `theta` and of `phi`.
+    #[inline]
+    fn of_angles((st, ct): (T, T), (sp, cp): (T, T)) -> Trig<T> {
         Trig {
             a: cp.clone() * st.clone(),
             b: cp.clone() * ct.clone(),
@@ -116,6 +117,19 @@ impl<T: Real> Trig<T> {
     fn normal(&self) -> Vec3<T> {
         Vec3::new(self.a.clone(), self.sp.clone(), self.b.clone())
     }
+}
+
+/// `(sin, cos)` of `theta = 2 PI (u - 1/2)`: affine in the input, exact up to
+/// the rounding of the constants, which every number type accounts for itself.
+#[inline]
+fn theta_sin_cos<T: Real>(u: &T) -> (T, T) {
+    u.sub_f32(0.5).mul_f32(2.0 * std::f32::consts::PI).sin_cos()
+}
+
+/// `(sin, cos)` of `phi = PI (v - 1/2)`, as [`theta_sin_cos`].
+#[inline]
+fn phi_sin_cos<T: Real>(v: &T) -> (T, T) {
+    v.sub_f32(0.5).mul_f32(std::f32::consts::PI).sin_cos()
 }
 
 /// The geometry at one point from `(a, b, c, d, sp, cp)`: `(N, dPdu, dPdv)`.
@@ -242,9 +256,19 @@ impl Sphere {
     }
 }
 
-impl Surface for Sphere {
+impl Sphere {
+    /// [`Surface::globals`] with the trigonometry from `trig` (called only where
+    /// the geometry is needed).
     #[inline]
-    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
+    fn globals_with<T: Real>(
+        &self,
+        u: &T,
+        v: &T,
+        du: f32,
+        dv: f32,
+        needs: GlobalSet,
+        trig: impl FnOnce() -> Trig<T>,
+    ) -> Globals<T> {
         let mut g = self.base(u, v, du, dv);
         // P is needed for P itself, for I = P - E, for the normals (N = P / radius),
         // and by the lighting built-ins (which the macro's needs count as reading P).
@@ -259,7 +283,7 @@ impl Surface for Sphere {
         .iter()
         .any(|&x| needs.contains(x));
         if geometry {
-            let k = Trig::new(u, v);
+            let k = trig();
             // The tangents (and the products c, d only they use) where read.
             let [dpdu, dpdv] = if needs.contains(GlobalSet::DPDU) || needs.contains(GlobalSet::DPDV)
             {
@@ -270,6 +294,39 @@ impl Surface for Sphere {
             self.fill(&mut g, [k.normal(), dpdu, dpdv], needs);
         }
         g
+    }
+
+    /// [`Surface::input`] with the angles' `sin` and `cos` taken from `memo` where
+    /// it holds them (see [`AngleMemo`]): the same input, computed once per
+    /// parameter value for a texture's rows and columns. Shaders whose
+    /// derivatives are divided differences over ranges take the shifted points
+    /// by rotation ([`Sphere::with_derivs`]) and do not use the memo.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn input_memo<'a, S: PureCarrier>(
+        &self,
+        needs: Needs,
+        u: S,
+        v: S,
+        du: f32,
+        dv: f32,
+        lights: &'a Lights,
+        memo: &mut AngleMemo<S>,
+    ) -> ShadeInput<'a, S> {
+        if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
+            return self.input(needs, u, v, du, dv, lights);
+        }
+        let globals = self.globals_with(&u, &v, du, dv, needs.read, || {
+            Trig::of_angles(memo.theta(&u, theta_sin_cos), memo.phi(&v, phi_sin_cos))
+        });
+        shade_input_from(needs, self, globals, u, v, du, dv, lights)
+    }
+}
+
+impl Surface for Sphere {
+    #[inline]
+    fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
+        self.globals_with(u, v, du, dv, needs, || Trig::new(u, v))
     }
 
     /// Object and shader space are world space (the sphere sits at the origin,

@@ -179,10 +179,31 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
+    let globals = surface.globals(&u, &v, du, dv, needs.read);
+    shade_input_from(needs, surface, globals, u, v, du, dv, lights)
+}
+
+/// [`shade_input`] from the plain `globals` the surface computed for `needs.read`
+/// (the lights' globals and the derivative copies are added here).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn shade_input_from<'a, Su, S>(
+    needs: Needs,
+    surface: &Su,
+    mut globals: Globals<S>,
+    u: S,
+    v: S,
+    du: f32,
+    dv: f32,
+    lights: &'a Lights,
+) -> ShadeInput<'a, S>
+where
+    Su: Surface + ?Sized,
+    S: Real,
+{
     // Built as one struct literal per case (rather than filled in and returned), so
     // that where this is inlined the input is made in place: a point sample would
     // otherwise copy it, kilobytes for the derivative copies, several times.
-    let mut globals = surface.globals(&u, &v, du, dv, needs.read);
     if reads_lights(needs.read) {
         add_lights(&mut globals, lights);
     }

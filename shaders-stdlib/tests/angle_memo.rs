@@ -1,0 +1,120 @@
+//! The sphere's angle memo changes nothing: every registered shader shaded over
+//! a texture's texel ranges (row by row, as a bake visits them) with the memo
+//! gives the same colour and opacity, bit for bit, as without it, on `raa` and
+//! on intervals; and the memo does find the angles of repeated rows and columns.
+
+use shaders_stdlib::shaders::registry;
+use shaders_stdlib::{AngleMemo, DynShader, Interval, Lights, PureCarrier, Raa, Sphere, Surface};
+
+/// The texel ranges of rows `j0..j1` of an `n x n` texture, row by row.
+fn texels(n: u32, j0: u32, j1: u32) -> impl Iterator<Item = ([f64; 2], [f64; 2])> {
+    let e = move |k: u32| f64::from(k) / f64::from(n);
+    (j0..j1).flat_map(move |j| (0..n).map(move |i| ([e(i), e(i + 1)], [e(j), e(j + 1)])))
+}
+
+/// Shades `shader` over the texels with and without `memo` and asserts equality.
+fn same_with_memo<S: PureCarrier + std::fmt::Debug>(
+    shader: &dyn DynShader,
+    make: impl Fn([f64; 2], [f64; 2]) -> (S, S),
+    run: impl Fn(&dyn DynShader, &shaders_stdlib::ShadeInput<'_, S>) -> [S; 6],
+    memo: &mut AngleMemo<S>,
+) {
+    let (sphere, lights) = (Sphere::default(), Lights::default());
+    let needs = shader.needs();
+    let du = 1.0 / 24.0;
+    for (a, b) in texels(24, 9, 15) {
+        let (u, v) = make(a, b);
+        let plain = run(
+            shader,
+            &sphere.input(needs, u.clone(), v.clone(), du, du, &lights),
+        );
+        let kept = run(
+            shader,
+            &sphere.input_memo(needs, u, v, du, du, &lights, memo),
+        );
+        assert!(
+            plain == kept,
+            "{} at {a:?} x {b:?}: {plain:?} != {kept:?}",
+            shader.name()
+        );
+    }
+}
+
+#[test]
+fn every_shader_shades_the_same_with_the_memo() {
+    for entry in registry() {
+        let shader = (entry.make)();
+        let mut raa = AngleMemo::new();
+        same_with_memo(
+            shader.as_ref(),
+            |a, b| (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1])),
+            |sh, input| {
+                let s = sh.shade_raa(input);
+                [s.ci.r, s.ci.g, s.ci.b, s.oi.r, s.oi.g, s.oi.b]
+            },
+            &mut raa,
+        );
+        let mut interval = AngleMemo::new();
+        same_with_memo(
+            shader.as_ref(),
+            |a, b| (Interval::new(a[0], a[1]), Interval::new(b[0], b[1])),
+            |sh, input| {
+                let s = sh.shade_interval(input);
+                [s.ci.r, s.ci.g, s.ci.b, s.oi.r, s.oi.g, s.oi.b]
+            },
+            &mut interval,
+        );
+        // Shaders with divided differences over ranges take their own path (the
+        // rotation of `with_derivs`); every other one that reads the geometry
+        // finds most of its angles kept: 6 rows of 24 texels, so each row's
+        // `phi` is computed once and each column's `theta` once.
+        let needs = shader.needs();
+        let divided = needs.kind == shaders_stdlib::DerivKind::Deriv && !needs.deriv.is_empty();
+        if !divided && raa.hits() > 0 {
+            let lookups = 2 * 6 * 24;
+            let misses = 6 + 24;
+            assert!(
+                raa.hits() >= lookups - misses,
+                "{}: {} hits",
+                entry.name,
+                raa.hits()
+            );
+        }
+    }
+}
+
+/// A memo shared by many ranges whose slots collide keeps giving the right
+/// values: ranges of every size from a cell to the whole square, in an order
+/// that revisits them.
+#[test]
+fn colliding_and_revisited_ranges_give_what_computing_them_gives() {
+    let (sphere, lights) = (Sphere::default(), Lights::default());
+    let shader = (registry()[0].make)();
+    let needs = shader.needs();
+    let mut memo = AngleMemo::new();
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut seen = Vec::new();
+    for k in 0..600 {
+        let range = |x: f64, w: f64| [x * (1.0 - w), x * (1.0 - w) + w];
+        let (a, b) = if k % 3 == 2 && !seen.is_empty() {
+            seen[(next() * seen.len() as f64) as usize]
+        } else {
+            let w = 10f64.powf(-3.0 * next());
+            (range(next(), w), range(next(), w))
+        };
+        seen.push((a, b));
+        let (u, v) = (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1]));
+        let plain = sphere.input(needs, u, v, 0.01, 0.01, &lights);
+        let kept = sphere.input_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo);
+        assert_eq!(plain.globals.p, kept.globals.p, "{a:?} x {b:?}");
+        assert_eq!(plain.globals.n, kept.globals.n);
+        assert_eq!(plain.globals.i, kept.globals.i);
+    }
+    assert!(memo.hits() > 0);
+}
