@@ -204,10 +204,9 @@ impl Scene {
         match &self.surface {
             SceneSurface::Sphere(sphere) => {
                 let (u, v, l) = (u.clone(), v.clone(), &self.lights);
-                S::run(
-                    shader,
-                    &sphere.input_memo(shader.needs(), u, v, du, dv, l, memo),
-                )
+                sphere.shade_memo(shader.needs(), u, v, du, dv, l, memo, |input| {
+                    S::run(shader, input)
+                })
             }
             SceneSurface::Plane(_) => self.shade_dyn(shader, u, v, du, dv),
         }

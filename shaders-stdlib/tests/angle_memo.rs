@@ -28,10 +28,7 @@ fn same_with_memo<S: PureCarrier + std::fmt::Debug>(
             shader,
             &sphere.input(needs, u.clone(), v.clone(), du, du, &lights),
         );
-        let kept = run(
-            shader,
-            &sphere.input_memo(needs, u, v, du, du, &lights, memo),
-        );
+        let kept = sphere.shade_memo(needs, u, v, du, du, &lights, memo, |i| run(shader, i));
         assert!(
             plain == kept,
             "{} at {a:?} x {b:?}: {plain:?} != {kept:?}",
@@ -111,10 +108,11 @@ fn colliding_and_revisited_ranges_give_what_computing_them_gives() {
         seen.push((a, b));
         let (u, v) = (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1]));
         let plain = sphere.input(needs, u, v, 0.01, 0.01, &lights);
-        let kept = sphere.input_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo);
-        assert_eq!(plain.globals.p, kept.globals.p, "{a:?} x {b:?}");
-        assert_eq!(plain.globals.n, kept.globals.n);
-        assert_eq!(plain.globals.i, kept.globals.i);
+        let kept = sphere.shade_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo, |i| {
+            [i.globals.p, i.globals.n, i.globals.i]
+        });
+        let g = &plain.globals;
+        assert_eq!([g.p, g.n, g.i], kept, "{a:?} x {b:?}");
     }
     assert!(memo.hits() > 0);
 }

@@ -5,7 +5,7 @@
 //! bake's texels of one row share their `v` range and those of one column their
 //! `u` range, so of the two `sin_cos` a texel pays (a fifth of a cheap shader's
 //! `raa` texel), nearly all were computed before. [`AngleMemo`] keeps the last
-//! results per input, and [`Sphere::input_memo`](super::Sphere::input_memo)
+//! results per input, and [`Sphere::shade_memo`](super::Sphere::shade_memo)
 //! takes them from it.
 
 use affine_core::{Interval, Raa};
@@ -75,11 +75,12 @@ type Set<S> = [Entry<S>; 2];
 /// let mut memo = AngleMemo::new();
 /// let needs = Needs { read: GlobalSet::N, ..Needs::default() };
 /// let (u, v) = (Raa::from_range_u(0.25, 0.26), Raa::from_range_v(0.5, 0.51));
-/// let kept = sphere.input_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo);
-/// let again = sphere.input_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo);
-/// let fresh = sphere.input(needs, u, v, 0.01, 0.01, &lights);
-/// assert_eq!(kept.globals.n, fresh.globals.n);
-/// assert_eq!(again.globals.n, fresh.globals.n);
+/// let normal = |i: &shaders_stdlib::ShadeInput<'_, Raa>| i.globals.n;
+/// let kept = sphere.shade_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo, normal);
+/// let again = sphere.shade_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo, normal);
+/// let fresh = sphere.input(needs, u, v, 0.01, 0.01, &lights).globals.n;
+/// assert_eq!(kept, fresh);
+/// assert_eq!(again, fresh);
 /// assert_eq!(memo.hits(), 2); // the second call found both angles
 /// ```
 #[derive(Clone, Debug)]

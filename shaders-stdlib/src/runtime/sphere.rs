@@ -3,7 +3,7 @@
 use affine_core::{Color, Deriv, Vec3};
 
 use super::angle_memo::{AngleMemo, PureCarrier};
-use super::surface::shade_input_from;
+use super::surface::{complete_input, spaces_of};
 use super::{
     add_lights, reads_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real,
     ShadeInput, SharedSpaces, Spaces, Surface,
@@ -178,6 +178,13 @@ impl Sphere {
     #[inline]
     fn base<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32) -> Globals<T> {
         let mut g = Globals::zero();
+        self.base_into(&mut g, u, v, du, dv);
+        g
+    }
+
+    /// [`Sphere::base`] written into `g`.
+    #[inline]
+    fn base_into<T: Real>(&self, g: &mut Globals<T>, u: &T, v: &T, du: f32, dv: f32) {
         g.s = u.clone();
         g.t = v.clone();
         g.u = u.clone();
@@ -187,7 +194,6 @@ impl Sphere {
         g.cs = Color::cst(self.color[0], self.color[1], self.color[2]);
         g.os = Color::cst(self.opacity[0], self.opacity[1], self.opacity[2]);
         g.e = Vec3::cst(self.eye[0], self.eye[1], self.eye[2]);
-        g
     }
 
     /// The plain globals and their divided-difference copies at once, with the
@@ -257,19 +263,21 @@ impl Sphere {
 }
 
 impl Sphere {
-    /// [`Surface::globals`] with the trigonometry from `trig` (called only where
-    /// the geometry is needed).
+    /// [`Surface::globals`] written into `g` (fresh from [`Globals::zero`]), with
+    /// the trigonometry from `trig` (called only where the geometry is needed).
     #[inline]
-    fn globals_with<T: Real>(
+    #[allow(clippy::too_many_arguments)]
+    fn fill_globals<T: Real>(
         &self,
+        g: &mut Globals<T>,
         u: &T,
         v: &T,
         du: f32,
         dv: f32,
         needs: GlobalSet,
         trig: impl FnOnce() -> Trig<T>,
-    ) -> Globals<T> {
-        let mut g = self.base(u, v, du, dv);
+    ) {
+        self.base_into(g, u, v, du, dv);
         // P is needed for P itself, for I = P - E, for the normals (N = P / radius),
         // and by the lighting built-ins (which the macro's needs count as reading P).
         let geometry = [
@@ -291,19 +299,20 @@ impl Sphere {
             } else {
                 [Vec3::zero(), Vec3::zero()]
             };
-            self.fill(&mut g, [k.normal(), dpdu, dpdv], needs);
+            self.fill(g, [k.normal(), dpdu, dpdv], needs);
         }
-        g
     }
 
-    /// [`Surface::input`] with the angles' `sin` and `cos` taken from `memo` where
-    /// it holds them (see [`AngleMemo`]): the same input, computed once per
-    /// parameter value for a texture's rows and columns. Shaders whose
-    /// derivatives are divided differences over ranges take the shifted points
-    /// by rotation ([`Sphere::with_derivs`]) and do not use the memo.
+    /// `f` of the shader input at `(u, v)` ([`Surface::input`]), with the angles'
+    /// `sin` and `cos` taken from `memo` where it holds them (see [`AngleMemo`]):
+    /// the same input, computed once per parameter value for a texture's rows and
+    /// columns. The input is made in place and lent to `f` (returned, a range
+    /// type's input is copied whole: 15 KB for `Raa` with its derivative slots).
+    /// Shaders whose derivatives are divided differences over ranges take the
+    /// shifted points by rotation ([`Sphere::with_derivs`]) and not the memo.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn input_memo<'a, S: PureCarrier>(
+    pub fn shade_memo<'a, S: PureCarrier, R>(
         &self,
         needs: Needs,
         u: S,
@@ -312,21 +321,32 @@ impl Sphere {
         dv: f32,
         lights: &'a Lights,
         memo: &mut AngleMemo<S>,
-    ) -> ShadeInput<'a, S> {
+        f: impl FnOnce(&ShadeInput<'a, S>) -> R,
+    ) -> R {
         if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
-            return self.input(needs, u, v, du, dv, lights);
+            return f(&self.input(needs, u, v, du, dv, lights));
         }
-        let globals = self.globals_with(&u, &v, du, dv, needs.read, || {
+        let mut input = ShadeInput {
+            globals: Globals::zero(),
+            deriv: None,
+            grad: None,
+            lights,
+            spaces: spaces_of(needs, self),
+        };
+        self.fill_globals(&mut input.globals, &u, &v, du, dv, needs.read, || {
             Trig::of_angles(memo.theta(&u, theta_sin_cos), memo.phi(&v, phi_sin_cos))
         });
-        shade_input_from(needs, self, globals, u, v, du, dv, lights)
+        complete_input(needs, self, &mut input, &u, &v, du, dv, lights);
+        f(&input)
     }
 }
 
 impl Surface for Sphere {
     #[inline]
     fn globals<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32, needs: GlobalSet) -> Globals<T> {
-        self.globals_with(u, v, du, dv, needs, || Trig::new(u, v))
+        let mut g = Globals::zero();
+        self.fill_globals(&mut g, u, v, du, dv, needs, || Trig::new(u, v));
+        g
     }
 
     /// Object and shader space are world space (the sphere sits at the origin,

@@ -179,39 +179,14 @@ where
     Su: Surface + ?Sized,
     S: Real,
 {
-    let globals = surface.globals(&u, &v, du, dv, needs.read);
-    shade_input_from(needs, surface, globals, u, v, du, dv, lights)
-}
-
-/// [`shade_input`] from the plain `globals` the surface computed for `needs.read`
-/// (the lights' globals and the derivative copies are added here).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn shade_input_from<'a, Su, S>(
-    needs: Needs,
-    surface: &Su,
-    mut globals: Globals<S>,
-    u: S,
-    v: S,
-    du: f32,
-    dv: f32,
-    lights: &'a Lights,
-) -> ShadeInput<'a, S>
-where
-    Su: Surface + ?Sized,
-    S: Real,
-{
     // Built as one struct literal per case (rather than filled in and returned), so
     // that where this is inlined the input is made in place: a point sample would
     // otherwise copy it, kilobytes for the derivative copies, several times.
+    let mut globals = surface.globals(&u, &v, du, dv, needs.read);
     if reads_lights(needs.read) {
         add_lights(&mut globals, lights);
     }
-    let spaces = if needs.spaces {
-        surface.spaces()
-    } else {
-        SharedSpaces::Identity
-    };
+    let spaces = spaces_of(needs, surface);
     if needs.deriv.is_empty() {
         return ShadeInput {
             globals,
@@ -222,35 +197,108 @@ where
         };
     }
     match needs.kind {
-        DerivKind::Deriv => {
-            let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
-            let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-            let mut g = surface.globals(&ud, &vd, du, dv, needs.deriv);
-            if reads_lights(needs.deriv) {
-                add_lights(&mut g, lights);
-            }
-            ShadeInput {
-                globals,
-                deriv: Some(g),
-                grad: None,
-                lights,
-                spaces,
-            }
-        }
-        DerivKind::Grad => {
-            let ug = Grad::variable_u(u.clone());
-            let vg = Grad::variable_v(v.clone());
-            let mut g = surface.globals(&ug, &vg, du, dv, needs.deriv);
-            if reads_lights(needs.deriv) {
-                add_lights(&mut g, lights);
-            }
-            ShadeInput {
-                globals,
-                deriv: None,
-                grad: Some(g),
-                lights,
-                spaces,
-            }
-        }
+        DerivKind::Deriv => ShadeInput {
+            globals,
+            deriv: Some(deriv_globals(needs, surface, &u, &v, du, dv, lights)),
+            grad: None,
+            lights,
+            spaces,
+        },
+        DerivKind::Grad => ShadeInput {
+            globals,
+            deriv: None,
+            grad: Some(grad_globals(needs, surface, &u, &v, du, dv, lights)),
+            lights,
+            spaces,
+        },
     }
+}
+
+/// What [`shade_input`] adds to the plain globals, for an `input` whose globals
+/// the surface has filled in place (`needs.read`, without the lights'): the
+/// lights' globals and the derivative copies. Its `spaces` are the caller's.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn complete_input<'a, Su, S>(
+    needs: Needs,
+    surface: &Su,
+    input: &mut ShadeInput<'a, S>,
+    u: &S,
+    v: &S,
+    du: f32,
+    dv: f32,
+    lights: &'a Lights,
+) where
+    Su: Surface + ?Sized,
+    S: Real,
+{
+    if reads_lights(needs.read) {
+        add_lights(&mut input.globals, lights);
+    }
+    if needs.deriv.is_empty() {
+        return;
+    }
+    match needs.kind {
+        DerivKind::Deriv => input.deriv = Some(deriv_globals(needs, surface, u, v, du, dv, lights)),
+        DerivKind::Grad => input.grad = Some(grad_globals(needs, surface, u, v, du, dv, lights)),
+    }
+}
+
+/// The surface's spaces where the shader maps between them, identity otherwise.
+#[inline(always)]
+pub(crate) fn spaces_of<Su: Surface + ?Sized>(needs: Needs, surface: &Su) -> SharedSpaces {
+    if needs.spaces {
+        surface.spaces()
+    } else {
+        SharedSpaces::Identity
+    }
+}
+
+/// The globals of `needs.deriv` as divided-difference triples: the surface's
+/// globals at `(u, v)`, `(u + du, v)` and `(u, v + dv)`.
+#[inline(always)]
+fn deriv_globals<Su, S>(
+    needs: Needs,
+    surface: &Su,
+    u: &S,
+    v: &S,
+    du: f32,
+    dv: f32,
+    lights: &Lights,
+) -> Globals<Deriv<S>>
+where
+    Su: Surface + ?Sized,
+    S: Real,
+{
+    let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
+    let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
+    let mut g = surface.globals(&ud, &vd, du, dv, needs.deriv);
+    if reads_lights(needs.deriv) {
+        add_lights(&mut g, lights);
+    }
+    g
+}
+
+/// The globals of `needs.deriv` with their partials in `u` and `v`.
+#[inline(always)]
+fn grad_globals<Su, S>(
+    needs: Needs,
+    surface: &Su,
+    u: &S,
+    v: &S,
+    du: f32,
+    dv: f32,
+    lights: &Lights,
+) -> Globals<Grad<S>>
+where
+    Su: Surface + ?Sized,
+    S: Real,
+{
+    let ug = Grad::variable_u(u.clone());
+    let vg = Grad::variable_v(v.clone());
+    let mut g = surface.globals(&ug, &vg, du, dv, needs.deriv);
+    if reads_lights(needs.deriv) {
+        add_lights(&mut g, lights);
+    }
+    g
 }
