@@ -4,7 +4,10 @@
 //! on intervals; and the memo does find the angles of repeated rows and columns.
 
 use shaders_stdlib::shaders::registry;
-use shaders_stdlib::{AngleMemo, DynShader, Interval, Lights, PureCarrier, Raa, Sphere, Surface};
+use shaders_stdlib::{
+    AngleMemo, DynShader, Interval, Lights, PureCarrier, Raa, Shaded, Sphere, Surface,
+};
+use test_rng::{Random, XorShift64Star};
 
 /// The texel ranges of rows `j0..j1` of an `n x n` texture, row by row.
 fn texels(n: u32, j0: u32, j1: u32) -> impl Iterator<Item = ([f64; 2], [f64; 2])> {
@@ -37,6 +40,11 @@ fn same_with_memo<S: PureCarrier + std::fmt::Debug>(
     }
 }
 
+/// A shaded value's colour and opacity.
+fn colour<S>(s: Shaded<S>) -> [S; 6] {
+    [s.ci.r, s.ci.g, s.ci.b, s.oi.r, s.oi.g, s.oi.b]
+}
+
 #[test]
 fn every_shader_shades_the_same_with_the_memo() {
     for entry in registry() {
@@ -45,20 +53,14 @@ fn every_shader_shades_the_same_with_the_memo() {
         same_with_memo(
             shader.as_ref(),
             |a, b| (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1])),
-            |sh, input| {
-                let s = sh.shade_raa(input);
-                [s.ci.r, s.ci.g, s.ci.b, s.oi.r, s.oi.g, s.oi.b]
-            },
+            |sh, input| colour(sh.shade_raa(input)),
             &mut raa,
         );
         let mut interval = AngleMemo::new();
         same_with_memo(
             shader.as_ref(),
             |a, b| (Interval::new(a[0], a[1]), Interval::new(b[0], b[1])),
-            |sh, input| {
-                let s = sh.shade_interval(input);
-                [s.ci.r, s.ci.g, s.ci.b, s.oi.r, s.oi.g, s.oi.b]
-            },
+            |sh, input| colour(sh.shade_interval(input)),
             &mut interval,
         );
         // Shaders with divided differences over ranges take their own path (the
@@ -89,21 +91,15 @@ fn colliding_and_revisited_ranges_give_what_computing_them_gives() {
     let shader = (registry()[0].make)();
     let needs = shader.needs();
     let mut memo = AngleMemo::new();
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = XorShift64Star::new(11);
     let mut seen = Vec::new();
     for k in 0..600 {
         let range = |x: f64, w: f64| [x * (1.0 - w), x * (1.0 - w) + w];
         let (a, b) = if k % 3 == 2 && !seen.is_empty() {
-            seen[(next() * seen.len() as f64) as usize]
+            seen[rng.below(seen.len())]
         } else {
-            let w = 10f64.powf(-3.0 * next());
-            (range(next(), w), range(next(), w))
+            let w = 10f64.powf(-3.0 * rng.next_f64());
+            (range(rng.next_f64(), w), range(rng.next_f64(), w))
         };
         seen.push((a, b));
         let (u, v) = (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1]));

@@ -182,10 +182,7 @@ where
     // Built as one struct literal per case (rather than filled in and returned), so
     // that where this is inlined the input is made in place: a point sample would
     // otherwise copy it, kilobytes for the derivative copies, several times.
-    let mut globals = surface.globals(&u, &v, du, dv, needs.read);
-    if reads_lights(needs.read) {
-        add_lights(&mut globals, lights);
-    }
+    let globals = globals_lit(surface, (&u, &v), du, dv, needs.read, lights);
     let spaces = spaces_of(needs, surface);
     if needs.deriv.is_empty() {
         return ShadeInput {
@@ -197,20 +194,28 @@ where
         };
     }
     match needs.kind {
-        DerivKind::Deriv => ShadeInput {
-            globals,
-            deriv: Some(deriv_globals(needs, surface, &u, &v, du, dv, lights)),
-            grad: None,
-            lights,
-            spaces,
-        },
-        DerivKind::Grad => ShadeInput {
-            globals,
-            deriv: None,
-            grad: Some(grad_globals(needs, surface, &u, &v, du, dv, lights)),
-            lights,
-            spaces,
-        },
+        DerivKind::Deriv => {
+            let (ud, vd) = deriv_inputs(&u, &v, du, dv);
+            let d = globals_lit(surface, (&ud, &vd), du, dv, needs.deriv, lights);
+            ShadeInput {
+                globals,
+                deriv: Some(d),
+                grad: None,
+                lights,
+                spaces,
+            }
+        }
+        DerivKind::Grad => {
+            let (ug, vg) = grad_inputs(&u, &v);
+            let g = globals_lit(surface, (&ug, &vg), du, dv, needs.deriv, lights);
+            ShadeInput {
+                globals,
+                deriv: None,
+                grad: Some(g),
+                lights,
+                spaces,
+            }
+        }
     }
 }
 
@@ -239,8 +244,28 @@ pub(crate) fn complete_input<'a, Su, S>(
         return;
     }
     match needs.kind {
-        DerivKind::Deriv => input.deriv = Some(deriv_globals(needs, surface, u, v, du, dv, lights)),
-        DerivKind::Grad => input.grad = Some(grad_globals(needs, surface, u, v, du, dv, lights)),
+        DerivKind::Deriv => {
+            let (ud, vd) = deriv_inputs(u, v, du, dv);
+            input.deriv = Some(globals_lit(
+                surface,
+                (&ud, &vd),
+                du,
+                dv,
+                needs.deriv,
+                lights,
+            ));
+        }
+        DerivKind::Grad => {
+            let (ug, vg) = grad_inputs(u, v);
+            input.grad = Some(globals_lit(
+                surface,
+                (&ug, &vg),
+                du,
+                dv,
+                needs.deriv,
+                lights,
+            ));
+        }
     }
 }
 
@@ -254,51 +279,40 @@ pub(crate) fn spaces_of<Su: Surface + ?Sized>(needs: Needs, surface: &Su) -> Sha
     }
 }
 
-/// The globals of `needs.deriv` as divided-difference triples: the surface's
-/// globals at `(u, v)`, `(u + du, v)` and `(u, v + dv)`.
+/// The surface's globals of `set` at `(u, v)` (on any carrier: the plain one, or
+/// the derivative carriers with the parameters lifted to them), with the
+/// lights' globals where `set` reads them.
 #[inline(always)]
-fn deriv_globals<Su, S>(
-    needs: Needs,
+fn globals_lit<Su, D>(
     surface: &Su,
-    u: &S,
-    v: &S,
+    (u, v): (&D, &D),
     du: f32,
     dv: f32,
+    set: GlobalSet,
     lights: &Lights,
-) -> Globals<Deriv<S>>
+) -> Globals<D>
 where
     Su: Surface + ?Sized,
-    S: Real,
+    D: Real,
 {
-    let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
-    let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-    let mut g = surface.globals(&ud, &vd, du, dv, needs.deriv);
-    if reads_lights(needs.deriv) {
+    let mut g = surface.globals(u, v, du, dv, set);
+    if reads_lights(set) {
         add_lights(&mut g, lights);
     }
     g
 }
 
-/// The globals of `needs.deriv` with their partials in `u` and `v`.
+/// `u` and `v` as divided-difference triples with steps `du`, `dv`.
 #[inline(always)]
-fn grad_globals<Su, S>(
-    needs: Needs,
-    surface: &Su,
-    u: &S,
-    v: &S,
-    du: f32,
-    dv: f32,
-    lights: &Lights,
-) -> Globals<Grad<S>>
-where
-    Su: Surface + ?Sized,
-    S: Real,
-{
-    let ug = Grad::variable_u(u.clone());
-    let vg = Grad::variable_v(v.clone());
-    let mut g = surface.globals(&ug, &vg, du, dv, needs.deriv);
-    if reads_lights(needs.deriv) {
-        add_lights(&mut g, lights);
-    }
-    g
+fn deriv_inputs<S: Real>(u: &S, v: &S, du: f32, dv: f32) -> (Deriv<S>, Deriv<S>) {
+    (
+        Deriv::new(u.clone(), u.add_f32(du), u.clone()),
+        Deriv::new(v.clone(), v.clone(), v.add_f32(dv)),
+    )
+}
+
+/// `u` and `v` as the gradient carrier's variables.
+#[inline(always)]
+fn grad_inputs<S: Real>(u: &S, v: &S) -> (Grad<S>, Grad<S>) {
+    (Grad::variable_u(u.clone()), Grad::variable_v(v.clone()))
 }
