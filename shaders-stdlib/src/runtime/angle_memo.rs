@@ -22,7 +22,8 @@ use super::Real;
 /// a form kept from an earlier evaluation could share a symbol with an
 /// unrelated value of the next one, which would correlate what is independent.
 pub trait PureCarrier: Real + PartialEq {
-    /// A hash of the value's parts, to pick its slot (equal values hash alike).
+    /// A hash of the value's parts, to pick its set (values equal bit for bit
+    /// hash alike; any other difference only costs a recomputation).
     fn memo_hash(&self) -> u64;
 }
 
