@@ -2,8 +2,7 @@
 
 use affine_core::{affine::Affine, Interval, Raa, Slot};
 use shaders_stdlib::{
-    shade, AngleMemo, DynShader, Lights, Needs, PureCarrier, Real, ShadeInput, Shaded, Shader,
-    Surface,
+    AngleMemo, DynShader, Lights, Needs, PureCarrier, Real, ShadeInput, Shaded, Shader, Surface,
 };
 
 use crate::surface::{SceneSurface, Sphere};
@@ -134,15 +133,8 @@ impl Scene {
     /// assert_eq!(p.ci.r, 1.0);
     /// ```
     pub fn shade_point<Sh: Shader + ?Sized>(&self, shader: &Sh, s: f32, t: f32) -> Shaded<f32> {
-        shade(
-            shader,
-            &self.surface,
-            s,
-            t,
-            self.step,
-            self.step,
-            &self.lights,
-        )
+        let step = (self.step, self.step);
+        self.lend(Sh::NEEDS, (s, t), step, |input| shader.shade(input))
     }
 
     /// `shader` over the texture region `[s0, s1] x [t0, t1]`: the inputs are
@@ -172,7 +164,7 @@ impl Scene {
         let (du, dv) = (step_of(s0, s1, self.step), step_of(t0, t1, self.step));
         let u = S::over_slot(Slot::U, s0 as f64, s1 as f64);
         let v = S::over_slot(Slot::V, t0 as f64, t1 as f64);
-        shader.shade(&self.input(&u, &v, du, dv, Sh::NEEDS))
+        self.lend(Sh::NEEDS, (u, v), (du, dv), |input| shader.shade(input))
     }
 
     /// A type-erased shader at parameters `(u, v)` (points or ranges) with steps
@@ -185,7 +177,27 @@ impl Scene {
         du: f32,
         dv: f32,
     ) -> Shaded<S> {
-        S::run(shader, &self.input(u, v, du, dv, shader.needs()))
+        let uv = (u.clone(), v.clone());
+        self.lend(shader.needs(), uv, (du, dv), |input| S::run(shader, input))
+    }
+
+    /// `f` of the input of a shader with `needs` at `(u, v)` with steps
+    /// `(du, dv)`, made in place and lent ([`Sphere::shade_lent`]: returned, the
+    /// input is copied, kilobytes for a range type).
+    #[inline(always)]
+    fn lend<S: Real, R>(
+        &self,
+        needs: Needs,
+        (u, v): (S, S),
+        (du, dv): (f32, f32),
+        f: impl FnOnce(&ShadeInput<'_, S>) -> R,
+    ) -> R {
+        match &self.surface {
+            SceneSurface::Sphere(sphere) => {
+                sphere.shade_lent(needs, (u, v), (du, dv), &self.lights, f)
+            }
+            SceneSurface::Plane(p) => f(&p.input(needs, u, v, du, dv, &self.lights)),
+        }
     }
 
     /// [`Scene::shade_dyn`] with the sphere's angle functions taken from `memo`
@@ -203,10 +215,8 @@ impl Scene {
     ) -> Shaded<S> {
         match &self.surface {
             SceneSurface::Sphere(sphere) => {
-                let (u, v, l) = (u.clone(), v.clone(), &self.lights);
-                sphere.shade_memo(shader.needs(), u, v, du, dv, l, memo, |input| {
-                    S::run(shader, input)
-                })
+                let (uv, l) = ((u.clone(), v.clone()), &self.lights);
+                sphere.shade_memo(shader.needs(), uv, (du, dv), l, memo, |i| S::run(shader, i))
             }
             SceneSurface::Plane(_) => self.shade_dyn(shader, u, v, du, dv),
         }

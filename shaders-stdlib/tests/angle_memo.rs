@@ -31,7 +31,7 @@ fn same_with_memo<S: PureCarrier + std::fmt::Debug>(
             shader,
             &sphere.input(needs, u.clone(), v.clone(), du, du, &lights),
         );
-        let kept = sphere.shade_memo(needs, u, v, du, du, &lights, memo, |i| run(shader, i));
+        let kept = sphere.shade_memo(needs, (u, v), (du, du), &lights, memo, |i| run(shader, i));
         assert!(
             plain == kept,
             "{} at {a:?} x {b:?}: {plain:?} != {kept:?}",
@@ -104,11 +104,46 @@ fn colliding_and_revisited_ranges_give_what_computing_them_gives() {
         seen.push((a, b));
         let (u, v) = (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1]));
         let plain = sphere.input(needs, u, v, 0.01, 0.01, &lights);
-        let kept = sphere.shade_memo(needs, u, v, 0.01, 0.01, &lights, &mut memo, |i| {
+        let kept = sphere.shade_memo(needs, (u, v), (0.01, 0.01), &lights, &mut memo, |i| {
             [i.globals.p, i.globals.n, i.globals.i]
         });
         let g = &plain.globals;
         assert_eq!([g.p, g.n, g.i], kept, "{a:?} x {b:?}");
     }
     assert!(memo.hits() > 0);
+}
+
+/// The input made in place and lent (`Sphere::shade_lent`, what the scene
+/// shades through) is the returned one: every registered shader gives the same
+/// colour and opacity either way, on `f32` points and `f64` points (whose
+/// derivative copies are the divided differences or the gradient, as the
+/// shader asks) and on `raa` ranges.
+#[test]
+fn the_lent_input_is_the_returned_one() {
+    let (sphere, lights) = (Sphere::default(), Lights::default());
+    let du = 1.0 / 24.0;
+    for entry in registry() {
+        let shader = (entry.make)();
+        let needs = shader.needs();
+        for (a, b) in texels(24, 3, 21).step_by(7) {
+            let (s, t) = (a[0] as f32, b[0] as f32);
+            let plain = colour(shader.shade_f32(&sphere.input(needs, s, t, du, du, &lights)));
+            let lent = sphere.shade_lent(needs, (s, t), (du, du), &lights, |i| {
+                colour(shader.shade_f32(i))
+            });
+            assert!(plain == lent, "{} f32 at {s} {t}", entry.name);
+            let (s, t) = (a[0], b[0]);
+            let plain = colour(shader.shade_f64(&sphere.input(needs, s, t, du, du, &lights)));
+            let lent = sphere.shade_lent(needs, (s, t), (du, du), &lights, |i| {
+                colour(shader.shade_f64(i))
+            });
+            assert!(plain == lent, "{} f64 at {s} {t}", entry.name);
+            let (u, v) = (Raa::from_range_u(a[0], a[1]), Raa::from_range_v(b[0], b[1]));
+            let plain = colour(shader.shade_raa(&sphere.input(needs, u, v, du, du, &lights)));
+            let lent = sphere.shade_lent(needs, (u, v), (du, du), &lights, |i| {
+                colour(shader.shade_raa(i))
+            });
+            assert!(plain == lent, "{} raa at {a:?} x {b:?}", entry.name);
+        }
+    }
 }

@@ -303,28 +303,53 @@ impl Sphere {
         }
     }
 
-    /// `f` of the shader input at `(u, v)` ([`Surface::input`]), with the angles'
-    /// `sin` and `cos` taken from `memo` where it holds them (see [`AngleMemo`]):
-    /// the same input, computed once per parameter value for a texture's rows and
-    /// columns. The input is made in place and lent to `f` (returned, a range
-    /// type's input is copied whole: 15 KB for `Raa` with its derivative slots).
-    /// Shaders whose derivatives are divided differences over ranges take the
-    /// shifted points by rotation ([`Sphere::with_derivs`]) and not the memo.
+    /// `f` of the shader input at `(u, v)` ([`Surface::input`]), made in place
+    /// and lent to `f`: returned, a range type's input is copied whole (15 KB for
+    /// `Raa` with its derivative slots), a point's globals once more.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
+    pub fn shade_lent<'a, S: Real, R>(
+        &self,
+        needs: Needs,
+        (u, v): (S, S),
+        (du, dv): (f32, f32),
+        lights: &'a Lights,
+        f: impl FnOnce(&ShadeInput<'a, S>) -> R,
+    ) -> R {
+        self.lend(needs, (&u, &v), (du, dv), lights, || Trig::new(&u, &v), f)
+    }
+
+    /// [`Sphere::shade_lent`] with the angles' `sin` and `cos` taken from `memo`
+    /// where it holds them (see [`AngleMemo`]): the same input, computed once per
+    /// parameter value for a texture's rows and columns.
+    #[inline(always)]
     pub fn shade_memo<'a, S: PureCarrier, R>(
         &self,
         needs: Needs,
-        u: S,
-        v: S,
-        du: f32,
-        dv: f32,
+        (u, v): (S, S),
+        (du, dv): (f32, f32),
         lights: &'a Lights,
         memo: &mut AngleMemo<S>,
         f: impl FnOnce(&ShadeInput<'a, S>) -> R,
     ) -> R {
+        let trig = || Trig::of_angles(memo.theta(&u, theta_sin_cos), memo.phi(&v, phi_sin_cos));
+        self.lend(needs, (&u, &v), (du, dv), lights, trig, f)
+    }
+
+    /// The input made in place with the trigonometry from `trig`, lent to `f`.
+    /// Shaders whose derivatives are divided differences over ranges take the
+    /// shifted points by rotation ([`Sphere::with_derivs`]) instead.
+    #[inline(always)]
+    fn lend<'a, S: Real, R>(
+        &self,
+        needs: Needs,
+        (u, v): (&S, &S),
+        (du, dv): (f32, f32),
+        lights: &'a Lights,
+        trig: impl FnOnce() -> Trig<S>,
+        f: impl FnOnce(&ShadeInput<'a, S>) -> R,
+    ) -> R {
         if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
-            return f(&self.input(needs, u, v, du, dv, lights));
+            return f(&self.input(needs, u.clone(), v.clone(), du, dv, lights));
         }
         let mut input = ShadeInput {
             globals: Globals::zero(),
@@ -333,10 +358,8 @@ impl Sphere {
             lights,
             spaces: spaces_of(needs, self),
         };
-        self.fill_globals(&mut input.globals, &u, &v, du, dv, needs.read, || {
-            Trig::of_angles(memo.theta(&u, theta_sin_cos), memo.phi(&v, phi_sin_cos))
-        });
-        complete_input(needs, self, &mut input, &u, &v, du, dv, lights);
+        self.fill_globals(&mut input.globals, u, v, du, dv, needs.read, trig);
+        complete_input(needs, self, &mut input, u, v, du, dv, lights);
         f(&input)
     }
 }
