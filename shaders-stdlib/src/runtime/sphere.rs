@@ -260,9 +260,7 @@ impl Sphere {
         );
         (plain, g)
     }
-}
 
-impl Sphere {
     /// [`Surface::globals`] written into `g` (fresh from [`Globals::zero`]), with
     /// the trigonometry from `trig` (called only where the geometry is needed).
     #[inline]
