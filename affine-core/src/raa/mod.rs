@@ -170,6 +170,21 @@ impl Raa {
         }
     }
 
+    /// The form `x0 + u eu + v ev +- |err|` exactly as given, for code that
+    /// builds its own forms (the noise's merged pieces): its rounding is the
+    /// caller's to bound. The entire form where a part is not finite.
+    ///
+    /// ```
+    /// use affine_core::{Raa, Scalar};
+    /// let x = Raa::from_parts(1.0, 0.5, -0.25, 0.125);
+    /// assert_eq!((x.center(), x.coeff_u(), x.coeff_v(), x.err()), (1.0, 0.5, -0.25, 0.125));
+    /// assert_eq!((x.bounds().lo(), x.bounds().hi()), (0.125, 1.875));
+    /// assert!(Raa::from_parts(f64::NAN, 0.0, 0.0, 0.0).is_entire());
+    /// ```
+    pub fn from_parts(x0: f64, u: f64, v: f64, err: f64) -> Raa {
+        Raa::parts(x0, u, v, err.abs(), Decoration::Defined)
+    }
+
     /// `[lo, hi]` as `mid + rad e` in `slot` (`None`: the error term), or the
     /// entire form for an infinite end. `lo <= hi`, not NaN.
     pub(crate) fn from_bounds_in(lo: f64, hi: f64, dec: Decoration, slot: Option<Slot>) -> Raa {

@@ -52,7 +52,9 @@
 //!
 //! # The choice ([`Method::Best`], the default)
 //! All are sound. `Best` evaluates the candidates that apply (up to two cells
-//! per axis: the local join; beyond, none) plus the interval range of the box
+//! per axis: the local join, and past a tenth of a cell the merged
+//! expansions of the patch's pieces, [`super::split_taylor`]; beyond two
+//! cells, none) plus the interval range of the box
 //! as a one-symbol form, and keeps the one with the smallest *uncorrelated*
 //! part (the coefficients of symbols that are not the input's: what survives
 //! in `noise(x) - noise(x)`-style differences such as divided differences),
@@ -100,6 +102,8 @@ use super::patch::{snoise_patch, Patch};
 use super::perlin::{gradient, raw_in_cell, Lattice, Num};
 use super::range::{cellnoise_box, raw_grad_box};
 use super::rig::R;
+use super::split_taylor::snoise_split_taylor_affine;
+use super::taylor::{box_radius, TAYLOR_RADIUS_MAX};
 use super::{Noise, NoiseGradient};
 
 /// Which affine noise construction to use.
@@ -641,7 +645,15 @@ pub fn snoise_affine<const D: usize>(
                 // form as a second candidate there changed no bake's within_*
                 // by more than 0.0002 at 256^2 and cost eroded 1.12x the time
                 // (BENCHMARKS.md, "The noise's local form").
-                Some(cnt) if cnt.iter().all(|&n| n <= 2) => Some(snoise_local(p, lattice)),
+                Some(cnt) if cnt.iter().all(|&n| n <= 2) => {
+                    let local = snoise_local(p, lattice);
+                    // Past the expansion's radius, the expansions of the
+                    // patch's pieces merged (`split_taylor`).
+                    match split_affine(p, &bx, lattice) {
+                        Some(split) => Some(pick(p, [Some(local), Some(split)])),
+                        None => Some(local),
+                    }
+                }
                 // Past two cells on an axis the box is over a cell wide there,
                 // and the mean-value form's interval gradient spans about its
                 // whole range: its error `rad(J_k) r_k` alone passes the
@@ -709,6 +721,19 @@ fn pick<const D: usize, const N: usize>(p: &[Affine; D], cands: [Option<Affine>;
         }
     }
     best.map(|b| b.2).expect("at least one candidate")
+}
+
+/// The split expansion ([`snoise_split_taylor_affine`]) where one
+/// expansion's radius is passed.
+fn split_affine<const D: usize>(
+    p: &[Affine; D],
+    bx: &Boxed<D>,
+    lattice: &Lattice<D>,
+) -> Option<Affine> {
+    if box_radius(bx) <= TAYLOR_RADIUS_MAX {
+        return None;
+    }
+    snoise_split_taylor_affine(p, bx, lattice)
 }
 
 impl Noise for Affine {

@@ -31,10 +31,13 @@
 //! correlation with the input symbols, with its measured gain), and
 //! [`taylor`] for texel-sized boxes: the second-order expansion about the box
 //! centre with a proved third-derivative remainder, which the fixed-size form
-//! [`Raa`](affine_core::Raa) takes alone on small boxes ([`raa`]). Past a
-//! quarter cell, where both affine carriers fall back to an interval range,
-//! [`patch`] takes that range over the texel's patch split into quarters
-//! rather than over its whole bounding box.
+//! [`Raa`](affine_core::Raa) takes alone on small boxes ([`raa`]). Past the
+//! expansion's reach (a tenth of a cell), [`split_taylor`] splits the texel's
+//! patch into pieces small enough for it and merges their expansions into one
+//! form that keeps the correlation with the texel's parameters. Past a
+//! quarter cell, where the correlated forms stop paying, [`patch`] takes the
+//! interval range over the texel's patch split into quarters rather than
+//! over its whole bounding box.
 //!
 //! # Derivatives
 //! [`Deriv<S>`] applies the noise to each of its three evaluations.
@@ -80,6 +83,7 @@ mod point;
 pub mod raa;
 pub mod range;
 pub mod rig;
+pub mod split_taylor;
 pub mod taylor;
 
 pub use perlin::Lattice;

@@ -93,6 +93,12 @@ impl<const D: usize> Patch<D> {
     /// texel's `u` and `v`), every other symbol goes into `r`. The bounds must
     /// be finite (the noise of an unbounded input is the full range anyway).
     pub fn of_affine(p: &[Affine; D]) -> Patch<D> {
+        Patch::of_affine_symbols(p).0
+    }
+
+    /// [`Patch::of_affine`] with the symbols taken as `s` and `t` (`None`
+    /// where the inputs have fewer symbols).
+    pub fn of_affine_symbols(p: &[Affine; D]) -> (Patch<D>, [Option<Symbol>; 2]) {
         let (mut s, mut t) = ((None::<Symbol>, 0.0f64), (None::<Symbol>, 0.0f64));
         for x in p {
             for &(sym, _) in x.terms() {
@@ -128,7 +134,7 @@ impl<const D: usize> Patch<D> {
                 }
             }
         }
-        patch
+        (patch, [s.0, t.0])
     }
 
     /// The patch of fixed-size inputs: `s`, `t` are the slots `u`, `v`, the

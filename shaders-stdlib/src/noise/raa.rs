@@ -7,7 +7,9 @@
 //!   ([`super::taylor`]): one point evaluation of value, gradient and
 //!   Hessian, measured no wider than the constructions below and several
 //!   times cheaper; up to [`TAYLOR_RADIUS_MAX`](super::taylor::TAYLOR_RADIUS_MAX)
-//!   it is one more candidate;
+//!   it is one more candidate; past it, the expansions of the patch's
+//!   pieces merged into one form ([`super::split_taylor`]), taken at once
+//!   when its error term is below the floor described below;
 //! - inside one lattice cell per axis, and across two: each touched cell's
 //!   polynomial evaluated with affine operations on the unclamped input
 //!   (the same generic formula as the sparse form), the cells' forms merged
@@ -36,7 +38,9 @@ use super::patch::{snoise_patch, Patch};
 use super::perlin::{raw_in_cell, Lattice};
 use super::range::{cellnoise_box, raw_grad_box};
 use super::rig::R;
+use super::split_taylor::snoise_split_taylor_raa;
 use super::taylor::{box_radius, snoise_taylor_in, TAYLOR_ALONE};
+
 use super::{Noise, NoiseGradient};
 
 fn from_r(r: R, dec: Decoration) -> Raa {
@@ -146,6 +150,15 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     let near = box_cells(&bx.lo, &bx.hi).is_some_and(|c| counts(&c).iter().all(|&n| n <= 2));
     // Past two cells on an axis the mean-value form spans the noise's range
     // (as for the sparse form, `noise/affine.rs`): only the interval range.
+    // Past the expansion's radius, the expansions of the patch's pieces
+    // merged (`split_taylor`); one below the floor is kept at once.
+    let taylor = match taylor {
+        None => match snoise_split_taylor_raa(p, &bx, lattice) {
+            Some(t) if t.err() <= floor => return t,
+            t => t,
+        },
+        t => t,
+    };
     let cand = if near {
         let c = keep(taylor, snoise_cell_join(p, lattice));
         if c.err() <= floor {
