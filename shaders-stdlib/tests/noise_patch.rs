@@ -12,7 +12,7 @@ use shaders_stdlib::noise::{Lattice, Noise};
 
 mod common;
 
-use common::{Random, XorShift64Star};
+use common::{end_biased, Random, XorShift64Star};
 
 const TOL: f64 = 1e-12;
 
@@ -53,11 +53,7 @@ fn samples(rng: &mut XorShift64Star, p: &Patch<3>, n: usize) -> Vec<[f64; 3]> {
             } else {
                 (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0))
             };
-            let e = [0, 1, 2].map(|_| match rng.next_f64() {
-                x if x < 0.25 => -1.0,
-                x if x < 0.5 => 1.0,
-                _ => rng.range(-1.0, 1.0),
-            });
+            let e = [0, 1, 2].map(|_| end_biased(rng));
             at(p, s, t, e)
         })
         .collect()

@@ -12,7 +12,7 @@ use shaders_stdlib::noise::{Lattice, Noise};
 
 mod common;
 
-use common::{Random, XorShift64Star};
+use common::{end_biased, Random, XorShift64Star};
 
 const TOL: f64 = 1e-12;
 
@@ -44,11 +44,7 @@ fn samples(rng: &mut XorShift64Star, p: &Patch<3>, n: usize) -> Vec<(f64, f64, [
             } else {
                 (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0))
             };
-            let e = [0, 1, 2].map(|_| match rng.next_f64() {
-                x if x < 0.25 => -1.0,
-                x if x < 0.5 => 1.0,
-                _ => rng.range(-1.0, 1.0),
-            });
+            let e = [0, 1, 2].map(|_| end_biased(rng));
             let x = core::array::from_fn(|k| p.c[k] + p.a[k] * s + p.b[k] * t + p.r[k] * e[k]);
             (s, t, x)
         })

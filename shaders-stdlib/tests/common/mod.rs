@@ -191,3 +191,13 @@ pub fn check_enclosures<Sh: Shader>(
 ) -> (f64, f64) {
     check_enclosures_with(sh, &Lights::default(), seed, regions, points, max_side)
 }
+
+/// A symbol's value for sampling a form: at `-1` or `1` half of the time
+/// (where enclosures are most often missed), uniform in `[-1, 1]` otherwise.
+pub fn end_biased(rng: &mut XorShift64Star) -> f64 {
+    match rng.next_f64() {
+        x if x < 0.25 => -1.0,
+        x if x < 0.5 => 1.0,
+        _ => rng.range(-1.0, 1.0),
+    }
+}
