@@ -116,8 +116,8 @@ fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
             }
         }
     }
-    // The split serves most of these patches (the widest need more than
-    // four pieces per side along some axis).
+    // The split serves most of these patches (the widest need more pieces
+    // than `MOST_PIECES` along some axis).
     assert!(made[0] > 400 && made[1] > 400, "{made:?}");
 }
 
@@ -144,8 +144,8 @@ fn merged_pieces_keep_the_correlation_the_patch_range_lacks() {
     // The uncorrelated part (what a sum of octaves adds up, and what a
     // divided difference divides by the step) is a fraction of the range's
     // radius; the whole radius about the range's. Measured (err, radius):
-    // 0.25 cells 0.544, 0.960; 0.4 cells 0.533, 0.956; 0.6 cells (only the
-    // patches four pieces per side can take) 0.426, 0.792.
+    // 0.25 cells 0.544, 0.960; 0.4 cells 0.533, 0.956; 0.6 cells (the
+    // patches 8 x 4 pieces can take) 0.412, 0.778.
     for (side, most_err, most_radius) in [(0.25, 0.62, 1.02), (0.4, 0.62, 1.02), (0.6, 0.5, 0.9)] {
         let (e, r) = ratios(side);
         assert!(

@@ -638,6 +638,10 @@ pub fn snoise_affine<const D: usize>(
                 return full(bx.dec);
             }
             let cells = box_cells(&bx.lo, &bx.hi);
+            // Any sound enclosure is at least half the spread of a few point
+            // values wide, so a candidate whose free part is below that cannot
+            // be beaten on it, and the (costly) others are skipped.
+            let floor = spread_lower_bound(&bx, lattice);
             let cand = match cells.map(|c| counts(&c)) {
                 // Up to two cells per axis the cell join beats the mean-value
                 // form (every such row of the table but the quarter-cell one,
@@ -647,6 +651,9 @@ pub fn snoise_affine<const D: usize>(
                 // (BENCHMARKS.md, "The noise's local form").
                 Some(cnt) if cnt.iter().all(|&n| n <= 2) => {
                     let local = snoise_local(p, lattice);
+                    if uncorrelated_radius(&local, p) <= floor {
+                        return local;
+                    }
                     // Past the expansion's radius, the expansions of the
                     // patch's pieces merged (`split_taylor`).
                     match split_affine(p, &bx, lattice) {
@@ -662,14 +669,11 @@ pub fn snoise_affine<const D: usize>(
                 _ => None,
             };
             // The interval range of the box as a one-symbol form is the
-            // fallback when a correlated form keeps more free width than it.
-            // Any sound enclosure is at least half the spread of a few point
-            // values wide, so when the candidate's free part is below that
-            // the (costly) interval evaluation cannot win and is skipped.
+            // fallback when a correlated form keeps more free width than it
+            // (skipped, as above, when the candidate's free part is below the
+            // floor).
             let cand = match cand {
-                Some(c) if uncorrelated_radius(&c, p) <= spread_lower_bound(&bx, lattice) => {
-                    return c
-                }
+                Some(c) if uncorrelated_radius(&c, p) <= floor => return c,
                 c => c,
             };
             // Mixed mode: the box's interval range bounds the kept form too.

@@ -1,35 +1,36 @@
 //! Noise over a texel's patch too wide for one second-order expansion
-//! ([`TAYLOR_RADIUS_MAX`]) but a few tenths of a cell at most: the patch's
-//! square `(s, t)` split `n x n`, the expansion ([`super::taylor`]) on each
-//! piece, and one affine form that encloses every piece's.
+//! ([`TAYLOR_RADIUS_MAX`]) but under a cell or so: the patch's square
+//! `(s, t)` split into `ns x nt` pieces, the expansion ([`super::taylor`]) on
+//! each piece, and one affine form that encloses every piece's.
 //!
 //! # The merge
 //! The input `x_k = c_k + a_k s + b_k t +- r_k` restricted to the piece
-//! `s = sm + h s'`, `t = tm + h t'` (`h = 1/n`, `s', t'` in `[-1, 1]`) is the
-//! input `c_k + a_k sm + b_k tm + (a_k h) s' + (b_k h) t' +- r_k`, built with
-//! the carrier's own operations (so its rounding is accounted for) and clipped
-//! to the whole input's box. Its expansion is `C + A s' + B t' +- E`, which in
-//! the patch's own symbols is
+//! `s = sm + hs s'`, `t = tm + ht t'` (`hs = 1/ns`, `ht = 1/nt`, `s', t'` in
+//! `[-1, 1]`) is the input `c_k + a_k sm + b_k tm + (a_k hs) s' + (b_k ht) t'
+//! +- r_k` (the centre's rounding in the error term; `hs`, `ht` are powers of
+//! two, so the slopes are exact), clipped to the whole input's box. Its
+//! expansion is `C + A s' + B t' +- E`, which in the patch's own symbols is
 //!
 //! ```text
-//! alpha + beta s + gamma t +- E,   beta = A / h, gamma = B / h,
+//! alpha + beta s + gamma t +- E,   beta = A / hs, gamma = B / ht,
 //! alpha = C - beta sm - gamma tm        (s, t in the piece)
 //! ```
 //!
-//! One form `C* + A* s + B* t` (the pieces' means) then differs from piece
-//! `q`'s by the linear `(alpha_q - C*) + (beta_q - A*) s + (gamma_q - B*) t`,
-//! whose largest magnitude over the piece is at one of its corners; that plus
-//! `E_q`, the largest over the pieces, is the merged form's error term. The
-//! pieces cover the square, so the merged form encloses the noise of the
-//! whole patch.
+//! With the pieces' mean slopes `a`, `b`, the residual `noise - a s - b t` is,
+//! on piece `q`, within `E_q` of the linear `alpha_q + (beta_q - a) s +
+//! (gamma_q - b) t`, whose extremes over the piece are at its corners. The
+//! residual's range over every piece's corners, `[lo, hi]`, gives the merged
+//! form `mid + a s + b t +- rad`. The pieces cover the square, so it encloses
+//! the noise of the whole patch; it is also clipped to the hull of the pieces'
+//! own bounds (mixed mode).
 //!
 //! Why it pays: one expansion over the whole patch needs the cubic remainder
 //! `C_3 r^3 / 6` of the whole radius (past a tenth of a cell it outgrows the
 //! value's range), the cells' polynomials lose the correlation in their
-//! products, and the box range keeps none. The pieces' remainders are `n^3`
-//! times smaller; what the merge adds is the change of the slope across the
-//! patch, about `|H| r^2` (a quadratic's distance from its best line).
-//! Measured in BENCHMARKS.md, "Noise of wide patches by pieces".
+//! products, and the box range keeps none. The pieces' remainders are the cube
+//! of their size smaller; what the merge adds is the change of the slope
+//! across the patch, about `|H| r^2` (a quadratic's distance from its best
+//! line). Measured in BENCHMARKS.md, "Noise of wide patches by pieces".
 
 use affine_core::affine::{fresh_symbol, Affine};
 use affine_core::round::add_up;
@@ -41,21 +42,23 @@ use super::perlin::Lattice;
 use super::rig::R;
 use super::taylor::{snoise_taylor_in, TAYLOR_RADIUS_MAX};
 
-/// The most pieces per side of the square: a power of two, so that the
-/// pieces' centres and half-sides are exact.
-pub const MAX_SIDE: usize = 4;
+/// The most pieces along `s` and along `t`, powers of two (so that the
+/// pieces' centres and half-sides are exact): 8 along `s`, where a sphere's
+/// texel is about twice as long as along `t` near the equator, 4 along `t`.
+/// Measured against square splits of 4 and of 8 per side in BENCHMARKS.md,
+/// "Noise of wide patches by pieces".
+pub const MOST_PIECES: (usize, usize) = (8, 4);
 
 /// The expansion's limit a piece is sized against, with room for the
 /// expansion point's move onto its grid.
 const PIECE_RADIUS: f64 = 0.95 * TAYLOR_RADIUS_MAX;
 
-/// The fewest pieces `ns x nt` (each a power of two up to [`MAX_SIDE`], not
-/// both 1: that is the plain expansion) whose every piece reaches at most
+/// The fewest pieces `ns x nt` (powers of two up to [`MOST_PIECES`], not both
+/// 1: that is the plain expansion) whose every piece reaches at most
 /// [`PIECE_RADIUS`] from its centre along every axis:
-/// `|a_k| / ns + |b_k| / nt + r_k`. A sphere's texel is about twice as long
-/// along `s` as along `t` near the equator, so the sides differ.
+/// `|a_k| / ns + |b_k| / nt + r_k`.
 fn split_of<const D: usize>(patch: &Patch<D>) -> Option<(usize, usize)> {
-    let sides = [1usize, 2, 4];
+    let sides = [1usize, 2, 4, 8];
     let fits = |ns: usize, nt: usize| {
         (0..D).all(|k| {
             let reach = add_up(
@@ -66,8 +69,8 @@ fn split_of<const D: usize>(patch: &Patch<D>) -> Option<(usize, usize)> {
         })
     };
     let mut best: Option<(usize, usize)> = None;
-    for ns in sides {
-        for nt in sides {
+    for ns in sides.into_iter().filter(|&n| n <= MOST_PIECES.0) {
+        for nt in sides.into_iter().filter(|&n| n <= MOST_PIECES.1) {
             if ns * nt == 1 || !fits(ns, nt) {
                 continue;
             }
@@ -96,13 +99,17 @@ fn piece_input<const D: usize>(
     Raa::from_parts(x0.mid(), patch.a[k] * hs, patch.b[k] * ht, err)
 }
 
-/// The merged form `c + a s + b t +- err` over a patch's symbols `s`, `t`.
+/// The merged form `c + a s + b t +- err` over a patch's symbols `s`, `t`,
+/// and a range of the noise beside it.
 #[derive(Clone, Copy, Debug)]
 struct Merged {
     c: f64,
     a: f64,
     b: f64,
     err: f64,
+    /// The hull of the pieces' bounds (mixed mode: the merged form is
+    /// clipped to it).
+    range: R,
 }
 
 /// `snoise` over `patch` (inside the input box `bx`) by the pieces'
@@ -119,7 +126,9 @@ fn merged_pieces<const D: usize>(
     let (ns, nt) = split_of(patch)?;
     let (hs, ht) = (1.0 / ns as f64, 1.0 / nt as f64);
     // Per piece: (alpha, beta, gamma, E, sm, tm), alpha as an enclosure.
-    let mut pieces = [(R::point(0.0), 0.0, 0.0, 0.0, 0.0, 0.0); MAX_SIDE * MAX_SIDE];
+    let mut pieces = [(R::point(0.0), 0.0, 0.0, 0.0, 0.0, 0.0); { MOST_PIECES.0 * MOST_PIECES.1 }];
+    // The hull of the pieces' own bounds: a range of the patch's noise.
+    let mut hull = R::new(f64::INFINITY, f64::NEG_INFINITY);
     for i in 0..ns {
         for j in 0..nt {
             let sm = -1.0 + (2 * i + 1) as f64 * hs;
@@ -137,6 +146,8 @@ fn merged_pieces<const D: usize>(
                 - R::point(beta) * R::point(sm)
                 - R::point(gamma) * R::point(tm);
             pieces[i * nt + j] = (alpha, beta, gamma, t.err(), sm, tm);
+            let b = t.bounds();
+            hull = hull.hull(R::new(b.lo(), b.hi()));
         }
     }
     let n = ns * nt;
@@ -167,11 +178,12 @@ fn merged_pieces<const D: usize>(
         a,
         b,
         err: mid.rad(),
+        range: hull,
     })
 }
 
 /// `snoise` of the fixed-size inputs `p` by the merged pieces (`s`, `t` the
-/// slots `u`, `v`), or `None` where the patch is too wide for [`MAX_SIDE`]
+/// slots `u`, `v`), or `None` where the patch is too wide for [`MOST_PIECES`]
 /// pieces per side (or an expansion fails). What [`Raa`]'s noise takes past
 /// the expansion's radius.
 pub fn snoise_split_taylor<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Option<Raa> {
@@ -187,6 +199,12 @@ pub fn snoise_split_taylor_sparse<const D: usize>(
     snoise_split_taylor_affine(p, &boxed(p), lattice)
 }
 
+impl Merged {
+    fn interval(&self) -> Interval {
+        Interval::new(self.range.lo, self.range.hi)
+    }
+}
+
 /// [`merged_pieces`] on the fixed-size form: `s`, `t` its slots `u`, `v`.
 pub(crate) fn snoise_split_taylor_raa<const D: usize>(
     p: &[Raa; D],
@@ -194,9 +212,9 @@ pub(crate) fn snoise_split_taylor_raa<const D: usize>(
     lattice: &Lattice<D>,
 ) -> Option<Raa> {
     let m = merged_pieces(&Patch::of_raa(p), bx, lattice)?;
-    let (u, v) = (Raa::from_range_u(-1.0, 1.0), Raa::from_range_v(-1.0, 1.0));
-    let out = Raa::constant(m.c) + u * m.a + v * m.b + Raa::from_range(-m.err, m.err);
-    Some(out.with_decoration(bx.dec))
+    // Exactly the form the residual was bounded against.
+    let out = Raa::from_parts(m.c, m.a, m.b, m.err);
+    Some(out.clip(m.interval()).with_decoration(bx.dec))
 }
 
 /// [`merged_pieces`] on the sparse form: `s`, `t` the inputs' two symbols
@@ -213,5 +231,9 @@ pub(crate) fn snoise_split_taylor_affine<const D: usize>(
         .into_iter()
         .filter_map(|(sym, c)| sym.map(|sym| (sym, c)))
         .chain([(fresh_symbol(), m.err)]);
-    Some(Affine::from_terms(m.c, terms).with_decoration(bx.dec))
+    Some(
+        Affine::from_terms(m.c, terms)
+            .clip(m.interval())
+            .with_decoration(bx.dec),
+    )
 }
