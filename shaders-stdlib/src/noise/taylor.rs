@@ -66,7 +66,7 @@ use affine_core::round::{add_up, mul_up, sub_down, sub_up};
 use affine_core::{AffineCarrier, Interval};
 
 use super::affine::{boxed, Boxed};
-use super::bound::INV_BOUND;
+use super::bound::{INV_BOUND, RAW_GRAD_BOUND};
 use super::perlin::{raw_hess_in_cell, raw_third_in_cell, Lattice};
 use super::rig::R;
 
@@ -315,21 +315,33 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
         debug_assert_eq!(t[k] + cell[k] as f64, c[k], "inexact local coordinate");
     }
     let w = lattice.cell(&cell);
-    let (mut n, mut g, mut h) = raw_hess_in_cell::<f64, D>(&w, &t);
     let mut cubic = cubic_remainder(&r);
     // Inside one cell per axis the third derivatives at the centre give a
     // tighter cubic remainder than the global constants; worth their cost
-    // only where the global one is more than 1 % of the linear part.
+    // only where the global one is more than 1 % of the linear part. Where it
+    // passes 1 % of the linear part's bound (the gradient's bound times the
+    // box) that is sure before the gradient is known, and the value,
+    // gradient and Hessian come with the third derivatives in one evaluation
+    // (the same recurrences, so the same numbers).
     let one_cell = (0..D).all(|k| {
         let i = cell[k] as f64;
         bx.lo[k].floor() == i && bx.hi[k].floor() == i
     });
-    let linear: f64 = (0..D).map(|k| g[k].abs() * r[k]).sum();
-    if one_cell && cubic > 0.01 * linear {
-        let third;
-        (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
+    let linear_bound = RAW_GRAD_BOUND[D - 1] * r.iter().sum::<f64>();
+    let (n, g, h) = if one_cell && cubic > 0.01 * linear_bound {
+        let (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
         cubic = cubic.min(cubic_remainder_in_cell(&third, &r));
-    }
+        (n, g, h)
+    } else {
+        let (mut n, mut g, mut h) = raw_hess_in_cell::<f64, D>(&w, &t);
+        let linear: f64 = (0..D).map(|k| g[k].abs() * r[k]).sum();
+        if one_cell && cubic > 0.01 * linear {
+            let third;
+            (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
+            cubic = cubic.min(cubic_remainder_in_cell(&third, &r));
+        }
+        (n, g, h)
+    };
     let within = |x: f64, e: f64| R::new(sub_down(x, e), add_up(x, e));
     // The constant part: n(c), the quadratic term, the cubic remainder and the
     // gradient's rounding times the box, as one interval.
