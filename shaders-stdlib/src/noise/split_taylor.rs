@@ -113,8 +113,9 @@ struct Merged {
 }
 
 /// `snoise` over `patch` (inside the input box `bx`) by the pieces'
-/// expansions (see the module docs), or `None` where no split in [`SPLITS`]
-/// brings every piece within the expansion's radius (or an expansion fails).
+/// expansions (see the module docs), or `None` where no split within
+/// [`MOST_PIECES`] brings every piece within the expansion's reach (or an
+/// expansion fails).
 fn merged_pieces<const D: usize>(
     patch: &Patch<D>,
     bx: &Boxed<D>,
