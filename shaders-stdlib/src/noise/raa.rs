@@ -9,7 +9,10 @@
 //!   times cheaper; up to [`TAYLOR_RADIUS_MAX`](super::taylor::TAYLOR_RADIUS_MAX)
 //!   it is one more candidate; past it, the expansions of the patch's
 //!   pieces merged into one form ([`super::split_taylor`]), taken at once
-//!   when its error term is below the floor described below;
+//!   when its error term is below the floor described below, and otherwise
+//!   set only against the cells' polynomials below and the hull of the
+//!   pieces' bounds (neither the mean-value form nor the patch's box ranges
+//!   is tried then);
 //! - inside one lattice cell per axis, and across two: each touched cell's
 //!   polynomial evaluated with affine operations on the unclamped input
 //!   (the same generic formula as the sparse form), the cells' forms merged
@@ -152,13 +155,30 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     // (as for the sparse form, `noise/affine.rs`): only the interval range.
     // Past the expansion's radius, the expansions of the patch's pieces
     // merged (`split_taylor`); one below the floor is kept at once.
-    let taylor = match taylor {
+    let (taylor, split) = match taylor {
         None => match snoise_split_taylor_raa(p, &bx, lattice) {
             Some(t) if t.err() <= floor => return t,
-            t => t,
+            Some(t) => (Some(t), true),
+            None => (None, false),
         },
-        t => t,
+        t => (t, false),
     };
+    if split {
+        // The pieces' hull is a tighter range than the patch's box ranges
+        // below (the pieces are smaller), and the mean-value form's interval
+        // gradient spans more than the pieces' slopes: neither is tried.
+        let t = taylor.expect("the split's form");
+        let c = if near {
+            better(t, snoise_cell_join(p, lattice))
+        } else {
+            t
+        };
+        if c.err() <= floor {
+            return c;
+        }
+        let b = t.bounds();
+        return better(c, Raa::from_interval(b).with_decoration(bx.dec)).clip(b);
+    }
     let cand = if near {
         let c = keep(taylor, snoise_cell_join(p, lattice));
         if c.err() <= floor {
