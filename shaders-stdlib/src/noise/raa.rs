@@ -43,7 +43,6 @@ use super::range::{cellnoise_box, raw_grad_box};
 use super::rig::R;
 use super::split_taylor::snoise_split_taylor_raa;
 use super::taylor::{box_radius, snoise_taylor_in, TAYLOR_ALONE};
-
 use super::{Noise, NoiseGradient};
 
 fn from_r(r: R, dec: Decoration) -> Raa {
@@ -151,34 +150,31 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     let floor = spread_lower_bound(&bx, lattice);
     let keep = |a: Option<Raa>, b: Raa| a.map_or(b, |a| better(a, b));
     let near = box_cells(&bx.lo, &bx.hi).is_some_and(|c| counts(&c).iter().all(|&n| n <= 2));
+    // Past the expansion's radius, the expansions of the patch's pieces
+    // merged (`split_taylor`), kept at once below the floor. Otherwise only
+    // the cells' polynomials and the pieces' hull compete with it: the hull is
+    // a tighter range than the patch's box ranges below (the pieces are
+    // smaller), and the mean-value form's interval gradient spans more than
+    // the pieces' slopes.
+    if taylor.is_none() {
+        if let Some(t) = snoise_split_taylor_raa(p, &bx, lattice) {
+            if t.err() <= floor {
+                return t;
+            }
+            let c = if near {
+                better(t, snoise_cell_join(p, lattice))
+            } else {
+                t
+            };
+            if c.err() <= floor {
+                return c;
+            }
+            let b = t.bounds();
+            return better(c, Raa::from_interval(b).with_decoration(bx.dec)).clip(b);
+        }
+    }
     // Past two cells on an axis the mean-value form spans the noise's range
     // (as for the sparse form, `noise/affine.rs`): only the interval range.
-    // Past the expansion's radius, the expansions of the patch's pieces
-    // merged (`split_taylor`); one below the floor is kept at once.
-    let (taylor, split) = match taylor {
-        None => match snoise_split_taylor_raa(p, &bx, lattice) {
-            Some(t) if t.err() <= floor => return t,
-            Some(t) => (Some(t), true),
-            None => (None, false),
-        },
-        t => (t, false),
-    };
-    if split {
-        // The pieces' hull is a tighter range than the patch's box ranges
-        // below (the pieces are smaller), and the mean-value form's interval
-        // gradient spans more than the pieces' slopes: neither is tried.
-        let t = taylor.expect("the split's form");
-        let c = if near {
-            better(t, snoise_cell_join(p, lattice))
-        } else {
-            t
-        };
-        if c.err() <= floor {
-            return c;
-        }
-        let b = t.bounds();
-        return better(c, Raa::from_interval(b).with_decoration(bx.dec)).clip(b);
-    }
     let cand = if near {
         let c = keep(taylor, snoise_cell_join(p, lattice));
         if c.err() <= floor {

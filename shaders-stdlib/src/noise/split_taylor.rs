@@ -84,10 +84,12 @@ fn split_of<const D: usize>(patch: &Patch<D>) -> Option<(usize, usize)> {
 
 /// The input's axis `k` over the piece `s = sm + hs s'`, `t = tm + ht t'`:
 /// `c + a sm + b tm` (its rounding in the error term) `+ (a hs) s' + (b ht) t'
-/// +- r`. `hs`, `ht` are powers of two, so the slopes are exact but for an
-/// underflow, which the smallest normal number in the error term covers.
+/// +- r`, clipped to the input's box `bx`. `hs`, `ht` are powers of two, so
+/// the slopes are exact but for an underflow, which the smallest normal
+/// number in the error term covers.
 fn piece_input<const D: usize>(
     patch: &Patch<D>,
+    bx: &Boxed<D>,
     k: usize,
     (sm, hs): (f64, f64),
     (tm, ht): (f64, f64),
@@ -97,6 +99,7 @@ fn piece_input<const D: usize>(
         + R::point(patch.b[k]) * R::point(tm);
     let err = add_up(add_up(patch.r[k], x0.rad()), f64::MIN_POSITIVE);
     Raa::from_parts(x0.mid(), patch.a[k] * hs, patch.b[k] * ht, err)
+        .clip(Interval::new(bx.lo[k], bx.hi[k]))
 }
 
 /// The merged form `c + a s + b t +- err` over a patch's symbols `s`, `t`,
@@ -110,6 +113,13 @@ struct Merged {
     /// The hull of the pieces' bounds (mixed mode: the merged form is
     /// clipped to it).
     range: R,
+}
+
+impl Merged {
+    /// [`Merged::range`] as an [`Interval`].
+    fn interval(&self) -> Interval {
+        Interval::new(self.range.lo, self.range.hi)
+    }
 }
 
 /// `snoise` over `patch` (inside the input box `bx`) by the pieces'
@@ -134,8 +144,8 @@ fn merged_pieces<const D: usize>(
         for j in 0..nt {
             let sm = -1.0 + (2 * i + 1) as f64 * hs;
             let tm = -1.0 + (2 * j + 1) as f64 * ht;
-            let x: [Raa; D] = core::array::from_fn(|k| piece_input(patch, k, (sm, hs), (tm, ht)));
-            let x = core::array::from_fn(|k| x[k].clip(Interval::new(bx.lo[k], bx.hi[k])));
+            let x: [Raa; D] =
+                core::array::from_fn(|k| piece_input(patch, bx, k, (sm, hs), (tm, ht)));
             let t = snoise_taylor_in(&x, &boxed(&x), lattice)?;
             if t.is_entire() {
                 return None;
@@ -198,12 +208,6 @@ pub fn snoise_split_taylor_sparse<const D: usize>(
     lattice: &Lattice<D>,
 ) -> Option<Affine> {
     snoise_split_taylor_affine(p, &boxed(p), lattice)
-}
-
-impl Merged {
-    fn interval(&self) -> Interval {
-        Interval::new(self.range.lo, self.range.hi)
-    }
 }
 
 /// [`merged_pieces`] on the fixed-size form: `s`, `t` its slots `u`, `v`.

@@ -315,7 +315,6 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
         debug_assert_eq!(t[k] + cell[k] as f64, c[k], "inexact local coordinate");
     }
     let w = lattice.cell(&cell);
-    let mut cubic = cubic_remainder(&r);
     // Inside one cell per axis the third derivatives at the centre give a
     // tighter cubic remainder than the global constants; worth their cost
     // only where the global one is more than 1 % of the linear part. Where it
@@ -323,24 +322,26 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
     // box) that is sure before the gradient is known, and the value,
     // gradient and Hessian come with the third derivatives in one evaluation
     // (the same recurrences, so the same numbers).
+    let global = cubic_remainder(&r);
     let one_cell = (0..D).all(|k| {
         let i = cell[k] as f64;
         bx.lo[k].floor() == i && bx.hi[k].floor() == i
     });
-    let linear_bound = RAW_GRAD_BOUND[D - 1] * r.iter().sum::<f64>();
-    let (n, g, h) = if one_cell && cubic > 0.01 * linear_bound {
+    let with_third = || {
         let (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
-        cubic = cubic.min(cubic_remainder_in_cell(&third, &r));
-        (n, g, h)
+        (n, g, h, global.min(cubic_remainder_in_cell(&third, &r)))
+    };
+    let linear_bound = RAW_GRAD_BOUND[D - 1] * r.iter().sum::<f64>();
+    let (n, g, h, cubic) = if one_cell && global > 0.01 * linear_bound {
+        with_third()
     } else {
-        let (mut n, mut g, mut h) = raw_hess_in_cell::<f64, D>(&w, &t);
+        let (n, g, h) = raw_hess_in_cell::<f64, D>(&w, &t);
         let linear: f64 = (0..D).map(|k| g[k].abs() * r[k]).sum();
-        if one_cell && cubic > 0.01 * linear {
-            let third;
-            (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
-            cubic = cubic.min(cubic_remainder_in_cell(&third, &r));
+        if one_cell && global > 0.01 * linear {
+            with_third()
+        } else {
+            (n, g, h, global)
         }
-        (n, g, h)
     };
     let within = |x: f64, e: f64| R::new(sub_down(x, e), add_up(x, e));
     // The constant part: n(c), the quadratic term, the cubic remainder and the
