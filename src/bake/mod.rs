@@ -36,6 +36,7 @@ pub mod estimate;
 pub mod fingerprint;
 pub mod floor;
 mod hier;
+mod memo;
 pub mod mips;
 mod refine;
 pub mod rng;
@@ -441,6 +442,9 @@ pub(crate) struct Ctx<'a> {
     /// takes its own context ([`Ctx::for_worker`]), so the lock is never
     /// contended.
     pub angles: Mutex<AngleMemo<Raa>>,
+    /// The cells already made by a bake of the same cells ([`memo`]): looked
+    /// up, and filled, by [`Ctx::cell_counted`].
+    pub memo: Option<&'a memo::CellMemo>,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -471,7 +475,14 @@ impl<'a> Ctx<'a> {
             refine: options.refine,
             refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
             angles: Mutex::new(AngleMemo::new()),
+            memo: None,
         }
+    }
+
+    /// The same context taking and keeping its cells in `memo` (which fits it).
+    fn with_memo(self, memo: Option<&'a memo::CellMemo>) -> Ctx<'a> {
+        debug_assert!(memo.is_none_or(|m| m.fits(&self)));
+        Ctx { memo, ..self }
     }
 
     /// The same context with an empty memo of its own, for one worker thread.
@@ -676,10 +687,17 @@ impl Ctx<'_> {
         if !self.method.guaranteed() {
             return (self.cell(i, j), Evals::cell(self.method, false));
         }
+        if let Some(made) = self.memo.and_then(|m| m.get(i, j)) {
+            return made;
+        }
         let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
         let mut spread = LazySpread::new(a, b);
         let (t, e) = self.staged(a, b, Some(&mut spread));
-        refine::refined(self, a, b, t, e, &mut spread)
+        let made = refine::refined(self, a, b, t, e, &mut spread);
+        if let Some(m) = self.memo {
+            m.put(i, j, made);
+        }
+        made
     }
 
     /// Cell `(i, j)` on the flat method.
@@ -817,8 +835,78 @@ pub(crate) fn in_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + S
     }
 }
 
+/// [`bake`] with the flat `options`, then the same bake hierarchically at
+/// `threshold` with no soundness check and no mip levels: what the figures job
+/// makes of each figure, the second bake to count the evaluations hierarchical
+/// mode takes. Where both bakes evaluate a single cell alike (`threshold` is
+/// the cascade's own, [`CASCADE_THRESHOLD`]), the hierarchical bake takes the
+/// cells it evaluates on their own from the flat one instead of computing them
+/// again (`src/bake/memo.rs`): both bakes are bit for bit those of two [`bake`] calls,
+/// evaluation counts included, but for the second one's times.
+///
+/// ```
+/// use affine_shaders::bake::{bake, bake_flat_then_hierarchical, BakeOptions};
+/// use affine_shaders::shaders_stdlib::shaders::find;
+/// use affine_shaders::Scene;
+///
+/// let scene = Scene::default();
+/// let matte = (find("matte").unwrap().make)();
+/// let shader = matte.as_ref();
+/// let options = BakeOptions { size: 32, ..BakeOptions::default() };
+/// let (flat, hier) = bake_flat_then_hierarchical(&scene, shader, &options, 0.01);
+/// let alone = bake(&scene, shader, &BakeOptions {
+///     threshold: Some(0.01),
+///     check_samples: 0,
+///     ..options.clone()
+/// });
+/// assert_eq!(flat.cells, bake(&scene, shader, &options).cells);
+/// assert_eq!((hier.cells, hier.stats.evaluations), (alone.cells, alone.stats.evaluations));
+/// ```
+///
+/// # Panics
+/// As [`bake`], where either bake's options do not validate or `options` is
+/// not flat (its threshold set).
+pub fn bake_flat_then_hierarchical(
+    scene: &Scene,
+    shader: &dyn DynShader,
+    options: &BakeOptions,
+    threshold: f64,
+) -> (Bake, Bake) {
+    assert!(
+        options.threshold.is_none(),
+        "bake_flat_then_hierarchical: flat options"
+    );
+    let hierarchical = BakeOptions {
+        threshold: Some(threshold),
+        check_samples: 0,
+        mips: false,
+        ..options.clone()
+    };
+    for o in [options, &hierarchical] {
+        if let Err(e) = o.validate() {
+            panic!("bake: {e}");
+        }
+    }
+    in_pool(options.threads, || {
+        let (flat_ctx, hier_ctx) = (
+            Ctx::new(scene, shader, options),
+            Ctx::new(scene, shader, &hierarchical),
+        );
+        let memo = (memo::Key::of(&flat_ctx) == memo::Key::of(&hier_ctx))
+            .then(|| memo::CellMemo::for_context(&flat_ctx));
+        let flat = bake_in(flat_ctx.with_memo(memo.as_ref()), options);
+        let hier = bake_in(hier_ctx.with_memo(memo.as_ref()), &hierarchical);
+        (flat, hier)
+    })
+}
+
 fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Bake {
-    let ctx = Ctx::new(scene, shader, options);
+    bake_in(Ctx::new(scene, shader, options), options)
+}
+
+/// The bake of `options` in the context `ctx` (made from them).
+fn bake_in(ctx: Ctx<'_>, options: &BakeOptions) -> Bake {
+    let shader = ctx.shader;
     let tiles = tiles(ctx.m);
     let run = run::run_tiles(&ctx, options, &tiles);
     let finest_check = (run.checked, run.inside);

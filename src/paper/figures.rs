@@ -24,7 +24,7 @@ use shaders_stdlib::DynShader;
 
 use crate::bake::floor::{sampled_floor, Floor};
 use crate::bake::mips::pyramid_size_ok;
-use crate::bake::{bake, Bake, BakeOptions, Method};
+use crate::bake::{bake, bake_flat_then_hierarchical, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
 use crate::paper::gallery::{write_gallery, Gallery, Pyramid};
 use crate::paper::sensitivity::{Param, ERODED_SCALE, SCREEN_FREQUENCY, WOOD_RINGSCALE};
@@ -230,17 +230,14 @@ pub fn bake_figure(
 ) -> std::io::Result<(Bake, Option<Bake>, Vec<PathBuf>)> {
     let shader = fig.make_shader()?;
     let options = figure_options(fig, size, progress);
-    let flat = bake(scene, shader.as_ref(), &options);
+    let (flat, hier) = match threshold {
+        Some(e) => {
+            let (flat, hier) = bake_flat_then_hierarchical(scene, shader.as_ref(), &options, e);
+            (flat, Some(hier))
+        }
+        None => (bake(scene, shader.as_ref(), &options), None),
+    };
     let files = write_named(scene, &flat, out, fig.stem)?;
-    let hier = threshold.map(|e| {
-        let o = BakeOptions {
-            threshold: Some(e),
-            check_samples: 0,
-            mips: false,
-            ..options
-        };
-        bake(scene, shader.as_ref(), &o)
-    });
     Ok((flat, hier, files))
 }
 

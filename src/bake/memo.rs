@@ -1,0 +1,87 @@
+//! A flat bake's cells, kept for a hierarchical bake of the same cells.
+//!
+//! The figures job bakes each figure flat, then hierarchically at the cascade's
+//! own threshold to count the evaluations hierarchical mode would take. Every
+//! cell the hierarchy evaluates on its own is [`Ctx::cell_counted`], a function
+//! of the cell's coordinates and of the context alone (the random samples are
+//! seeded per cell, the angle memo returns the same results). Where the two
+//! bakes' contexts give the same function ([`Key`]), the flat bake stores each
+//! cell's result here and the hierarchical one takes it instead of computing it
+//! again: the same texel, the same evaluations counted (the hierarchy's own,
+//! which it would have made), less time. Only the second bake's `seconds` show
+//! it; `tests/bake_memo.rs` checks that both bakes are otherwise bit for bit
+//! the bakes made without it.
+
+use std::sync::OnceLock;
+
+use super::{Ctx, Evals, Method, Texel};
+
+/// What [`Ctx::cell_counted`] depends on besides the cell (the scene and the
+/// shader are the caller's to keep the same: [`super::bake_flat_then_hierarchical`]
+/// passes one of each to both bakes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Key {
+    m: u32,
+    du: u32,
+    method: Method,
+    seed: u64,
+    cascade_threshold: u64,
+    cascade_sparse_only: bool,
+    refine: u32,
+    refine_limit: u64,
+}
+
+impl Key {
+    pub(crate) fn of(ctx: &Ctx<'_>) -> Key {
+        Key {
+            m: ctx.m,
+            du: ctx.du.to_bits(),
+            method: ctx.method,
+            seed: ctx.seed,
+            cascade_threshold: ctx.cascade_threshold.to_bits(),
+            cascade_sparse_only: ctx.cascade_sparse_only,
+            refine: ctx.refine,
+            refine_limit: ctx.refine_limit.to_bits(),
+        }
+    }
+}
+
+/// Every sample cell's `(texel, evaluations)` as [`Ctx::cell_counted`] made it,
+/// once made (row-major, `m x m`). Each cell is written by the one worker whose
+/// tile holds it, so the locks are never contended.
+pub(crate) struct CellMemo {
+    key: Key,
+    cells: Vec<OnceLock<(Texel, Evals)>>,
+}
+
+impl CellMemo {
+    /// An empty memo for the cells of contexts like `ctx`.
+    pub(crate) fn for_context(ctx: &Ctx<'_>) -> CellMemo {
+        CellMemo {
+            key: Key::of(ctx),
+            cells: (0..ctx.m as usize * ctx.m as usize)
+                .map(|_| OnceLock::new())
+                .collect(),
+        }
+    }
+
+    /// Whether `ctx` evaluates every cell as the context this memo was made for.
+    pub(crate) fn fits(&self, ctx: &Ctx<'_>) -> bool {
+        self.key == Key::of(ctx)
+    }
+
+    fn index(&self, i: u32, j: u32) -> usize {
+        j as usize * self.key.m as usize + i as usize
+    }
+
+    /// Cell `(i, j)`'s result, if made.
+    pub(crate) fn get(&self, i: u32, j: u32) -> Option<(Texel, Evals)> {
+        self.cells[self.index(i, j)].get().copied()
+    }
+
+    /// Keeps cell `(i, j)`'s result (a second one for the same cell is the same
+    /// value, and is dropped).
+    pub(crate) fn put(&self, i: u32, j: u32, cell: (Texel, Evals)) {
+        let _ = self.cells[self.index(i, j)].set(cell);
+    }
+}
