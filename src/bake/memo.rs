@@ -54,15 +54,20 @@ pub(crate) struct CellMemo {
     cells: Vec<OnceLock<(Texel, Evals)>>,
 }
 
+/// The most sample cells a memo holds (about 160 bytes each: 340 MB). The
+/// figures at 512^2 make at most 1M (blue marble at twice the rate); a larger
+/// bake makes its two bakes without one rather than hold gigabytes.
+pub(crate) const MOST_CELLS: usize = 1 << 21;
+
 impl CellMemo {
-    /// An empty memo for the cells of contexts like `ctx`.
-    pub(crate) fn for_context(ctx: &Ctx<'_>) -> CellMemo {
-        CellMemo {
+    /// An empty memo for the cells of contexts like `ctx`, or `None` past
+    /// [`MOST_CELLS`].
+    pub(crate) fn for_context(ctx: &Ctx<'_>) -> Option<CellMemo> {
+        let cells = ctx.m as usize * ctx.m as usize;
+        (cells <= MOST_CELLS).then(|| CellMemo {
             key: Key::of(ctx),
-            cells: (0..ctx.m as usize * ctx.m as usize)
-                .map(|_| OnceLock::new())
-                .collect(),
-        }
+            cells: (0..cells).map(|_| OnceLock::new()).collect(),
+        })
     }
 
     /// Whether `ctx` evaluates every cell as the context this memo was made for.

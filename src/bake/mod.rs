@@ -841,8 +841,9 @@ pub(crate) fn in_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + S
 /// mode takes. Where both bakes evaluate a single cell alike (`threshold` is
 /// the cascade's own, [`CASCADE_THRESHOLD`]), the hierarchical bake takes the
 /// cells it evaluates on their own from the flat one instead of computing them
-/// again (`src/bake/memo.rs`): both bakes are bit for bit those of two [`bake`] calls,
-/// evaluation counts included, but for the second one's times.
+/// again (`src/bake/memo.rs`; up to 2M sample cells): both bakes are bit for
+/// bit those of two [`bake`] calls, evaluation counts included, but for the
+/// second one's times.
 ///
 /// ```
 /// use affine_shaders::bake::{bake, bake_flat_then_hierarchical, BakeOptions};
@@ -893,7 +894,8 @@ pub fn bake_flat_then_hierarchical(
             Ctx::new(scene, shader, &hierarchical),
         );
         let memo = (memo::Key::of(&flat_ctx) == memo::Key::of(&hier_ctx))
-            .then(|| memo::CellMemo::for_context(&flat_ctx));
+            .then(|| memo::CellMemo::for_context(&flat_ctx))
+            .flatten();
         let flat = bake_in(flat_ctx.with_memo(memo.as_ref()), options);
         let hier = bake_in(hier_ctx.with_memo(memo.as_ref()), &hierarchical);
         (flat, hier)
