@@ -9,10 +9,16 @@
 //! the median of their ratio. With `--difference`, the same for the octave's
 //! difference across one texel along `u`, `Du(a) du` (what eroded's
 //! `calculatenormal` divides by the step): how much wider than its sampled
-//! variation the divided difference's enclosure is, octave by octave.
+//! variation the divided difference's enclosure is, octave by octave. With
+//! `--fit`, two more columns: what a form of first and of second order in the
+//! texel's `(s, t)` could reach at best, the median over the same texels of
+//! the least-squares polynomial's range over the grid plus twice its largest
+//! residual, over the sampled variation (a first-order form with an error
+//! term, as `raa`, is at least about the first; a quadratic one could reach
+//! about the second).
 //!
 //! ```text
-//! cargo run --release --example noise_octaves -- [--size N] [--method M] [--difference]
+//! cargo run --release --example noise_octaves -- [--size N] [--method M] [--difference] [--fit]
 //! ```
 
 use std::process::ExitCode;
@@ -40,12 +46,71 @@ fn median(v: &mut [f64]) -> f64 {
     v[v.len() / 2]
 }
 
+/// The monomials of total degree up to `order` (1 or 2) at `(s, t)`.
+fn monomials(order: usize, s: f64, t: f64) -> Vec<f64> {
+    let mut m = vec![1.0, s, t];
+    if order >= 2 {
+        m.extend([s * s, s * t, t * t]);
+    }
+    m
+}
+
+/// The least-squares polynomial of degree `order` through the samples
+/// `(s, t, x)`: its range over the samples plus twice its largest residual,
+/// the narrowest `model +- error` that a form of that order with these
+/// coefficients holds the samples in.
+fn fitted_width(order: usize, samples: &[(f64, f64, f64)]) -> f64 {
+    let n = monomials(order, 0.0, 0.0).len();
+    // The normal equations [A^T A | A^T x], solved by Gaussian elimination.
+    let mut m = vec![vec![0.0f64; n + 1]; n];
+    for &(s, t, x) in samples {
+        let b = monomials(order, s, t);
+        for r in 0..n {
+            for c in 0..n {
+                m[r][c] += b[r] * b[c];
+            }
+            m[r][n] += b[r] * x;
+        }
+    }
+    for col in 0..n {
+        let pivot = (col..n)
+            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
+            .expect("a row");
+        m.swap(col, pivot);
+        for r in 0..n {
+            if r != col {
+                let f = m[r][col] / m[col][col];
+                for c in col..=n {
+                    m[r][c] -= f * m[col][c];
+                }
+            }
+        }
+    }
+    let coef: Vec<f64> = (0..n).map(|r| m[r][n] / m[r][r]).collect();
+    let (mut lo, mut hi, mut res) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for &(s, t, x) in samples {
+        let y: f64 = monomials(order, s, t)
+            .iter()
+            .zip(&coef)
+            .map(|(b, c)| b * c)
+            .sum();
+        lo = lo.min(y);
+        hi = hi.max(y);
+        res = res.max((x - y).abs());
+    }
+    hi - lo + 2.0 * res
+}
+
 fn run() -> Result<(), String> {
-    let (mut n, mut method, mut difference) = (512u32, Method::Affine, 0.0f32);
+    let (mut n, mut method, mut difference, mut fit) = (512u32, Method::Affine, 0.0f32, false);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         if a == "--difference" {
             difference = 1.0;
+            continue;
+        }
+        if a == "--fit" {
+            fit = true;
             continue;
         }
         match (a.as_str(), args.next()) {
@@ -65,8 +130,13 @@ fn run() -> Result<(), String> {
         }
     }
     let scene = Scene::default();
-    println!("| size | cells per texel (u) | median width | median variation | median width / variation | seconds |");
-    println!("|---|---|---|---|---|---|");
+    if fit {
+        println!("| size | cells per texel (u) | median width | median variation | median width / variation | first order at best | second order at best | seconds |");
+        println!("|---|---|---|---|---|---|---|---|");
+    } else {
+        println!("| size | cells per texel (u) | median width | median variation | median width / variation | seconds |");
+        println!("|---|---|---|---|---|---|");
+    }
     for size in [4.0f32, 8.0, 16.0, 32.0, 64.0, 128.0] {
         let sh = Octave { size, difference };
         let options = BakeOptions {
@@ -78,11 +148,13 @@ fn run() -> Result<(), String> {
         };
         let b = bake(&scene, &sh, &options);
         let (mut var, mut width, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut first, mut second) = (Vec::new(), Vec::new());
         let k = 12;
         let step = 1.0 / n as f32;
         for idx in (0..n * n).step_by(97) {
             let (i, j) = (idx % n, idx / n);
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            let mut samples = Vec::with_capacity(k * k);
             for a in 0..k {
                 for c in 0..k {
                     let u = (i as f64 + a as f64 / (k - 1) as f64) / n as f64;
@@ -90,6 +162,9 @@ fn run() -> Result<(), String> {
                     let x = scene.shade_dyn::<f64>(&sh, &u, &v, step, step).ci.r;
                     lo = lo.min(x);
                     hi = hi.max(x);
+                    // (s, t) over the texel in [-1, 1].
+                    let at = |q: usize| 2.0 * q as f64 / (k - 1) as f64 - 1.0;
+                    samples.push((at(a), at(c), x));
                 }
             }
             let w = b.cell(i, j).error()[0];
@@ -97,10 +172,23 @@ fn run() -> Result<(), String> {
             width.push(w);
             if hi - lo > 1e-6 {
                 ratio.push(w / (hi - lo));
+                if fit {
+                    // A quadratic form can be the linear one too (least
+                    // squares is not minimax: past a cell its fit can hold
+                    // the samples less tightly).
+                    let w1 = fitted_width(1, &samples);
+                    first.push(w1 / (hi - lo));
+                    second.push(fitted_width(2, &samples).min(w1) / (hi - lo));
+                }
             }
         }
+        let fits = if fit {
+            format!(" {:.2} | {:.2} |", median(&mut first), median(&mut second))
+        } else {
+            String::new()
+        };
         println!(
-            "| {size} | {:.2} | {:.4} | {:.4} | {:.2} | {:.1} |",
+            "| {size} | {:.2} | {:.4} | {:.4} | {:.2} |{fits} {:.1} |",
             // The sphere's u runs once around: 2 pi object units per texture.
             size as f64 * std::f64::consts::TAU / n as f64,
             median(&mut width),
