@@ -65,11 +65,10 @@ fn fitted_width(order: usize, samples: &[(f64, f64, f64)]) -> f64 {
     let mut m = vec![vec![0.0f64; n + 1]; n];
     for &(s, t, x) in samples {
         let b = monomials(order, s, t);
-        for r in 0..n {
-            for c in 0..n {
-                m[r][c] += b[r] * b[c];
+        for (row, &br) in m.iter_mut().zip(&b) {
+            for (cell, &bc) in row.iter_mut().zip(b.iter().chain([&x])) {
+                *cell += br * bc;
             }
-            m[r][n] += b[r] * x;
         }
     }
     for col in 0..n {
@@ -77,11 +76,12 @@ fn fitted_width(order: usize, samples: &[(f64, f64, f64)]) -> f64 {
             .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
             .expect("a row");
         m.swap(col, pivot);
-        for r in 0..n {
+        let pivot_row = m[col].clone();
+        for (r, row) in m.iter_mut().enumerate() {
             if r != col {
-                let f = m[r][col] / m[col][col];
-                for c in col..=n {
-                    m[r][c] -= f * m[col][c];
+                let f = row[col] / pivot_row[col];
+                for (cell, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *cell -= f * p;
                 }
             }
         }
