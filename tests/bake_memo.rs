@@ -1,12 +1,13 @@
-//! `bake_flat_then_hierarchical` (the figures job's pair of bakes, the second
-//! taking the cells it evaluates on its own from the first) gives bit for bit the
-//! two bakes made one after the other without it: every cell, every count and
-//! statistic but the timings, on shaders of each kind (no derivatives, noise with
-//! a mip pyramid, divided differences, `Grad` at twice the rate, refinement) and
-//! at a threshold other than the cascade's, where nothing is shared. Ignored in
-//! unoptimized builds: `cargo test --release --test bake_memo`.
+//! `bake_sharing` (the figures job's bakes of a figure: flat, hierarchical and
+//! refined, the later ones taking the cells' staged results from the first)
+//! gives bit for bit the bakes made one after the other without it: every cell,
+//! every count and statistic but the timings, on shaders of each kind (no
+//! derivatives, noise with a mip pyramid, divided differences, `Grad` at twice the
+//! rate), refined at 2 and 4, and at a threshold other than the cascade's, where
+//! the hierarchical bake shares nothing. Ignored in unoptimized builds: `cargo
+//! test --release --test bake_memo`.
 
-use affine_shaders::bake::{bake, bake_flat_then_hierarchical, Bake, BakeOptions, Stats, Texel};
+use affine_shaders::bake::{bake, bake_sharing, Bake, BakeOptions, Stats, Texel};
 use affine_shaders::shaders_stdlib::shaders::find;
 use affine_shaders::Scene;
 
@@ -38,44 +39,56 @@ fn same(a: &Bake, b: &Bake, what: &str) {
     assert_eq!(a.mips.len(), b.mips.len(), "{what}");
 }
 
-fn check(name: &str, options: BakeOptions, threshold: f64) {
+fn check(name: &str, options: BakeOptions, threshold: f64, refine: u32) {
     let scene = Scene::default();
     let shader = (find(name).expect("a stdlib shader").make)();
-    let (flat, hier) = bake_flat_then_hierarchical(&scene, shader.as_ref(), &options, threshold);
-    let what = format!("{name} {options:?} at {threshold}");
+    let later = |o: BakeOptions| BakeOptions {
+        check_samples: 0,
+        mips: false,
+        ..o
+    };
+    let then = [
+        later(BakeOptions {
+            threshold: Some(threshold),
+            ..options.clone()
+        }),
+        later(BakeOptions {
+            refine,
+            ..options.clone()
+        }),
+    ];
+    let (first, bakes) = bake_sharing(&scene, shader.as_ref(), &options, &then);
+    let what = format!("{name} {options:?} at {threshold}, refined {refine}");
     same(
-        &flat,
+        &first,
         &bake(&scene, shader.as_ref(), &options),
         &format!("flat: {what}"),
     );
-    let alone = BakeOptions {
-        threshold: Some(threshold),
-        check_samples: 0,
-        mips: false,
-        ..options
-    };
-    same(
-        &hier,
-        &bake(&scene, shader.as_ref(), &alone),
-        &format!("hierarchical: {what}"),
-    );
-    assert_eq!(hier.stats.mode, "hierarchical");
+    for (b, o) in bakes.iter().zip(&then) {
+        same(
+            b,
+            &bake(&scene, shader.as_ref(), o),
+            &format!("{o:?}: {what}"),
+        );
+    }
+    assert_eq!(bakes[0].stats.mode, "hierarchical");
+    assert_eq!(bakes[1].stats.refine, refine);
 }
 
 #[test]
 #[cfg_attr(
     debug_assertions,
-    ignore = "a dozen bakes: slow without optimizations; run with --release"
+    ignore = "three dozen bakes: slow without optimizations; run with --release"
 )]
-fn the_pair_of_bakes_is_the_two_bakes_bit_for_bit() {
+fn the_shared_bakes_are_the_bakes_alone_bit_for_bit() {
     let base = BakeOptions {
         size: 33,
         threads: Some(2),
         ..BakeOptions::default()
     };
-    check("matte", base.clone(), 0.01);
-    check("screen", base.clone(), 0.01);
-    check("bump", base.clone(), 0.01);
+    check("matte", base.clone(), 0.01, 2);
+    check("screen", base.clone(), 0.01, 4);
+    check("bump", base.clone(), 0.01, 2);
     check(
         "wood",
         BakeOptions {
@@ -84,6 +97,7 @@ fn the_pair_of_bakes_is_the_two_bakes_bit_for_bit() {
             ..base.clone()
         },
         0.01,
+        2,
     );
     check(
         "bluemarble",
@@ -93,16 +107,9 @@ fn the_pair_of_bakes_is_the_two_bakes_bit_for_bit() {
             ..base.clone()
         },
         0.01,
+        2,
     );
-    check(
-        "plastic",
-        BakeOptions {
-            refine: 2,
-            ..base.clone()
-        },
-        0.01,
-    );
-    // Another threshold: the cascade's second stage and the refinement limit
-    // differ, so the cells are made twice (and must still agree with `bake`).
-    check("wood", base, 0.05);
+    // Another threshold: the hierarchical bake's cascade stages its cells
+    // differently, so it makes them again (and must still agree with `bake`).
+    check("plastic", base, 0.05, 2);
 }

@@ -1,24 +1,26 @@
-//! A flat bake's cells, kept for a hierarchical bake of the same cells.
+//! A bake's staged cells, kept for the later bakes of the same cells.
 //!
 //! The figures job bakes each figure flat, then hierarchically at the cascade's
-//! own threshold to count the evaluations hierarchical mode would take. Every
-//! cell the hierarchy evaluates on its own is [`Ctx::cell_counted`], a function
-//! of the cell's coordinates and of the context alone (the random samples are
-//! seeded per cell, the angle memo returns the same results). Where the two
-//! bakes' contexts give the same function ([`Key`]), the flat bake stores each
-//! cell's result here and the hierarchical one takes it instead of computing it
-//! again: the same texel, the same evaluations counted (the hierarchy's own,
-//! which it would have made), less time. Only the second bake's `seconds` show
-//! it; `tests/bake_memo.rs` checks that both bakes are otherwise bit for bit
-//! the bakes made without it.
+//! own threshold to count the evaluations hierarchical mode would take, and,
+//! with `--refine R`, refined. [`Ctx::cell_counted`] is a cell's *staged*
+//! result (its cascade, [`Ctx::staged`]), then its refinement: the staged part
+//! is a function of the cell's coordinates and of the context alone (the
+//! random samples are seeded per cell, the angle memo returns the same
+//! results), and every one of those bakes makes it for the same cells. Where
+//! two contexts stage a cell alike ([`Key`]: refinement is not part of it),
+//! the first bake stores each cell's staged texel and evaluations here and
+//! the later ones take them instead of computing them again: the same texels,
+//! the same evaluations counted (each bake's own, which it would have made),
+//! less time. Only the later bakes' `seconds` show it; `tests/bake_memo.rs`
+//! checks that every bake is otherwise bit for bit the bake made without it.
 
 use std::sync::OnceLock;
 
 use super::{Ctx, Evals, Method, Texel};
 
-/// What [`Ctx::cell_counted`] depends on besides the cell (the scene and the
-/// shader are the caller's to keep the same: [`super::bake_flat_then_hierarchical`]
-/// passes one of each to both bakes).
+/// What a cell's staged result depends on besides the cell (the scene and the
+/// shader are the caller's to keep the same: [`super::bake_sharing`] passes
+/// one of each to every bake).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Key {
     m: u32,
@@ -27,8 +29,6 @@ pub(crate) struct Key {
     seed: u64,
     cascade_threshold: u64,
     cascade_sparse_only: bool,
-    refine: u32,
-    refine_limit: u64,
 }
 
 impl Key {
@@ -40,14 +40,12 @@ impl Key {
             seed: ctx.seed,
             cascade_threshold: ctx.cascade_threshold.to_bits(),
             cascade_sparse_only: ctx.cascade_sparse_only,
-            refine: ctx.refine,
-            refine_limit: ctx.refine_limit.to_bits(),
         }
     }
 }
 
-/// Every sample cell's `(texel, evaluations)` as [`Ctx::cell_counted`] made it,
-/// once made (row-major, `m x m`). Each cell is written by the one worker whose
+/// Every sample cell's staged `(texel, evaluations)` ([`Ctx::staged`]), once
+/// made (row-major, `m x m`). Each cell is written by the one worker whose
 /// tile holds it, so the locks are never contended.
 pub(crate) struct CellMemo {
     key: Key,
@@ -70,7 +68,7 @@ impl CellMemo {
         })
     }
 
-    /// Whether `ctx` evaluates every cell as the context this memo was made for.
+    /// Whether `ctx` stages every cell as the context this memo was made for.
     pub(crate) fn fits(&self, ctx: &Ctx<'_>) -> bool {
         self.key == Key::of(ctx)
     }
@@ -79,13 +77,13 @@ impl CellMemo {
         j as usize * self.key.m as usize + i as usize
     }
 
-    /// Cell `(i, j)`'s result, if made.
+    /// Cell `(i, j)`'s staged result, if made.
     pub(crate) fn get(&self, i: u32, j: u32) -> Option<(Texel, Evals)> {
         self.cells[self.index(i, j)].get().copied()
     }
 
-    /// Keeps cell `(i, j)`'s result (a second one for the same cell is the same
-    /// value, and is dropped).
+    /// Keeps cell `(i, j)`'s staged result (a second one for the same cell is
+    /// the same value, and is dropped).
     pub(crate) fn put(&self, i: u32, j: u32, cell: (Texel, Evals)) {
         let _ = self.cells[self.index(i, j)].set(cell);
     }

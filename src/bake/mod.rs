@@ -442,8 +442,8 @@ pub(crate) struct Ctx<'a> {
     /// takes its own context ([`Ctx::for_worker`]), so the lock is never
     /// contended.
     pub angles: Mutex<AngleMemo<Raa>>,
-    /// The cells already made by a bake of the same cells ([`memo`]): looked
-    /// up, and filled, by [`Ctx::cell_counted`].
+    /// The cells' staged results already made by a bake of the same cells
+    /// ([`memo`]): looked up, and filled, by [`Ctx::cell_counted`].
     pub memo: Option<&'a memo::CellMemo>,
 }
 
@@ -687,17 +687,19 @@ impl Ctx<'_> {
         if !self.method.guaranteed() {
             return (self.cell(i, j), Evals::cell(self.method, false));
         }
-        if let Some(made) = self.memo.and_then(|m| m.get(i, j)) {
-            return made;
-        }
         let (a, b) = (self.span(i, i + 1), self.span(j, j + 1));
         let mut spread = LazySpread::new(a, b);
-        let (t, e) = self.staged(a, b, Some(&mut spread));
-        let made = refine::refined(self, a, b, t, e, &mut spread);
-        if let Some(m) = self.memo {
-            m.put(i, j, made);
-        }
-        made
+        let (t, e) = match self.memo.and_then(|m| m.get(i, j)) {
+            Some(staged) => staged,
+            None => {
+                let staged = self.staged(a, b, Some(&mut spread));
+                if let Some(m) = self.memo {
+                    m.put(i, j, staged);
+                }
+                staged
+            }
+        };
+        refine::refined(self, a, b, t, e, &mut spread)
     }
 
     /// Cell `(i, j)` on the flat method.
@@ -835,70 +837,69 @@ pub(crate) fn in_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + S
     }
 }
 
-/// [`bake`] with the flat `options`, then the same bake hierarchically at
-/// `threshold` with no soundness check and no mip levels: what the figures job
-/// makes of each figure, the second bake to count the evaluations hierarchical
-/// mode takes. Where both bakes evaluate a single cell alike (`threshold` is
-/// the cascade's own, [`CASCADE_THRESHOLD`]), the hierarchical bake takes the
-/// cells it evaluates on their own from the flat one instead of computing them
-/// again (`src/bake/memo.rs`; up to 2M sample cells): both bakes are bit for
-/// bit those of two [`bake`] calls, evaluation counts included, but for the
-/// second one's times.
+/// [`bake`] with `first`, then with each of `then`, sharing what they
+/// share: where a later bake evaluates a cell alike before refinement (the
+/// same size, rate, method, seed and cascade threshold: a hierarchical bake
+/// at the cascade's own threshold, [`CASCADE_THRESHOLD`], or a refined one),
+/// it takes the cell's staged result from the first bake instead of
+/// computing it again (`src/bake/memo.rs`; up to 2M sample cells): a
+/// hierarchical bake the cells it evaluates on their own, a refined bake every
+/// cell before refining it. What the figures job makes of each figure (flat,
+/// hierarchical to count the evaluations it takes, and refined with `figures
+/// --refine R`). Every bake is bit for bit that of its own [`bake`] call,
+/// evaluation counts included, but for the times.
 ///
 /// ```
-/// use affine_shaders::bake::{bake, bake_flat_then_hierarchical, BakeOptions};
+/// use affine_shaders::bake::{bake, bake_sharing, BakeOptions};
 /// use affine_shaders::shaders_stdlib::shaders::find;
 /// use affine_shaders::Scene;
 ///
 /// let scene = Scene::default();
 /// let matte = (find("matte").unwrap().make)();
 /// let shader = matte.as_ref();
-/// let options = BakeOptions { size: 32, ..BakeOptions::default() };
-/// let (flat, hier) = bake_flat_then_hierarchical(&scene, shader, &options, 0.01);
-/// let alone = bake(&scene, shader, &BakeOptions {
-///     threshold: Some(0.01),
-///     check_samples: 0,
-///     ..options.clone()
-/// });
-/// assert_eq!(flat.cells, bake(&scene, shader, &options).cells);
-/// assert_eq!((hier.cells, hier.stats.evaluations), (alone.cells, alone.stats.evaluations));
+/// let flat = BakeOptions { size: 32, ..BakeOptions::default() };
+/// let hier = BakeOptions { threshold: Some(0.01), check_samples: 0, ..flat.clone() };
+/// let refined = BakeOptions { refine: 2, ..flat.clone() };
+/// let (first, then) = bake_sharing(&scene, shader, &flat, &[hier.clone(), refined.clone()]);
+/// assert_eq!(first.cells, bake(&scene, shader, &flat).cells);
+/// let alone = bake(&scene, shader, &hier);
+/// assert_eq!((&then[0].cells, then[0].stats.evaluations), (&alone.cells, alone.stats.evaluations));
+/// assert_eq!(then[1].cells, bake(&scene, shader, &refined).cells);
 /// ```
 ///
 /// # Panics
-/// As [`bake`], where either bake's options do not validate or `options` is
-/// not flat (its threshold set).
-pub fn bake_flat_then_hierarchical(
+/// As [`bake`], where any of the options do not validate.
+pub fn bake_sharing(
     scene: &Scene,
     shader: &dyn DynShader,
-    options: &BakeOptions,
-    threshold: f64,
-) -> (Bake, Bake) {
-    assert!(
-        options.threshold.is_none(),
-        "bake_flat_then_hierarchical: flat options"
-    );
-    let hierarchical = BakeOptions {
-        threshold: Some(threshold),
-        check_samples: 0,
-        mips: false,
-        ..options.clone()
-    };
-    for o in [options, &hierarchical] {
+    first: &BakeOptions,
+    then: &[BakeOptions],
+) -> (Bake, Vec<Bake>) {
+    for o in std::iter::once(first).chain(then) {
         if let Err(e) = o.validate() {
             panic!("bake: {e}");
         }
     }
-    in_pool(options.threads, || {
-        let (flat_ctx, hier_ctx) = (
-            Ctx::new(scene, shader, options),
-            Ctx::new(scene, shader, &hierarchical),
-        );
-        let memo = (memo::Key::of(&flat_ctx) == memo::Key::of(&hier_ctx))
-            .then(|| memo::CellMemo::for_context(&flat_ctx))
+    in_pool(first.threads, || {
+        let first_ctx = Ctx::new(scene, shader, first);
+        let key = memo::Key::of(&first_ctx);
+        let contexts: Vec<Ctx<'_>> = then.iter().map(|o| Ctx::new(scene, shader, o)).collect();
+        let memo = contexts
+            .iter()
+            .any(|c| memo::Key::of(c) == key)
+            .then(|| memo::CellMemo::for_context(&first_ctx))
             .flatten();
-        let flat = bake_in(flat_ctx.with_memo(memo.as_ref()), options);
-        let hier = bake_in(hier_ctx.with_memo(memo.as_ref()), &hierarchical);
-        (flat, hier)
+        let shared = |ctx: &Ctx<'_>| memo.as_ref().filter(|m| m.fits(ctx));
+        let first_bake = bake_in(first_ctx.with_memo(memo.as_ref()), first);
+        let later = contexts
+            .into_iter()
+            .zip(then)
+            .map(|(ctx, o)| {
+                let m = shared(&ctx);
+                bake_in(ctx.with_memo(m), o)
+            })
+            .collect();
+        (first_bake, later)
     })
 }
 

@@ -24,7 +24,7 @@ use shaders_stdlib::DynShader;
 
 use crate::bake::floor::{sampled_floor, Floor};
 use crate::bake::mips::pyramid_size_ok;
-use crate::bake::{bake, bake_flat_then_hierarchical, Bake, BakeOptions, Method};
+use crate::bake::{bake_sharing, Bake, BakeOptions, Method};
 use crate::output::{write_atomic, write_named, Canvas};
 use crate::paper::gallery::{write_gallery, Gallery, Pyramid};
 use crate::paper::sensitivity::{Param, ERODED_SCALE, SCREEN_FREQUENCY, WOOD_RINGSCALE};
@@ -216,49 +216,64 @@ pub fn figure_options(fig: &Figure, size: u32, progress: bool) -> BakeOptions {
     }
 }
 
+/// A figure's bakes ([`bake_figure`]).
+#[derive(Clone, Debug)]
+pub struct FigureBakes {
+    /// The flat bake, whose files are written.
+    pub flat: Bake,
+    /// The hierarchical bake, if asked for.
+    pub hier: Option<Bake>,
+    /// The refined bake, if asked for.
+    pub refined: Option<Bake>,
+    /// The files written.
+    pub files: Vec<PathBuf>,
+}
+
 /// Bakes `fig` at `size` and writes its five files into `out`; with
 /// `Some(threshold)` also bakes it hierarchically (nothing written) to count the
-/// evaluations hierarchical mode saves. Returns the flat bake, the hierarchical
-/// one, and the files.
+/// evaluations hierarchical mode saves, and with `refine > 1` with sub-texel
+/// refinement down to `refine x refine` sub-cells per texel (nothing written, no
+/// soundness check: the refined cells are checked by the test suites). The later
+/// bakes take what they share with the flat one from it ([`bake_sharing`]).
 pub fn bake_figure(
     scene: &Scene,
     fig: &Figure,
     size: u32,
     out: &Path,
     threshold: Option<f64>,
-    progress: bool,
-) -> std::io::Result<(Bake, Option<Bake>, Vec<PathBuf>)> {
-    let shader = fig.make_shader()?;
-    let options = figure_options(fig, size, progress);
-    let (flat, hier) = match threshold {
-        Some(e) => {
-            let (flat, hier) = bake_flat_then_hierarchical(scene, shader.as_ref(), &options, e);
-            (flat, Some(hier))
-        }
-        None => (bake(scene, shader.as_ref(), &options), None),
-    };
-    let files = write_named(scene, &flat, out, fig.stem)?;
-    Ok((flat, hier, files))
-}
-
-/// Bakes `fig` at `size` with sub-texel refinement down to `refine x refine`
-/// sub-cells per texel (the default method otherwise; nothing written, no
-/// soundness check: the refined cells are checked by the test suites).
-pub fn refine_figure(
-    scene: &Scene,
-    fig: &Figure,
-    size: u32,
     refine: u32,
     progress: bool,
-) -> std::io::Result<Bake> {
+) -> std::io::Result<FigureBakes> {
     let shader = fig.make_shader()?;
-    let o = BakeOptions {
-        refine,
+    let options = figure_options(fig, size, progress);
+    let later = |o: BakeOptions| BakeOptions {
         check_samples: 0,
         mips: false,
-        ..figure_options(fig, size, progress)
+        ..o
     };
-    Ok(bake(scene, shader.as_ref(), &o))
+    let hier = threshold.map(|e| {
+        later(BakeOptions {
+            threshold: Some(e),
+            ..options.clone()
+        })
+    });
+    let refined = (refine > 1).then(|| {
+        later(BakeOptions {
+            refine,
+            ..options.clone()
+        })
+    });
+    let then: Vec<BakeOptions> = hier.iter().chain(&refined).cloned().collect();
+    let (flat, mut bakes) = bake_sharing(scene, shader.as_ref(), &options, &then);
+    let refined = refined.and(bakes.pop());
+    let hier = hier.and(bakes.pop());
+    let files = write_named(scene, &flat, out, fig.stem)?;
+    Ok(FigureBakes {
+        flat,
+        hier,
+        refined,
+        files,
+    })
 }
 
 /// The texture size an example was given as its first argument: 512 when none,
@@ -288,12 +303,15 @@ pub fn run_example(index: usize, mut args: impl Iterator<Item = String>) -> Exit
         }
     };
     let fig = FIGURES[index];
-    let (flat, hier, files) = match bake_figure(
+    let FigureBakes {
+        flat, hier, files, ..
+    } = match bake_figure(
         &Scene::default(),
         &fig,
         size,
         Path::new("out"),
         Some(0.01),
+        1,
         true,
     ) {
         Ok(r) => r,
@@ -338,14 +356,16 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
         );
         // The paper-scale variants are compared on their flat bakes only.
         let threshold = fig.variant.is_none().then_some(0.01);
-        let (flat, hier, files) = bake_figure(&scene, &fig, size, out, threshold, true)?;
+        let FigureBakes {
+            flat,
+            hier,
+            refined,
+            files,
+        } = bake_figure(&scene, &fig, size, out, threshold, refine, true)?;
         for f in files {
             println!("wrote {}", f.display());
         }
         let floor = figure_floor(&scene, &fig, &flat)?;
-        let refined = (refine > 1)
-            .then(|| refine_figure(&scene, &fig, size, refine, true))
-            .transpose()?;
         rows.push(Row {
             fig,
             flat,
@@ -374,7 +394,7 @@ pub fn run_all(out: &Path, size: u32, refine: u32) -> std::io::Result<PathBuf> {
         g = FLOOR_GRID,
         c = FLOOR_CELLS,
         refined_note = if refine > 1 {
-            format!("\nRefined = the same bakes with sub-texel refinement: a texel above 0.01 split into 2x2 parts with its own du, dv, again while they miss it, down to {refine}x{refine} (evaluations include the sub-cells'; BakeOptions::refine).")
+            format!("\nRefined = the same bakes with sub-texel refinement: a texel above 0.01 split into 2x2 parts with its own du, dv, again while they miss it, down to {refine}x{refine} (evaluations include the sub-cells'; BakeOptions::refine). The refined bakes take each cell's cascade from the default bake's (bake_sharing), so their time is what the refinement adds to it.")
         } else {
             String::new()
         },
@@ -605,7 +625,7 @@ pub struct Row {
     pub flat: Bake,
     /// The hierarchical bake at the figures' threshold, if made.
     pub hier: Option<Bake>,
-    /// The bake with sub-texel refinement, if made ([`refine_figure`]).
+    /// The bake with sub-texel refinement, if made ([`bake_figure`]).
     pub refined: Option<Bake>,
     /// The sampled floor of the flat bake.
     pub floor: Floor,
@@ -638,7 +658,7 @@ pub fn table(rows: &[Row]) -> Table {
                 "refined < 5 %",
                 "refined < 1 %",
                 "refined evaluations",
-                "refined s/texel (us)",
+                "refinement s/texel (us, beyond the default)",
             ]
             .map(String::from),
         );
@@ -710,6 +730,7 @@ pub fn table(rows: &[Row]) -> Table {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bake::bake;
     use crate::paper::sensitivity::PARAMS;
 
     #[test]
