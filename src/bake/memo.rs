@@ -53,8 +53,8 @@ pub(crate) struct CellMemo {
 }
 
 /// The most sample cells a memo holds (about 160 bytes each: 340 MB). The
-/// figures at 512^2 make at most 1M (blue marble at twice the rate); a larger
-/// bake makes its two bakes without one rather than hold gigabytes.
+/// figures at 512^2 make at most 1M (blue marble at twice the rate); larger
+/// bakes go without one rather than hold gigabytes.
 pub(crate) const MOST_CELLS: usize = 1 << 21;
 
 impl CellMemo {

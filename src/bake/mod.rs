@@ -847,7 +847,8 @@ pub(crate) fn in_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + S
 /// cell before refining it. What the figures job makes of each figure (flat,
 /// hierarchical to count the evaluations it takes, and refined with `figures
 /// --refine R`). Every bake is bit for bit that of its own [`bake`] call,
-/// evaluation counts included, but for the times.
+/// evaluation counts included, but for the times. All run on `first`'s
+/// worker threads.
 ///
 /// ```
 /// use affine_shaders::bake::{bake, bake_sharing, BakeOptions};
