@@ -883,22 +883,19 @@ pub fn bake_sharing(
     }
     in_pool(first.threads, || {
         let first_ctx = Ctx::new(scene, shader, first);
-        let key = memo::Key::of(&first_ctx);
         let contexts: Vec<Ctx<'_>> = then.iter().map(|o| Ctx::new(scene, shader, o)).collect();
-        let memo = contexts
-            .iter()
-            .any(|c| memo::Key::of(c) == key)
+        // Which later bakes stage their cells as the first does.
+        let key = memo::Key::of(&first_ctx);
+        let shares: Vec<bool> = contexts.iter().map(|c| memo::Key::of(c) == key).collect();
+        let memo = shares
+            .contains(&true)
             .then(|| memo::CellMemo::for_context(&first_ctx))
             .flatten();
-        let shared = |ctx: &Ctx<'_>| memo.as_ref().filter(|m| m.fits(ctx));
         let first_bake = bake_in(first_ctx.with_memo(memo.as_ref()), first);
         let later = contexts
             .into_iter()
-            .zip(then)
-            .map(|(ctx, o)| {
-                let m = shared(&ctx);
-                bake_in(ctx.with_memo(m), o)
-            })
+            .zip(then.iter().zip(shares))
+            .map(|(ctx, (o, share))| bake_in(ctx.with_memo(memo.as_ref().filter(|_| share)), o))
             .collect();
         (first_bake, later)
     })

@@ -265,6 +265,7 @@ pub fn bake_figure(
     });
     let then: Vec<BakeOptions> = hier.iter().chain(&refined).cloned().collect();
     let (flat, mut bakes) = bake_sharing(scene, shader.as_ref(), &options, &then);
+    // `bakes` is in `then`'s order, the refined bake (if asked for) last.
     let refined = refined.and(bakes.pop());
     let hier = hier.and(bakes.pop());
     let files = write_named(scene, &flat, out, fig.stem)?;
