@@ -33,9 +33,17 @@
 //! The linear part keeps the correlation with the inputs (`g_k (x_k - c_k)`
 //! with the input forms themselves); the quadratic and cubic parts, the
 //! point value's rounding and the gradient's enclosure width go into the
-//! carrier's uncorrelated part. The quadratic part is bounded term by term:
-//! `1/2 H_jj d_j^2` lies between 0 and `1/2 H_jj r_j^2` (centre `H_jj r_j^2 / 4`),
-//! `H_jl d_j d_l` (j < l) within `|H_jl| r_j r_l`.
+//! carrier's uncorrelated part. The quadratic part is bounded term by term over
+//! the box: `1/2 H_jj d_j^2` lies between 0 and `1/2 H_jj r_j^2` (centre
+//! `H_jj r_j^2 / 4`), `H_jl d_j d_l` (j < l) within `|H_jl| r_j r_l`; and, where
+//! the inputs keep a region's two symbols in slots ([`Raa`](affine_core::Raa),
+//! every piece of [`split_taylor`](super::split_taylor)), over the patch
+//! `d = a s + b t + e`: the exact range of the quadratic form `1/2 (a s + b
+//! t)^T H (a s + b t)` over the square plus bounds of the terms in `e`
+//! ([`quadratic_over_patch`]). The intersection of the two is kept. On a
+//! surface's tilted patch the box's terms add up where the patch's cancel:
+//! over random tilted patches and Hessians the patch's bound is 0.35 of the
+//! box's width (median, `tests::the_patch_bound_holds_and_beats_the_box`).
 //!
 //! # The third-derivative constants
 //! In a cell `n = sum_b W_b(t) L_b(t)`, `W_b = prod_k w_bk(t_k)` (`w = fade` or
@@ -62,7 +70,7 @@
 //! `|a|` (with `F_4 = 360` for the fourth-order constants). In 1-D,
 //! `C_3 = 60 + 3 * 2 * 10/sqrt(3) = 94.6` (the true maximum of `|n'''|` is above 40).
 
-use affine_core::round::{add_up, mul_up, sub_down, sub_up};
+use affine_core::round::{add_down, add_up, div_up, mul_up, sub_down, sub_up};
 use affine_core::{AffineCarrier, Interval};
 
 use super::affine::{boxed, Boxed};
@@ -129,10 +137,13 @@ pub const TAYLOR_RADIUS_MAX: f64 = 0.1;
 ///
 /// | D | r = 0.003 | 0.01 | 0.02 | 0.03 | 0.05 | 0.09 |
 /// |---|---|---|---|---|---|---|
-/// | 1 | 0.98 (1.00) | 0.94 (0.99) | 0.90 (0.98) | 0.86 (0.97) | 0.85 (0.99) | 0.87 (1.03) |
-/// | 2 | 0.96 (0.99) | 0.90 (0.98) | 0.82 (0.96) | 0.76 (0.94) | 0.72 (0.99) | 0.86 (1.18) |
-/// | 3 | 0.94 (0.98) | 0.83 (0.93) | 0.73 (0.89) | 0.69 (0.89) | 0.67 (0.95) | 0.97 (1.55) |
-/// | 4 | 0.91 (0.96) | 0.77 (0.86) | 0.65 (0.81) | 0.62 (0.79) | 0.68 (0.99) | 1.95 (2.07) |
+/// | 1 | 0.98 (1.00) | 0.94 (0.99) | 0.90 (0.98) | 0.86 (0.97) | 0.85 (0.99) | 0.87 (1.04) |
+/// | 2 | 0.96 (0.99) | 0.89 (0.97) | 0.81 (0.92) | 0.75 (0.90) | 0.70 (0.93) | 0.83 (1.08) |
+/// | 3 | 0.94 (0.97) | 0.81 (0.90) | 0.71 (0.83) | 0.66 (0.81) | 0.64 (0.85) | 0.92 (1.40) |
+/// | 4 | 0.91 (0.94) | 0.74 (0.81) | 0.61 (0.72) | 0.58 (0.69) | 0.64 (0.84) | 1.90 (1.88) |
+///
+/// (measured with the patch's quadratic bound; the thresholds were chosen
+/// before it, on a table up to 0.1 wider at `D = 3, 4`, and left as they were.)
 ///
 /// (Boxes inside one cell take the cubic remainder from the third derivatives
 /// at the centre; those across a border, more frequent as `r` grows, the
@@ -278,6 +289,140 @@ fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64;
     sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE + remainder::<D, 4>(r)
 }
 
+/// The quadratic term `1/2 d^T H d`, `d = x - c`, over the inputs' patch
+/// (`None` where they do not keep their symbols in slots,
+/// [`AffineCarrier::slots`]). With `d = L + e`, `L = a s + b t` (the slots'
+/// coefficients) and `|e_k| <= rho_k` (the rest, plus the centre's move
+/// `x0_k - c_k` onto its grid):
+///
+/// ```text
+/// 1/2 d^T H d = A s^2 + 2 B s t + C t^2 + e^T H L + 1/2 e^T H e,
+/// A = 1/2 a^T H a,  B = 1/2 a^T H b,  C = 1/2 b^T H b,
+/// ```
+///
+/// with `s^2`, `t^2` in `[0, 1]` and `s t` in `[-1, 1]`, `|e^T H L| <= sum_j
+/// rho_j (|(H a)_j| + |(H b)_j|)` and `|e^T H e| <= sum_jl |H_jl| rho_j rho_l`.
+/// The box's bound takes every axis on its own, `|H_jl| r_j r_l` with `r_k =
+/// |a_k| + |b_k| + rho_k`; on a patch tilted against the lattice's axes (a
+/// sphere's texel) the patch's terms cancel where the box's add up (and where
+/// `a` and `b` are nearly parallel the box is the tighter: the caller keeps
+/// both).
+///
+/// Rounding: `A`, `B`, `C` are sums of `D^2` products of three factors,
+/// evaluated to nearest: each within `gamma_(D^2 + 2) sum |terms|` (below
+/// `2^-48` of it for `D <= 4`) of its value with the computed `h`, and the
+/// Hessian's own error adds `HESSIAN_ERROR (sum |a|)^2 / 2` (and likewise).
+/// The two bounds of the rest are sums of non-negative products, raised by
+/// `2^-44` relative.
+fn quadratic_over_patch<F: AffineCarrier, const D: usize>(
+    p: &[F; D],
+    c: &[f64; D],
+    h: &[[f64; D]; D],
+) -> Option<R> {
+    if D == 1 {
+        // A line's patch is its box: `1/2 h (a s + b t + e)^2` has the box's range.
+        return None;
+    }
+    let mut a = [0.0f64; D];
+    let mut b = [0.0f64; D];
+    let mut rho = [0.0f64; D];
+    for k in 0..D {
+        let (x0, cu, cv, rest) = p[k].slots()?;
+        a[k] = cu;
+        b[k] = cv;
+        rho[k] = add_up(sub_up(x0, c[k]).max(sub_up(c[k], x0)), rest);
+    }
+    // H a, H b, and |H| a, |H| b with |H| raised by the Hessian's rounding.
+    let (mut ha, mut hb) = ([0.0f64; D], [0.0f64; D]);
+    let (mut ha_mag, mut hb_mag, mut hr_mag) = ([0.0f64; D], [0.0f64; D], [0.0f64; D]);
+    for j in 0..D {
+        for l in 0..D {
+            let hm = h[j][l].abs() + HESSIAN_ERROR;
+            ha[j] += h[j][l] * a[l];
+            hb[j] += h[j][l] * b[l];
+            ha_mag[j] += hm * a[l].abs();
+            hb_mag[j] += hm * b[l].abs();
+            hr_mag[j] += hm * rho[l];
+        }
+    }
+    // A, B, C (doubled) and the sums of their terms' magnitudes, which
+    // bound their rounding (2 D roundings along each nested sum) and, with
+    // the Hessian's error inside `|H|`, the Hessian's part.
+    let (mut aa, mut ab, mut bb) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut aa_abs, mut ab_abs, mut bb_abs) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut cross, mut rest) = (0.0f64, 0.0f64);
+    for j in 0..D {
+        aa += a[j] * ha[j];
+        ab += a[j] * hb[j];
+        bb += b[j] * hb[j];
+        aa_abs += a[j].abs() * ha_mag[j];
+        ab_abs += a[j].abs() * hb_mag[j];
+        bb_abs += b[j].abs() * hb_mag[j];
+        cross += rho[j] * (ha_mag[j] + hb_mag[j]);
+        rest += rho[j] * hr_mag[j];
+    }
+    const REL: f64 = 1.0 / (1u64 << 48) as f64;
+    const RAISE: f64 = 1.0 + 1.0 / (1u64 << 44) as f64;
+    // The computed value is within `REL` of its terms' magnitudes of its
+    // value with the computed `h`, which is within `HESSIAN_ERROR` times the
+    // products of the coefficients' sums of the exact one.
+    let (sa, sb) = (
+        a.iter().map(|x| x.abs()).sum::<f64>() * RAISE,
+        b.iter().map(|x| x.abs()).sum::<f64>() * RAISE,
+    );
+    let enclose = |v: f64, abs: f64, hess: f64| {
+        let e = (abs * REL + hess * HESSIAN_ERROR) * RAISE + f64::MIN_POSITIVE;
+        R::new(sub_down(v, e), add_up(v, e))
+    };
+    let aa = enclose(aa, aa_abs, sa * sa);
+    let ab = enclose(ab, ab_abs, sa * sb);
+    let bb = enclose(bb, bb_abs, sb * sb);
+    // 1/2 (aa s^2 + 2 ab s t + bb t^2) + e^T H L + 1/2 e^T H e.
+    let spread = (cross + 0.5 * rest) * RAISE + f64::MIN_POSITIVE;
+    Some(square_range(aa, ab, bb).scale(0.5) + R::new(-spread, spread))
+}
+
+/// The range of `q(s, t) = aa s^2 + 2 ab s t + bb t^2` over `[-1, 1]^2`, for
+/// coefficients known as enclosures. A quadratic form's extremes on the
+/// square lie at its corners (`aa + bb +- 2 ab`), at the origin (its only
+/// interior critical value, 0, also along a degenerate form's null line) or
+/// inside an edge: on `s = +-1`, `g(t) = aa +- 2 ab t + bb t^2` has its one
+/// critical value `aa - ab^2 / bb`, a minimum where `bb > 0` (a maximum where
+/// `bb < 0`), inside the edge only if `|ab| <= |bb|` (likewise on `t = +-1`
+/// with `aa` and `bb` exchanged). Where `bb`'s sign is not known, the edge is
+/// bounded term by term. Each bound is outward rounded.
+fn square_range(aa: R, ab: R, bb: R) -> R {
+    let two_ab = ab.scale(2.0);
+    let mut range = R::point(0.0).hull(aa + bb + two_ab).hull(aa + bb - two_ab);
+    let m = ab.mag();
+    let m_low = if ab.lo <= 0.0 && ab.hi >= 0.0 {
+        0.0
+    } else {
+        ab.lo.abs().min(ab.hi.abs())
+    };
+    let m2 = mul_up(m, m);
+    // The edges where the variable part has coefficient `v` and the fixed
+    // part `f` (s = +-1: f = aa, v = bb; t = +-1: f = bb, v = aa).
+    for (f, v) in [(aa, bb), (bb, aa)] {
+        if m_low > v.mag() {
+            // The critical point is outside the edge: the corners hold it.
+            continue;
+        }
+        if v.lo > 0.0 {
+            range = range.hull(R::point(sub_down(f.lo, div_up(m2, v.lo))));
+        } else if v.hi < 0.0 {
+            range = range.hull(R::point(add_up(f.hi, div_up(m2, -v.hi))));
+        } else {
+            let two_m = mul_up(2.0, m);
+            range = range.hull(R::new(
+                add_down(sub_down(f.lo, two_m), v.lo.min(0.0)),
+                add_up(add_up(f.hi, two_m), v.hi.max(0.0)),
+            ));
+        }
+    }
+    range
+}
+
 /// The expansion of `snoise` over the box of `p` (see the module docs), or
 /// `None` when the box is unbounded, wider than [`TAYLOR_RADIUS_MAX`] or too
 /// far out for exact local coordinates.
@@ -344,17 +489,25 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
         }
     };
     let within = |x: f64, e: f64| R::new(sub_down(x, e), add_up(x, e));
-    // The constant part: n(c), the quadratic term, the cubic remainder and the
-    // gradient's rounding times the box, as one interval.
-    let mut constant = within(n, VALUE_ERROR);
+    // The quadratic term over the box, and over the patch where the inputs
+    // keep their two symbols in slots (both enclose it: the narrower is kept).
+    let mut quadratic = R::point(0.0);
     for j in 0..D {
         let half_square = mul_up(0.5, mul_up(r[j], r[j]));
-        constant = constant + within(h[j][j], HESSIAN_ERROR) * R::new(0.0, half_square);
+        quadratic = quadratic + within(h[j][j], HESSIAN_ERROR) * R::new(0.0, half_square);
         for l in j + 1..D {
             let rr = mul_up(r[j], r[l]);
-            constant = constant + within(h[j][l], HESSIAN_ERROR) * R::new(-rr, rr);
+            quadratic = quadratic + within(h[j][l], HESSIAN_ERROR) * R::new(-rr, rr);
         }
-        let spread = mul_up(GRADIENT_ERROR, r[j]);
+    }
+    if let Some(q) = quadratic_over_patch(p, &c, &h) {
+        quadratic = quadratic.meet(q);
+    }
+    // The constant part: n(c), the quadratic term, the cubic remainder and the
+    // gradient's rounding times the box, as one interval.
+    let mut constant = within(n, VALUE_ERROR) + quadratic;
+    for rj in r {
+        let spread = mul_up(GRADIENT_ERROR, rj);
         constant = constant + R::new(-spread, spread);
     }
     constant = constant + R::new(-cubic, cubic);
@@ -370,6 +523,120 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use affine_core::Raa;
+    use test_rng::{Random, XorShift64Star};
+
+    /// `square_range` holds `q` at every point of a fine grid over the square
+    /// (corners and edges included) and is its exact range up to rounding:
+    /// within 1e-12 of the sampled extremes, degenerate and sign-uncertain
+    /// coefficients included (the term-by-term edges are looser, so those
+    /// cases are only held to containment).
+    #[test]
+    fn square_range_is_the_quadratic_forms_range() {
+        let mut rng = XorShift64Star::new(41);
+        for n in 0..4000 {
+            let mut coef = || match rng.next_f64() {
+                x if x < 0.1 => 0.0,
+                x if x < 0.15 => 1e-300,
+                _ => rng.range(-3.0, 3.0),
+            };
+            let (mut aa, mut ab, bb) = (coef(), coef(), coef());
+            if n % 7 == 0 {
+                // |ab| = |bb|: the edge's critical point on a corner.
+                ab = bb.abs() * if n % 2 == 0 { 1.0 } else { -1.0 };
+            }
+            if n % 11 == 0 {
+                aa = -bb;
+            }
+            let range = square_range(R::point(aa), R::point(ab), R::point(bb));
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            let grid = 200;
+            for i in 0..=grid {
+                for j in 0..=grid {
+                    let s = -1.0 + 2.0 * i as f64 / grid as f64;
+                    let t = -1.0 + 2.0 * j as f64 / grid as f64;
+                    let q = aa * s * s + 2.0 * ab * s * t + bb * t * t;
+                    assert!(
+                        range.lo <= q + 1e-12 && q - 1e-12 <= range.hi,
+                        "q({s}, {t}) = {q} outside {range:?} for {aa} {ab} {bb}"
+                    );
+                    lo = lo.min(q);
+                    hi = hi.max(q);
+                }
+            }
+            // The grid misses an edge's critical point by at most its spacing:
+            // `|bb| (1 / grid)^2` of the value.
+            let slack = 1e-12 + 2.0 * (aa.abs() + bb.abs()) / (grid * grid) as f64;
+            assert!(
+                range.lo >= lo - slack && range.hi <= hi + slack,
+                "{range:?} against sampled [{lo}, {hi}] for {aa} {ab} {bb}"
+            );
+        }
+    }
+
+    /// The quadratic term over the patch encloses `1/2 d^T H d` at random
+    /// points of random tilted patches (slots and error term at their
+    /// extremes too), and is narrower than the box's term by term bound in
+    /// the median: what the patch buys on a surface's inputs.
+    #[test]
+    fn the_patch_bound_holds_and_beats_the_box() {
+        let mut rng = XorShift64Star::new(43);
+        let mut ratios = Vec::new();
+        for n in 0..2000 {
+            let mut h = [[0.0f64; 3]; 3];
+            for j in 0..3 {
+                for l in j..3 {
+                    h[j][l] = rng.range(-20.0, 20.0);
+                    h[l][j] = h[j][l];
+                }
+            }
+            let c: [f64; 3] = core::array::from_fn(|_| on_grid(rng.range(-9.0, 9.0)));
+            let err = if n % 2 == 0 {
+                0.0
+            } else {
+                rng.range(0.0, 0.01)
+            };
+            let p: [Raa; 3] = core::array::from_fn(|k| {
+                let (a, b) = (rng.range(-0.06, 0.06), rng.range(-0.06, 0.06));
+                Raa::from_parts(c[k] + rng.range(-1e-9, 1e-9), a, b, err)
+            });
+            let q = quadratic_over_patch(&p, &c, &h).expect("slots");
+            for m in 0..60 {
+                let (s, t) = if m < 4 {
+                    ([-1.0, 1.0][m & 1], [-1.0, 1.0][m >> 1])
+                } else {
+                    (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0))
+                };
+                let d: [f64; 3] = core::array::from_fn(|k| {
+                    let e = if rng.one_in(2) { err } else { -err } * rng.next_f64().max(0.5);
+                    p[k].center() + p[k].coeff_u() * s + p[k].coeff_v() * t + e - c[k]
+                });
+                let mut v = 0.0;
+                for j in 0..3 {
+                    for l in 0..3 {
+                        v += 0.5 * d[j] * h[j][l] * d[l];
+                    }
+                }
+                assert!(
+                    q.lo <= v + 1e-12 && v <= q.hi + 1e-12,
+                    "{v} outside {q:?}: p {p:?} h {h:?}"
+                );
+            }
+            let r: [f64; 3] =
+                core::array::from_fn(|k| p[k].coeff_u().abs() + p[k].coeff_v().abs() + err + 1e-9);
+            let mut bx = 0.0;
+            for j in 0..3 {
+                bx += 0.5 * h[j][j].abs() * r[j] * r[j];
+                for l in j + 1..3 {
+                    bx += 2.0 * h[j][l].abs() * r[j] * r[l];
+                }
+            }
+            ratios.push(q.width() / bx);
+        }
+        ratios.sort_by(f64::total_cmp);
+        let median = ratios[ratios.len() / 2];
+        assert!(median < 0.7, "patch / box width, median {median}");
+    }
 
     /// The `f64` value, gradient and Hessian lie within their error constants
     /// of the outward-rounded enclosures, by a factor of 100 at least.
