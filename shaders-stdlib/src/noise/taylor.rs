@@ -142,13 +142,17 @@ pub const TAYLOR_RADIUS_MAX: f64 = 0.1;
 /// | 3 | 0.94 (0.97) | 0.81 (0.90) | 0.71 (0.83) | 0.66 (0.81) | 0.64 (0.85) | 0.92 (1.40) |
 /// | 4 | 0.91 (0.94) | 0.74 (0.81) | 0.61 (0.72) | 0.58 (0.69) | 0.64 (0.84) | 1.90 (1.88) |
 ///
-/// (measured with the patch's quadratic bound; the thresholds were chosen
-/// before it, on a table up to 0.1 wider at `D = 3, 4`, and left as they were.)
+/// (measured with the patch's quadratic bound.) The 3-D threshold was 0.03
+/// before that bound (the table's 3-D row was then 0.69 (0.89) at 0.03 and 0.67
+/// (0.95) at 0.05); at 0.05 the `raa` texel of blue marble runs 2.3 % fewer
+/// instructions and granite's 2.8 %, for 5 and 12 of 196608 colour values
+/// leaving a limit at 256^2 (BENCHMARKS.md, "The noise expansion's quadratic
+/// term over the patch").
 ///
 /// (Boxes inside one cell take the cubic remainder from the third derivatives
 /// at the centre; those across a border, more frequent as `r` grows, the
 /// global constants.)
-pub const TAYLOR_ALONE: [f64; 4] = [0.05, 0.05, 0.03, 0.02];
+pub const TAYLOR_ALONE: [f64; 4] = [0.05, 0.05, 0.05, 0.02];
 
 /// `prod_k F_(a_k)` and the number of `a_k > 0`.
 const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
