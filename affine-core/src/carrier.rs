@@ -23,13 +23,6 @@ pub trait AffineCarrier: Scalar {
     /// region (what survives in `f - f` of two evaluations): the error term
     /// of [`Raa`]; for [`Affine`] the terms on symbols none of `inputs` has.
     fn uncorrelated_radius(&self, inputs: &[Self]) -> f64;
-    /// `(x0, cu, cv, rest)`: the centre, the coefficients of a region's two
-    /// input symbols and a bound of everything else, where the carrier keeps
-    /// its inputs in fixed slots ([`Raa`]), so that `self` is
-    /// `x0 + cu s + cv t + e` with `|e| <= rest` for the region's `s`, `t`
-    /// in `[-1, 1]`; `None` for the entire form and for the sparse form (whose
-    /// input symbols are whichever the region chose).
-    fn slots(&self) -> Option<(f64, f64, f64, f64)>;
 }
 
 impl AffineCarrier for Affine {
@@ -58,10 +51,6 @@ impl AffineCarrier for Affine {
         }
         r
     }
-    #[inline]
-    fn slots(&self) -> Option<(f64, f64, f64, f64)> {
-        None
-    }
 }
 
 impl AffineCarrier for Raa {
@@ -88,9 +77,5 @@ impl AffineCarrier for Raa {
         } else {
             self.err()
         }
-    }
-    #[inline]
-    fn slots(&self) -> Option<(f64, f64, f64, f64)> {
-        (!self.is_entire()).then(|| (self.center(), self.coeff_u(), self.coeff_v(), self.err()))
     }
 }

@@ -27,7 +27,7 @@
 
 use affine_core::affine::{Affine, Symbol};
 use affine_core::round::add_up;
-use affine_core::Raa;
+use affine_core::{AffineCarrier, Raa};
 
 use super::perlin::Lattice;
 use super::range::snoise_box;
@@ -156,6 +156,27 @@ impl<const D: usize> Patch<D> {
         core::array::from_fn(|k| {
             (self.c[k] + self.a[k] * s + self.b[k] * t).clamp(self.lo[k], self.hi[k])
         })
+    }
+}
+
+/// The affine carriers whose inputs give their [`Patch`]: the fixed-size
+/// form by its slots ([`Patch::of_raa`]), the sparse form by its two symbols
+/// of largest weight ([`Patch::of_affine`]). The inputs' bounds must be
+/// finite.
+pub trait OnPatch: AffineCarrier {
+    /// The patch of the inputs `p`.
+    fn patch<const D: usize>(p: &[Self; D]) -> Patch<D>;
+}
+
+impl OnPatch for Raa {
+    fn patch<const D: usize>(p: &[Raa; D]) -> Patch<D> {
+        Patch::of_raa(p)
+    }
+}
+
+impl OnPatch for Affine {
+    fn patch<const D: usize>(p: &[Affine; D]) -> Patch<D> {
+        Patch::of_affine(p)
     }
 }
 

@@ -138,7 +138,7 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     }
     // On small boxes the expansion is the tightest construction (measured,
     // `noise::taylor`) and the others are skipped.
-    let taylor = snoise_taylor_in(p, &bx, lattice);
+    let taylor = snoise_taylor_in(p, &bx, lattice, Some(&Patch::of_raa(p)));
     if box_radius(&bx) <= TAYLOR_ALONE[D - 1] {
         if let Some(t) = taylor {
             return t;

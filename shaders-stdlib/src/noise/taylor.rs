@@ -36,11 +36,11 @@
 //! carrier's uncorrelated part. The quadratic part is bounded term by term over
 //! the box: `1/2 H_jj d_j^2` lies between 0 and `1/2 H_jj r_j^2` (centre
 //! `H_jj r_j^2 / 4`), `H_jl d_j d_l` (j < l) within `|H_jl| r_j r_l`; and, where
-//! the inputs keep a region's two symbols in slots ([`Raa`](affine_core::Raa),
-//! every piece of [`split_taylor`](super::split_taylor)), over the patch
-//! `d = a s + b t + e`: the exact range of the quadratic form `1/2 (a s + b
+//! the caller gives the inputs' patch ([`Patch`]: `raa`'s noise, every piece of
+//! [`split_taylor`](super::split_taylor), the public [`snoise_taylor`]), over
+//! the patch `d = a s + b t + e`: the exact range of the quadratic form `1/2 (a s + b
 //! t)^T H (a s + b t)` over the square plus bounds of the terms in `e`
-//! ([`quadratic_over_patch`]). The intersection of the two is kept. On a
+//! (`quadratic_over_patch`). The intersection of the two is kept. On a
 //! surface's tilted patch the box's terms add up where the patch's cancel:
 //! over random tilted patches and Hessians the patch's bound is 0.35 of the
 //! box's width (median, `tests::the_patch_bound_holds_and_beats_the_box`).
@@ -75,6 +75,7 @@ use affine_core::{AffineCarrier, Interval};
 
 use super::affine::{boxed, Boxed};
 use super::bound::{INV_BOUND, RAW_GRAD_BOUND};
+use super::patch::{OnPatch, Patch};
 use super::perlin::{raw_hess_in_cell, raw_third_in_cell, Lattice};
 use super::rig::R;
 
@@ -294,10 +295,9 @@ fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64;
 }
 
 /// The quadratic term `1/2 d^T H d`, `d = x - c`, over the inputs' patch
-/// (`None` where they do not keep their symbols in slots,
-/// [`AffineCarrier::slots`]). With `d = L + e`, `L = a s + b t` (the slots'
-/// coefficients) and `|e_k| <= rho_k` (the rest, plus the centre's move
-/// `x0_k - c_k` onto its grid):
+/// `x = x0 + a s + b t +- r` (`None` in one dimension, where the patch's bound
+/// is the box's). With `d = L + e`, `L = a s + b t` and `|e_k| <= rho_k` (the
+/// rest `r_k`, plus the centre's move `x0_k - c_k` onto its grid):
 ///
 /// ```text
 /// 1/2 d^T H d = A s^2 + 2 B s t + C t^2 + e^T H L + 1/2 e^T H e,
@@ -318,8 +318,8 @@ fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64;
 /// Hessian's own error adds `HESSIAN_ERROR (sum |a|)^2 / 2` (and likewise).
 /// The two bounds of the rest are sums of non-negative products, raised by
 /// `2^-44` relative.
-fn quadratic_over_patch<F: AffineCarrier, const D: usize>(
-    p: &[F; D],
+fn quadratic_over_patch<const D: usize>(
+    patch: &Patch<D>,
     c: &[f64; D],
     h: &[[f64; D]; D],
 ) -> Option<R> {
@@ -331,10 +331,10 @@ fn quadratic_over_patch<F: AffineCarrier, const D: usize>(
     let mut b = [0.0f64; D];
     let mut rho = [0.0f64; D];
     for k in 0..D {
-        let (x0, cu, cv, rest) = p[k].slots()?;
-        a[k] = cu;
-        b[k] = cv;
-        rho[k] = add_up(sub_up(x0, c[k]).max(sub_up(c[k], x0)), rest);
+        let x0 = patch.c[k];
+        a[k] = patch.a[k];
+        b[k] = patch.b[k];
+        rho[k] = add_up(sub_up(x0, c[k]).max(sub_up(c[k], x0)), patch.r[k]);
     }
     // H a, H b, and |H| a, |H| b with |H| raised by the Hessian's rounding.
     let (mut ha, mut hb) = ([0.0f64; D], [0.0f64; D]);
@@ -430,11 +430,13 @@ fn square_range(aa: R, ab: R, bb: R) -> R {
 /// The expansion of `snoise` over the box of `p` (see the module docs), or
 /// `None` when the box is unbounded, wider than [`TAYLOR_RADIUS_MAX`] or too
 /// far out for exact local coordinates.
-pub fn snoise_taylor<F: AffineCarrier, const D: usize>(
-    p: &[F; D],
-    lattice: &Lattice<D>,
-) -> Option<F> {
-    snoise_taylor_in(p, &boxed(p), lattice)
+/// The quadratic term is bounded over the inputs' patch too ([`OnPatch`]).
+pub fn snoise_taylor<F: OnPatch, const D: usize>(p: &[F; D], lattice: &Lattice<D>) -> Option<F> {
+    let bx = boxed(p);
+    if bx.entire {
+        return None;
+    }
+    snoise_taylor_in(p, &bx, lattice, Some(&F::patch(p)))
 }
 
 /// [`snoise_taylor`] with the box of `p` already at hand (its bounds `bx`).
@@ -442,6 +444,7 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
     p: &[F; D],
     bx: &Boxed<D>,
     lattice: &Lattice<D>,
+    patch: Option<&Patch<D>>,
 ) -> Option<F> {
     if bx.entire {
         return None;
@@ -504,7 +507,7 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
             quadratic = quadratic + within(h[j][l], HESSIAN_ERROR) * R::new(-rr, rr);
         }
     }
-    if let Some(q) = quadratic_over_patch(p, &c, &h) {
+    if let Some(q) = patch.and_then(|patch| quadratic_over_patch(patch, &c, &h)) {
         quadratic = quadratic.meet(q);
     }
     // The constant part: n(c), the quadratic term, the cubic remainder and the
@@ -604,7 +607,7 @@ mod tests {
                 let (a, b) = (rng.range(-0.06, 0.06), rng.range(-0.06, 0.06));
                 Raa::from_parts(c[k] + rng.range(-1e-9, 1e-9), a, b, err)
             });
-            let q = quadratic_over_patch(&p, &c, &h).expect("slots");
+            let q = quadratic_over_patch(&Patch::of_raa(&p), &c, &h).expect("3-D");
             for m in 0..60 {
                 let (s, t) = if m < 4 {
                     ([-1.0, 1.0][m & 1], [-1.0, 1.0][m >> 1])
