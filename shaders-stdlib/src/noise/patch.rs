@@ -140,13 +140,22 @@ impl<const D: usize> Patch<D> {
     /// The patch of fixed-size inputs: `s`, `t` are the slots `u`, `v`, the
     /// error term is `r`; inside the inputs' (finite) bounds.
     pub fn of_raa(p: &[Raa; D]) -> Patch<D> {
+        Patch::of_raa_within(
+            p,
+            core::array::from_fn(|k| p[k].bounds().lo()),
+            core::array::from_fn(|k| p[k].bounds().hi()),
+        )
+    }
+
+    /// [`Patch::of_raa`] with the inputs' bounds `[lo, hi]` already at hand.
+    pub(crate) fn of_raa_within(p: &[Raa; D], lo: [f64; D], hi: [f64; D]) -> Patch<D> {
         Patch {
             c: core::array::from_fn(|k| p[k].center()),
             a: core::array::from_fn(|k| p[k].coeff_u()),
             b: core::array::from_fn(|k| p[k].coeff_v()),
             r: core::array::from_fn(|k| p[k].err()),
-            lo: core::array::from_fn(|k| p[k].bounds().lo()),
-            hi: core::array::from_fn(|k| p[k].bounds().hi()),
+            lo,
+            hi,
         }
     }
 

@@ -138,7 +138,8 @@ pub fn snoise_raa<const D: usize>(p: &[Raa; D], lattice: &Lattice<D>) -> Raa {
     }
     // On small boxes the expansion is the tightest construction (measured,
     // `noise::taylor`) and the others are skipped.
-    let taylor = snoise_taylor_in(p, &bx, lattice, Some(&Patch::of_raa(p)));
+    let patch = Patch::of_raa_within(p, bx.lo, bx.hi);
+    let taylor = snoise_taylor_in(p, &bx, lattice, Some(&patch));
     if box_radius(&bx) <= TAYLOR_ALONE[D - 1] {
         if let Some(t) = taylor {
             return t;

@@ -146,7 +146,13 @@ fn merged_pieces<const D: usize>(
             let tm = -1.0 + (2 * j + 1) as f64 * ht;
             let x: [Raa; D] =
                 core::array::from_fn(|k| piece_input(patch, bx, k, (sm, hs), (tm, ht)));
-            let t = snoise_taylor_in(&x, &boxed(&x), lattice, Some(&Patch::of_raa(&x)))?;
+            let bx = boxed(&x);
+            let t = snoise_taylor_in(
+                &x,
+                &bx,
+                lattice,
+                Some(&Patch::of_raa_within(&x, bx.lo, bx.hi)),
+            )?;
             if t.is_entire() {
                 return None;
             }

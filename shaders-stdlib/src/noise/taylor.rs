@@ -70,7 +70,7 @@
 //! `|a|` (with `F_4 = 360` for the fourth-order constants). In 1-D,
 //! `C_3 = 60 + 3 * 2 * 10/sqrt(3) = 94.6` (the true maximum of `|n'''|` is above 40).
 
-use affine_core::round::{add_down, add_up, div_up, mul_up, sub_down, sub_up};
+use affine_core::round::{add_up, mul_up, sub_down, sub_up};
 use affine_core::{AffineCarrier, Interval};
 
 use super::affine::{boxed, Boxed};
@@ -323,6 +323,7 @@ fn quadratic_over_patch<const D: usize>(
     c: &[f64; D],
     h: &[[f64; D]; D],
 ) -> Option<R> {
+    use affine_core::round::finite::{add_up, sub_down, sub_up};
     if D == 1 {
         // A line's patch is its box: `1/2 h (a s + b t + e)^2` has the box's range.
         return None;
@@ -394,8 +395,11 @@ fn quadratic_over_patch<const D: usize>(
 /// critical value `aa - ab^2 / bb`, a minimum where `bb > 0` (a maximum where
 /// `bb < 0`), inside the edge only if `|ab| <= |bb|` (likewise on `t = +-1`
 /// with `aa` and `bb` exchanged). Where `bb`'s sign is not known, the edge is
-/// bounded term by term. Each bound is outward rounded.
+/// bounded term by term. Each bound is outward rounded (the branch-free
+/// steps of `round::finite`: every input is finite; an edge value that
+/// overflows gives an infinite end, which the box's bound then cuts).
 fn square_range(aa: R, ab: R, bb: R) -> R {
+    use affine_core::round::finite::{add_down, add_up, div_up, mul_up, sub_down};
     let two_ab = ab.scale(2.0);
     let mut range = R::point(0.0).hull(aa + bb + two_ab).hull(aa + bb - two_ab);
     let m = ab.mag();
