@@ -8,6 +8,7 @@ use affine_core::affine::{Affine, Symbol};
 use affine_core::Raa;
 use shaders_stdlib::noise::patch::{snoise_patch, Patch};
 use shaders_stdlib::noise::split_taylor::{snoise_split_taylor, snoise_split_taylor_sparse};
+use shaders_stdlib::noise::taylor::snoise_taylor;
 use shaders_stdlib::noise::{Lattice, Noise};
 
 mod common;
@@ -119,6 +120,47 @@ fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
     // The split serves most of these patches (the widest need more pieces
     // than `MOST_PIECES` along some axis).
     assert!(made[0] > 400 && made[1] > 400, "{made:?}");
+}
+
+/// The single expansion (`snoise_taylor`, whose quadratic term is bounded
+/// over the patch as well as over the box) holds the noise of every point of
+/// small patches at that point's `(s, t)`, on both carriers (the sparse form's
+/// patch from its two heaviest symbols).
+#[test]
+fn the_expansion_holds_the_noise_at_every_point_of_small_patches() {
+    let mut rng = XorShift64Star::new(0x7a11);
+    let lats = [
+        Lattice::<3>::PLAIN,
+        Lattice::periodic([3.0; 3]),
+        Lattice::shifted([89; 3]),
+    ];
+    let mut made = [0usize; 2];
+    for n in 0..800 {
+        let side = [0.01, 0.03, 0.06, 0.1, 0.15][n % 5];
+        let patch = random_patch(&mut rng, side, side * [1.0, 0.5, 0.25][n % 3]);
+        let lat = lats[n % 3];
+        let raa = snoise_taylor(&raa_inputs(&patch), &lat);
+        let (ax, ss, ts) = affine_inputs(&patch);
+        let sparse = snoise_taylor(&ax, &lat);
+        made[0] += raa.is_some() as usize;
+        made[1] += sparse.is_some() as usize;
+        for (s, t, x) in samples(&mut rng, &patch, 100) {
+            let v = f64::snoise_on(&x, &lat);
+            if let Some(f) = raa {
+                let at = f.center() + f.coeff_u() * s + f.coeff_v() * t;
+                assert!(
+                    (v - at).abs() <= f.err() + TOL,
+                    "patch {n}: {v} at ({s}, {t}) outside {f:?}, {patch:?}"
+                );
+            }
+            if let Some(f) = &sparse {
+                let (at, rest) = affine_at(f, (ss, ts), s, t);
+                assert!((v - at).abs() <= rest + TOL, "patch {n}: {v} outside {f:?}");
+            }
+        }
+    }
+    // Up to a tenth of a cell from the centre the expansion is taken.
+    assert!(made[0] > 500 && made[1] > 500, "{made:?}");
 }
 
 /// The merged form's mean error term and mean radius over the mean radius of

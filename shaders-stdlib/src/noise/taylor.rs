@@ -312,12 +312,12 @@ fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64;
 /// `a` and `b` are nearly parallel the box is the tighter: the caller keeps
 /// both).
 ///
-/// Rounding: `A`, `B`, `C` are sums of `D^2` products of three factors,
-/// evaluated to nearest: each within `gamma_(D^2 + 2) sum |terms|` (below
-/// `2^-48` of it for `D <= 4`) of its value with the computed `h`, and the
-/// Hessian's own error adds `HESSIAN_ERROR (sum |a|)^2 / 2` (and likewise).
-/// The two bounds of the rest are sums of non-negative products, raised by
-/// `2^-44` relative.
+/// Rounding: `2 A = a . (H a)` (and `2 B`, `2 C`) is two nested sums of
+/// products evaluated to nearest, at most `2 D` roundings along each path:
+/// within `gamma_(2 D) a^T |H| a` (below `2^-48` of it for `D <= 4`) of its
+/// value with the computed `h`, and the Hessian's own error adds
+/// `HESSIAN_ERROR (sum |a|)^2` (and likewise). The two bounds of the rest
+/// are sums of non-negative products, raised by `2^-44` relative.
 fn quadratic_over_patch<const D: usize>(
     patch: &Patch<D>,
     c: &[f64; D],
