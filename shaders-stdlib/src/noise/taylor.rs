@@ -27,8 +27,14 @@
 //!
 //! with `T` the third derivatives at `c` ([`raw_third_in_cell`]): much tighter
 //! than the global constants (typical third derivatives are a fraction of
-//! `C_a`). It is computed where the global bound exceeds 1 % of the linear
-//! part `sum_k |g_k| r_k`, and the smaller of the two is kept.
+//! `C_a`). The fourth-order `C_b` here are the constants below with each fade
+//! derivative's maximum taken over the box's own local coordinates instead of
+//! the whole cell (`fade_derivative_max_on`, `quartic_in_cell`): near a cell's
+//! centre `fade''''` is near 0, near a face `fade'` is, and the global
+//! constants take every maximum at once (they were most of the remainder on
+//! the split expansion's pieces; BENCHMARKS.md, "The noise expansion's quadratic
+//! term over the patch"). It is computed where the global bound exceeds 1 % of
+//! the linear part `sum_k |g_k| r_k`, and the smaller of the two is kept.
 //!
 //! The linear part keeps the correlation with the inputs (`g_k (x_k - c_k)`
 //! with the input forms themselves); the quadratic and cubic parts, the
@@ -276,7 +282,11 @@ pub fn cubic_remainder<const D: usize>(r: &[f64; D]) -> f64 {
 /// integral form of the remainder gives
 /// `sum_{|a| = 3} |T_a| r^a / a! + sum_{|b| = 4} C_b r^b / b!`
 /// (`|T_a|` raised by [`THIRD_ERROR`]).
-fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64; D]) -> f64 {
+fn cubic_remainder_in_cell<const D: usize>(
+    third: &[[[f64; D]; D]; D],
+    r: &[f64; D],
+    fade_max: &[[f64; 5]; D],
+) -> f64 {
     let table = &Table::<D, 3>::TABLE;
     let mut sum = 0.0f64;
     for e in 0..table.len {
@@ -291,7 +301,103 @@ fn cubic_remainder_in_cell<const D: usize>(third: &[[[f64; D]; D]; D], r: &[f64;
         };
         sum += (third[i][j][l].abs() + THIRD_ERROR) / factorial * r[i] * r[j] * r[l];
     }
-    sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE + remainder::<D, 4>(r)
+    sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE + quartic_in_cell(r, fade_max)
+}
+
+/// Upper bounds of `max |fade^(j)|`, `j = 0..4`, over local coordinates in
+/// `[t0, t1]` (inside `[0, 1]`), never above the global ones
+/// ([`FADE_DERIVATIVE_MAX`]). With `fade' = 30 t^2 (1 - t)^2` (largest at
+/// 1/2), `fade'' = 60 t (1 - t) (1 - 2 t)` (extremes `+-10/sqrt(3)` at `(3 -+
+/// sqrt(3)) / 6`), `fade''' = 60 (6 t^2 - 6 t + 1)` (extreme -30 at 1/2) and
+/// `fade'''' = 720 t - 360`, each is largest in magnitude at an end of the
+/// range or at an interior critical point. Evaluated to nearest with at most
+/// six roundings of terms below 720 in magnitude, so within `1e-12` of the
+/// exact values; that much is added.
+fn fade_derivative_max_on(t0: f64, t1: f64) -> [f64; 5] {
+    let d1 = |t: f64| 30.0 * t * t * (1.0 - t) * (1.0 - t);
+    let d2 = |t: f64| (60.0 * t * (1.0 - t) * (1.0 - 2.0 * t)).abs();
+    let d3 = |t: f64| (60.0 * (6.0 * t * t - 6.0 * t + 1.0)).abs();
+    let d4 = |t: f64| (720.0 * t - 360.0).abs();
+    let inside = |x: f64| t0 <= x && x <= t1;
+    let mut m = [
+        1.0,
+        d1(t0).max(d1(t1)),
+        d2(t0).max(d2(t1)),
+        d3(t0).max(d3(t1)),
+        d4(t0).max(d4(t1)),
+    ];
+    if inside(0.5) {
+        m[1] = m[1].max(1.875);
+        m[3] = m[3].max(30.0);
+    }
+    // The zeros of fade''' (where |fade''| peaks), `(3 -+ sqrt(3)) / 6` within 1e-15: tested
+    // with a margin, so the extreme is taken whenever one is in the range.
+    let (c1, c2) = (0.211_324_865_405_187, 0.788_675_134_594_813);
+    if t0 <= c1 + 1e-9 && c1 - 1e-9 <= t1 || t0 <= c2 + 1e-9 && c2 - 1e-9 <= t1 {
+        m[2] = m[2].max(5.773_502_7);
+    }
+    for j in 1..5 {
+        m[j] = (m[j] + 1e-12).min(FADE_DERIVATIVE_MAX[j]);
+    }
+    m
+}
+
+/// [`derivative_bound`] (`|a| >= 1`) with the fade derivatives' maxima per
+/// axis `fade_max[k][j]` in place of the global ones: a bound of `|d^a n|`
+/// over the part of a cell where each local coordinate stays in the range
+/// those maxima hold for (the module docs' derivation bounds each factor
+/// `|w^(j)(t_k)|` by its maximum and nothing else).
+fn derivative_bound_on<const D: usize>(a: &[usize; D], fade_max: &[[f64; 5]; D]) -> f64 {
+    let product = |a: &[usize; D]| {
+        let mut p = 1.0f64;
+        let mut active = 0u32;
+        for k in 0..D {
+            p *= fade_max[k][a[k]];
+            active += (a[k] > 0) as u32;
+        }
+        (p, active)
+    };
+    // C_a = prod F * 2^(#a - 1) * D + sum_m a_m prod F(a - e_m) 2^#(a - e_m).
+    let (p, active) = product(a);
+    let mut c = p * (1u64 << (active - 1)) as f64 * D as f64;
+    for m in 0..D {
+        if a[m] > 0 {
+            let mut b = *a;
+            b[m] -= 1;
+            let (q, act) = product(&b);
+            c += a[m] as f64 * q * (1u64 << act) as f64;
+        }
+    }
+    c
+}
+
+/// `sum_{|b| = 4} C_b r^b / b!` with each `C_b` ([`derivative_bound`]'s
+/// formula) from the fade derivatives' maxima over the box's own local
+/// coordinates (`fade_max`, per axis) instead of over the whole cell: a bound
+/// of `sup |D^4 n [d^4]| / 24` over a box inside one cell. Near a cell's
+/// centre the fade's fourth derivative is near 0 and its first near its
+/// maximum, near a face the other way round, so the products are much smaller
+/// than the global constants' (which take every maximum at once). Plain
+/// arithmetic on positive numbers, raised by `2^-40` as [`remainder`] is.
+fn quartic_in_cell<const D: usize>(r: &[f64; D], fade_max: &[[f64; 5]; D]) -> f64 {
+    let table = &Table::<D, 4>::TABLE;
+    let mut sum = 0.0f64;
+    for e in 0..table.len {
+        let mut a = [0usize; D];
+        for k in 0..4 {
+            a[table.axes[e][k]] += 1;
+        }
+        let mut term = derivative_bound_on(&a, fade_max);
+        let mut factorial = 1.0;
+        for k in 0..D {
+            factorial *= [1.0, 1.0, 2.0, 6.0, 24.0][a[k]];
+        }
+        for k in 0..4 {
+            term *= r[table.axes[e][k]];
+        }
+        sum += term / factorial;
+    }
+    sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE
 }
 
 /// The quadratic term `1/2 d^T H d`, `d = x - c`, over the inputs' patch
@@ -485,7 +591,20 @@ pub(crate) fn snoise_taylor_in<F: AffineCarrier, const D: usize>(
     });
     let with_third = || {
         let (n, g, h, third) = raw_third_in_cell::<f64, D>(&w, &t);
-        (n, g, h, global.min(cubic_remainder_in_cell(&third, &r)))
+        // The local coordinates the segments from `c` to the box's points
+        // cover (inside this cell).
+        let fade_max: [[f64; 5]; D] = core::array::from_fn(|k| {
+            let i = cell[k] as f64;
+            let t0 = sub_down(bx.lo[k].min(c[k]), i).max(0.0);
+            let t1 = sub_up(bx.hi[k].max(c[k]), i).min(1.0);
+            fade_derivative_max_on(t0, t1)
+        });
+        (
+            n,
+            g,
+            h,
+            global.min(cubic_remainder_in_cell(&third, &r, &fade_max)),
+        )
     };
     let linear_bound = RAW_GRAD_BOUND[D - 1] * r.iter().sum::<f64>();
     let (n, g, h, cubic) = if one_cell && global > 0.01 * linear_bound {
@@ -536,6 +655,106 @@ mod tests {
     use super::*;
     use affine_core::Raa;
     use test_rng::{Random, XorShift64Star};
+
+    /// The fade derivatives' maxima over a range hold every sampled value of
+    /// `|fade^(j)|` there (ends and critical points included), and over the
+    /// whole cell they are the global constants.
+    #[test]
+    fn fade_derivative_maxima_on_a_range() {
+        let derivs = [
+            |t: f64| 6.0 * t.powi(5) - 15.0 * t.powi(4) + 10.0 * t.powi(3),
+            |t: f64| 30.0 * t.powi(4) - 60.0 * t.powi(3) + 30.0 * t * t,
+            |t: f64| 120.0 * t.powi(3) - 180.0 * t * t + 60.0 * t,
+            |t: f64| 360.0 * t * t - 360.0 * t + 60.0,
+            |t: f64| 720.0 * t - 360.0,
+        ];
+        let mut rng = XorShift64Star::new(47);
+        let mut tighter = 0;
+        for n in 0..3000 {
+            let a = rng.next_f64();
+            let w = [0.001, 0.01, 0.05, 0.2, 1.0][n % 5] * rng.next_f64();
+            let (t0, t1) = (a, (a + w).min(1.0));
+            let m = fade_derivative_max_on(t0, t1);
+            for (j, d) in derivs.iter().enumerate() {
+                for i in 0..=400 {
+                    let t = t0 + (t1 - t0) * i as f64 / 400.0;
+                    // The sample's own rounding: a few ulps of values up to 720.
+                    assert!(
+                        d(t).abs() <= m[j] + 1e-12,
+                        "j = {j}, t = {t} in [{t0}, {t1}]: {} > {}",
+                        d(t),
+                        m[j]
+                    );
+                }
+            }
+            tighter += (m[4] < 0.5 * FADE_DERIVATIVE_MAX[4]) as usize;
+        }
+        assert!(tighter > 1000, "{tighter}");
+        let whole = fade_derivative_max_on(0.0, 1.0);
+        for j in 0..5 {
+            assert_eq!(whole[j], FADE_DERIVATIVE_MAX[j], "j = {j}");
+        }
+    }
+
+    /// With the global maxima the local constants are the global ones, and
+    /// on small boxes inside a cell they bound the fourth derivatives sampled
+    /// there (central differences of the third derivatives).
+    #[test]
+    fn local_fourth_order_constants_bound_the_box() {
+        let global: [[f64; 5]; 3] = [FADE_DERIVATIVE_MAX; 3];
+        let table = &Table::<3, 4>::TABLE;
+        for e in 0..table.len {
+            let mut a = [0usize; 3];
+            for k in 0..4 {
+                a[table.axes[e][k]] += 1;
+            }
+            let (l, g) = (derivative_bound_on(&a, &global), derivative_bound(&a));
+            assert!((l - g).abs() <= 1e-12 * g, "{a:?}: {l} against {g}");
+        }
+        let lattice = Lattice::<3>::shifted([3, 8, 1]);
+        let mut rng = XorShift64Star::new(53);
+        let (mut worst, mut saved) = (0.0f64, 0.0f64);
+        let h = 1e-5;
+        for _ in 0..600 {
+            let cell = [0, 1, 2].map(|_| rng.range(-4.0, 4.0).floor());
+            let rad = 0.1 * rng.next_f64();
+            let centre: [f64; 3] =
+                core::array::from_fn(|_| rng.range(rad + 2.0 * h, 1.0 - rad - 2.0 * h));
+            let fade_max: [[f64; 5]; 3] =
+                core::array::from_fn(|k| fade_derivative_max_on(centre[k] - rad, centre[k] + rad));
+            let w = lattice.cell(&cell.map(|x| x as i64));
+            for _ in 0..8 {
+                let t: [f64; 3] = core::array::from_fn(|k| centre[k] + rng.range(-rad, rad));
+                for m in 0..3 {
+                    let (mut up, mut down) = (t, t);
+                    up[m] += h;
+                    down[m] -= h;
+                    let tu = raw_third_in_cell::<f64, 3>(&w, &up).3;
+                    let td = raw_third_in_cell::<f64, 3>(&w, &down).3;
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            for l in 0..3 {
+                                let d4 = ((tu[i][j][l] - td[i][j][l]) / (2.0 * h)).abs();
+                                let mut idx = [0usize; 3];
+                                for q in [m, i, j, l] {
+                                    idx[q] += 1;
+                                }
+                                let local = derivative_bound_on(&idx, &fade_max);
+                                worst = worst.max(d4 / local);
+                                saved = saved.max(1.0 - local / derivative_bound(&idx));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // Central differences err by about h^2 |d^6 n| / 6, far below the margin.
+        assert!(
+            worst <= 1.0 + 1e-6,
+            "a fourth derivative past its local bound: {worst}"
+        );
+        assert!(saved > 0.5, "the local constants are no tighter: {saved}");
+    }
 
     /// `square_range` holds `q` at every point of a fine grid over the square
     /// (corners and edges included) and is its exact range up to rounding:
