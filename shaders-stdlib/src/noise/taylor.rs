@@ -343,10 +343,12 @@ fn fade_derivative_max_on(t0: f64, t1: f64) -> [f64; 5] {
 }
 
 /// [`derivative_bound`] (`|a| >= 1`) with the fade derivatives' maxima per
-/// axis `fade_max[k][j]` in place of the global ones: a bound of `|d^a n|`
+/// axis `fade_max[k][j]` in place of the global ones (the reference the
+/// tests hold [`Quartic`]'s weights to): a bound of `|d^a n|`
 /// over the part of a cell where each local coordinate stays in the range
 /// those maxima hold for (the module docs' derivation bounds each factor
 /// `|w^(j)(t_k)|` by its maximum and nothing else).
+#[cfg(test)]
 fn derivative_bound_on<const D: usize>(a: &[usize; D], fade_max: &[[f64; 5]; D]) -> f64 {
     let product = |a: &[usize; D]| {
         let mut p = 1.0f64;
@@ -380,24 +382,86 @@ fn derivative_bound_on<const D: usize>(a: &[usize; D], fade_max: &[[f64; 5]; D])
 /// than the global constants' (which take every maximum at once). Plain
 /// arithmetic on positive numbers, raised by `2^-40` as [`remainder`] is.
 fn quartic_in_cell<const D: usize>(r: &[f64; D], fade_max: &[[f64; 5]; D]) -> f64 {
-    let table = &Table::<D, 4>::TABLE;
+    let table = &Quartic::<D>::TABLE;
+    let product = |a: &[usize; 4]| {
+        let mut p = 1.0f64;
+        for k in 0..D {
+            p *= fade_max[k][a[k]];
+        }
+        p
+    };
     let mut sum = 0.0f64;
     for e in 0..table.len {
-        let mut a = [0usize; D];
-        for k in 0..4 {
-            a[table.axes[e][k]] += 1;
+        let a = &table.exps[e];
+        // C_a / a! = w0 prod F(a) + sum_m w_m prod F(a - e_m).
+        let mut c = table.w0[e] * product(a);
+        for m in 0..D {
+            if a[m] > 0 {
+                let mut b = *a;
+                b[m] -= 1;
+                c += table.wm[e][m] * product(&b);
+            }
         }
-        let mut term = derivative_bound_on(&a, fade_max);
-        let mut factorial = 1.0;
-        for k in 0..D {
-            factorial *= [1.0, 1.0, 2.0, 6.0, 24.0][a[k]];
-        }
-        for k in 0..4 {
-            term *= r[table.axes[e][k]];
-        }
-        sum += term / factorial;
+        let [i, j, k, l] = table.axes[e];
+        sum += c * r[i] * r[j] * r[k] * r[l];
     }
     sum * (1.0 + 1.0 / (1u64 << 40) as f64) + f64::MIN_POSITIVE
+}
+
+/// The multi-indices `|a| = 4` of [`Table`] with the weights of
+/// [`derivative_bound_on`]'s two parts divided by `a!`: `w0 = 2^(#a - 1) D /
+/// a!` and `w_m = a_m 2^#(a - e_m) / a!` (each within `2^-52` relative, which
+/// [`quartic_in_cell`]'s final raise covers), so that a box's constants are
+/// products of its fade maxima and nothing else.
+struct Quartic<const D: usize> {
+    axes: [[usize; 4]; 35],
+    exps: [[usize; 4]; 35],
+    w0: [f64; 35],
+    wm: [[f64; 4]; 35],
+    len: usize,
+}
+
+impl<const D: usize> Quartic<D> {
+    const TABLE: Quartic<D> = Self::build();
+
+    const fn build() -> Quartic<D> {
+        let t = &Table::<D, 4>::TABLE;
+        let mut q = Quartic {
+            axes: t.axes,
+            exps: [[0; 4]; 35],
+            w0: [0.0; 35],
+            wm: [[0.0; 4]; 35],
+            len: t.len,
+        };
+        let mut e = 0;
+        while e < t.len {
+            let mut a = [0usize; 4];
+            let mut k = 0;
+            while k < 4 {
+                a[t.axes[e][k]] += 1;
+                k += 1;
+            }
+            let (mut factorial, mut active) = (1.0f64, 0u32);
+            let mut k = 0;
+            while k < D {
+                factorial *= [1.0, 1.0, 2.0, 6.0, 24.0][a[k]];
+                active += (a[k] > 0) as u32;
+                k += 1;
+            }
+            q.exps[e] = a;
+            q.w0[e] = (1u64 << (active - 1)) as f64 * D as f64 / factorial;
+            let mut m = 0;
+            while m < D {
+                if a[m] > 0 {
+                    let act = active - (a[m] == 1) as u32;
+                    q.wm[e][m] = a[m] as f64 * (1u64 << act) as f64 / factorial;
+                }
+                m += 1;
+            }
+            e += 1;
+        }
+        q
+    }
 }
 
 /// The quadratic term `1/2 d^T H d`, `d = x - c`, over the inputs' patch
@@ -747,6 +811,30 @@ mod tests {
                     }
                 }
             }
+        }
+        // The table's weights give the formula's constants.
+        for _ in 0..200 {
+            let fade_max: [[f64; 5]; 3] = core::array::from_fn(|_| {
+                let a = rng.next_f64();
+                fade_derivative_max_on(a, (a + 0.2 * rng.next_f64()).min(1.0))
+            });
+            let r: [f64; 3] = core::array::from_fn(|_| 0.1 * rng.next_f64());
+            let mut direct = 0.0;
+            for e in 0..table.len {
+                let mut a = [0usize; 3];
+                let mut term = 1.0;
+                for k in 0..4 {
+                    a[table.axes[e][k]] += 1;
+                    term *= r[table.axes[e][k]];
+                }
+                let factorial: f64 = a.iter().map(|&x| [1.0, 1.0, 2.0, 6.0, 24.0][x]).product();
+                direct += derivative_bound_on(&a, &fade_max) * term / factorial;
+            }
+            let tabled = quartic_in_cell(&r, &fade_max);
+            assert!(
+                (tabled - direct).abs() <= 1e-12 * direct + 1e-300 && tabled >= direct,
+                "{tabled} against {direct}"
+            );
         }
         // Central differences err by about h^2 |d^6 n| / 6, far below the margin.
         assert!(
