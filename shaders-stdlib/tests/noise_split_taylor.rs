@@ -84,27 +84,37 @@ fn affine_at(f: &Affine, (ss, ts): (Symbol, Symbol), s: f64, t: f64) -> (f64, f6
     (v, rest)
 }
 
-#[test]
-fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
-    let mut rng = XorShift64Star::new(0x5917);
+/// Over random patches of the sides `sides` (each `side x side`, `/ 2` or
+/// `/ 4`) on three lattices, `raa` and `sparse` (the construction under test
+/// on each carrier, or `None` where it declines) hold the noise of every
+/// sampled point at that point's `(s, t)`; returns how many patches each
+/// carrier took.
+fn holds_at_every_point(
+    seed: u64,
+    patches: usize,
+    sides: [f64; 5],
+    raa: impl Fn(&[Raa; 3], &Lattice<3>) -> Option<Raa>,
+    sparse: impl Fn(&[Affine; 3], &Lattice<3>) -> Option<Affine>,
+) -> [usize; 2] {
+    let mut rng = XorShift64Star::new(seed);
     let lats = [
         Lattice::<3>::PLAIN,
         Lattice::periodic([3.0; 3]),
         Lattice::shifted([89; 3]),
     ];
     let mut made = [0usize; 2];
-    for n in 0..600 {
-        let side = [0.2, 0.3, 0.45, 0.6, 0.75][n % 5];
+    for n in 0..patches {
+        let side = sides[n % 5];
         let patch = random_patch(&mut rng, side, side * [1.0, 0.5, 0.25][n % 3]);
         let lat = lats[n % 3];
-        let raa = snoise_split_taylor(&raa_inputs(&patch), &lat);
+        let fixed = raa(&raa_inputs(&patch), &lat);
         let (ax, ss, ts) = affine_inputs(&patch);
-        let sparse = snoise_split_taylor_sparse(&ax, &lat);
-        made[0] += raa.is_some() as usize;
+        let sparse = sparse(&ax, &lat);
+        made[0] += fixed.is_some() as usize;
         made[1] += sparse.is_some() as usize;
         for (s, t, x) in samples(&mut rng, &patch, 150) {
             let v = f64::snoise_on(&x, &lat);
-            if let Some(f) = raa {
+            if let Some(f) = fixed {
                 let at = f.center() + f.coeff_u() * s + f.coeff_v() * t;
                 assert!(
                     (v - at).abs() <= f.err() + TOL,
@@ -117,6 +127,18 @@ fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
             }
         }
     }
+    made
+}
+
+#[test]
+fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
+    let made = holds_at_every_point(
+        0x5917,
+        600,
+        [0.2, 0.3, 0.45, 0.6, 0.75],
+        snoise_split_taylor,
+        snoise_split_taylor_sparse,
+    );
     // The split serves most of these patches (the widest need more pieces
     // than `MOST_PIECES` along some axis).
     assert!(made[0] > 400 && made[1] > 400, "{made:?}");
@@ -128,37 +150,13 @@ fn merged_pieces_hold_the_noise_at_every_point_of_the_patch() {
 /// patch from its two heaviest symbols).
 #[test]
 fn the_expansion_holds_the_noise_at_every_point_of_small_patches() {
-    let mut rng = XorShift64Star::new(0x7a11);
-    let lats = [
-        Lattice::<3>::PLAIN,
-        Lattice::periodic([3.0; 3]),
-        Lattice::shifted([89; 3]),
-    ];
-    let mut made = [0usize; 2];
-    for n in 0..800 {
-        let side = [0.01, 0.03, 0.06, 0.1, 0.15][n % 5];
-        let patch = random_patch(&mut rng, side, side * [1.0, 0.5, 0.25][n % 3]);
-        let lat = lats[n % 3];
-        let raa = snoise_taylor(&raa_inputs(&patch), &lat);
-        let (ax, ss, ts) = affine_inputs(&patch);
-        let sparse = snoise_taylor(&ax, &lat);
-        made[0] += raa.is_some() as usize;
-        made[1] += sparse.is_some() as usize;
-        for (s, t, x) in samples(&mut rng, &patch, 100) {
-            let v = f64::snoise_on(&x, &lat);
-            if let Some(f) = raa {
-                let at = f.center() + f.coeff_u() * s + f.coeff_v() * t;
-                assert!(
-                    (v - at).abs() <= f.err() + TOL,
-                    "patch {n}: {v} at ({s}, {t}) outside {f:?}, {patch:?}"
-                );
-            }
-            if let Some(f) = &sparse {
-                let (at, rest) = affine_at(f, (ss, ts), s, t);
-                assert!((v - at).abs() <= rest + TOL, "patch {n}: {v} outside {f:?}");
-            }
-        }
-    }
+    let made = holds_at_every_point(
+        0x7a11,
+        800,
+        [0.01, 0.03, 0.06, 0.1, 0.15],
+        snoise_taylor,
+        snoise_taylor,
+    );
     // Up to a tenth of a cell from the centre the expansion is taken.
     assert!(made[0] > 500 && made[1] > 500, "{made:?}");
 }
