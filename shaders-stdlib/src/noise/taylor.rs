@@ -161,13 +161,17 @@ pub const TAYLOR_RADIUS_MAX: f64 = 0.1;
 /// global constants.)
 pub const TAYLOR_ALONE: [f64; 4] = [0.05, 0.05, 0.05, 0.02];
 
-/// `prod_k F_(a_k)` and the number of `a_k > 0`.
-const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
+/// `prod_k F_(a_k)` (axis `k`'s maxima `fade_max[k]`) and the number of
+/// `a_k > 0`.
+const fn weight_derivative_bound<const D: usize>(
+    a: &[usize; D],
+    fade_max: &[[f64; 5]; D],
+) -> (f64, u32) {
     let mut p = 1.0f64;
     let mut active = 0;
     let mut k = 0;
     while k < D {
-        p *= FADE_DERIVATIVE_MAX[a[k]];
+        p *= fade_max[k][a[k]];
         active += (a[k] > 0) as u32;
         k += 1;
     }
@@ -178,7 +182,17 @@ const fn weight_derivative_bound<const D: usize>(a: &[usize; D]) -> (f64, u32) {
 /// cell (module docs), in plain arithmetic (products and sums of a few small
 /// positive numbers: relative error below `2^-48`, which [`Table`] covers).
 const fn derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
-    let (p, active) = weight_derivative_bound(a);
+    derivative_bound_on(a, &[FADE_DERIVATIVE_MAX; D])
+}
+
+/// [`derivative_bound`] with the fade derivatives' maxima per axis
+/// `fade_max[k][j]` in place of the global ones: a bound of `|d^a n|` over
+/// the part of a cell where each local coordinate stays in the range those
+/// maxima hold for (the module docs' derivation bounds each factor
+/// `|w^(j)(t_k)|` by its maximum and nothing else). [`Quartic`]'s weights are
+/// held to it by the tests.
+const fn derivative_bound_on<const D: usize>(a: &[usize; D], fade_max: &[[f64; 5]; D]) -> f64 {
+    let (p, active) = weight_derivative_bound(a, fade_max);
     // prod F * 2^(#a - 1) * D (#a >= 1 since |a| >= 1).
     let mut c = p * (1u64 << (active - 1)) as f64 * D as f64;
     let mut m = 0;
@@ -186,7 +200,7 @@ const fn derivative_bound<const D: usize>(a: &[usize; D]) -> f64 {
         if a[m] > 0 {
             let mut b = *a;
             b[m] -= 1;
-            let (q, act) = weight_derivative_bound(&b);
+            let (q, act) = weight_derivative_bound(&b, fade_max);
             c += a[m] as f64 * q * (1u64 << act) as f64;
         }
         m += 1;
@@ -340,37 +354,6 @@ fn fade_derivative_max_on(t0: f64, t1: f64) -> [f64; 5] {
         m[j] = (m[j] + 1e-12).min(FADE_DERIVATIVE_MAX[j]);
     }
     m
-}
-
-/// [`derivative_bound`] (`|a| >= 1`) with the fade derivatives' maxima per
-/// axis `fade_max[k][j]` in place of the global ones (the reference the
-/// tests hold [`Quartic`]'s weights to): a bound of `|d^a n|`
-/// over the part of a cell where each local coordinate stays in the range
-/// those maxima hold for (the module docs' derivation bounds each factor
-/// `|w^(j)(t_k)|` by its maximum and nothing else).
-#[cfg(test)]
-fn derivative_bound_on<const D: usize>(a: &[usize; D], fade_max: &[[f64; 5]; D]) -> f64 {
-    let product = |a: &[usize; D]| {
-        let mut p = 1.0f64;
-        let mut active = 0u32;
-        for k in 0..D {
-            p *= fade_max[k][a[k]];
-            active += (a[k] > 0) as u32;
-        }
-        (p, active)
-    };
-    // C_a = prod F * 2^(#a - 1) * D + sum_m a_m prod F(a - e_m) 2^#(a - e_m).
-    let (p, active) = product(a);
-    let mut c = p * (1u64 << (active - 1)) as f64 * D as f64;
-    for m in 0..D {
-        if a[m] > 0 {
-            let mut b = *a;
-            b[m] -= 1;
-            let (q, act) = product(&b);
-            c += a[m] as f64 * q * (1u64 << act) as f64;
-        }
-    }
-    c
 }
 
 /// `sum_{|b| = 4} C_b r^b / b!` with each `C_b` ([`derivative_bound`]'s
@@ -760,21 +743,12 @@ mod tests {
         }
     }
 
-    /// With the global maxima the local constants are the global ones, and
-    /// on small boxes inside a cell they bound the fourth derivatives sampled
-    /// there (central differences of the third derivatives).
+    /// On small boxes inside a cell the local constants bound the fourth
+    /// derivatives sampled there (central differences of the third
+    /// derivatives), and the table's weights give the formula's constants.
     #[test]
     fn local_fourth_order_constants_bound_the_box() {
-        let global: [[f64; 5]; 3] = [FADE_DERIVATIVE_MAX; 3];
         let table = &Table::<3, 4>::TABLE;
-        for e in 0..table.len {
-            let mut a = [0usize; 3];
-            for k in 0..4 {
-                a[table.axes[e][k]] += 1;
-            }
-            let (l, g) = (derivative_bound_on(&a, &global), derivative_bound(&a));
-            assert!((l - g).abs() <= 1e-12 * g, "{a:?}: {l} against {g}");
-        }
         let lattice = Lattice::<3>::shifted([3, 8, 1]);
         let mut rng = XorShift64Star::new(53);
         let (mut worst, mut saved) = (0.0f64, 0.0f64);
