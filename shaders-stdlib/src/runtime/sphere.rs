@@ -5,8 +5,8 @@ use affine_core::{Color, Deriv, Vec3};
 use super::angle_memo::{AngleMemo, PureCarrier};
 use super::surface::{complete_input, spaces_of};
 use super::{
-    add_lights, reads_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real,
-    ShadeInput, SharedSpaces, Spaces, Surface,
+    reads_lights, shade_input, DerivKind, GlobalSet, Globals, Lights, Needs, Real, ShadeInput,
+    SharedSpaces, Spaces, Surface,
 };
 
 /// A sphere of radius `radius` at the origin, parametrized over the whole unit square.
@@ -174,15 +174,7 @@ impl Sphere {
         g.dpdv = dpdv;
     }
 
-    /// The globals that do not depend on the geometry.
-    #[inline]
-    fn base<T: Real>(&self, u: &T, v: &T, du: f32, dv: f32) -> Globals<T> {
-        let mut g = Globals::zero();
-        self.base_into(&mut g, u, v, du, dv);
-        g
-    }
-
-    /// [`Sphere::base`] written into `g`.
+    /// The globals that do not depend on the geometry, written into `g`.
     #[inline]
     fn base_into<T: Real>(&self, g: &mut Globals<T>, u: &T, v: &T, du: f32, dv: f32) {
         g.s = u.clone();
@@ -217,14 +209,30 @@ impl Sphere {
         needs: Needs,
         rot: &[[T; 2]; 2],
     ) -> (Globals<T>, Globals<Deriv<T>>) {
+        let (plain, deriv) = self.rotated_frames(u, v, rot);
+        let (ud, vd) = shifted_parameters(u, v, du, dv);
+        (
+            self.globals_from((u, v), (du, dv), plain, needs.read, None),
+            self.globals_from((&ud, &vd), (du, dv), deriv, needs.deriv, None),
+        )
+    }
+
+    /// The frames `[N, dPdu, dPdv]` at `(u, v)` and as divided-difference
+    /// triples over the points shifted by rotation ([`Sphere::with_derivs`]).
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn rotated_frames<T: Real>(
+        &self,
+        u: &T,
+        v: &T,
+        rot: &[[T; 2]; 2],
+    ) -> ([Vec3<T>; 3], [Vec3<Deriv<T>>; 3]) {
         let k = Trig::new(u, v);
         let (kc, kd) = (k.c(), k.d());
         let (cu, su) = (&rot[0][0], &rot[0][1]);
         let (cv, sv) = (&rot[1][0], &rot[1][1]);
         let r = self.radius;
-        let mut plain = self.base(u, v, du, dv);
         let here = frame(r, &k.a, &k.b, &kc, &kd, &k.sp, &k.cp);
-        self.fill(&mut plain, here.clone(), needs.read);
         // Rotation about the axis by du_angle: (a, b) and (c, d) turn, sp and cp stay.
         let au = k.a.clone() * cu.clone() + k.b.clone() * su.clone();
         let bu = k.b.clone() * cu.clone() - k.a.clone() * su.clone();
@@ -247,18 +255,72 @@ impl Sphere {
                 Deriv::new(x.z.clone(), y.z.clone(), z.z.clone()),
             )
         };
-        let ud = Deriv::new(u.clone(), u.add_f32(du), u.clone());
-        let vd = Deriv::new(v.clone(), v.clone(), v.add_f32(dv));
-        let mut g: Globals<Deriv<T>> = self.base(&ud, &vd, du, dv);
-        let [n0, u0, v0] = here;
-        let [n1, u1, v1] = at_u;
-        let [n2, u2, v2] = at_v;
-        self.fill(
-            &mut g,
-            [tri(&n0, &n1, &n2), tri(&u0, &u1, &u2), tri(&v0, &v1, &v2)],
-            needs.deriv,
-        );
-        (plain, g)
+        let deriv = [
+            tri(&here[0], &at_u[0], &at_v[0]),
+            tri(&here[1], &at_u[1], &at_v[1]),
+            tri(&here[2], &at_u[2], &at_v[2]),
+        ];
+        (here, deriv)
+    }
+
+    /// Every global from the frame `[N, dPdu, dPdv]`, as one value: `I` where
+    /// `needs` reads it, `L` and `Cl` where `lights` are given and `needs` reads
+    /// them ([`reads_lights`]), zero otherwise. One literal, instead of a
+    /// zeroed value filled in field by field: a `Globals<Deriv<Affine>>` is
+    /// 35 KB, and each whole write or move of it costs about as much as a
+    /// sparse product (LLVM still moves the finished value into the input once
+    /// or twice; BENCHMARKS.md, "The divided-difference input without copies").
+    #[inline(always)]
+    fn globals_from<T: Real>(
+        &self,
+        (u, v): (&T, &T),
+        (du, dv): (f32, f32),
+        [n, dpdu, dpdv]: [Vec3<T>; 3],
+        needs: GlobalSet,
+        lights: Option<&Lights>,
+    ) -> Globals<T> {
+        let p = if self.radius == 1.0 {
+            n.clone()
+        } else {
+            n.mul_f32(self.radius)
+        };
+        let e = Vec3::cst(self.eye[0], self.eye[1], self.eye[2]);
+        let i = if needs.contains(GlobalSet::I) {
+            p.clone() - e.clone()
+        } else {
+            Vec3::zero()
+        };
+        let light = lights
+            .filter(|_| reads_lights(needs))
+            .and_then(Lights::first_direct);
+        let l = light
+            .and_then(|l| l.direction_from(&p))
+            .unwrap_or_else(Vec3::zero);
+        let cl = match light {
+            Some(l) => Color::new(T::cst(l.color.r), T::cst(l.color.g), T::cst(l.color.b)),
+            None => Color::cst(0.0, 0.0, 0.0),
+        };
+        Globals {
+            ng: n.clone(),
+            n,
+            p,
+            i,
+            e,
+            s: u.clone(),
+            t: v.clone(),
+            u: u.clone(),
+            v: v.clone(),
+            du: T::cst(du),
+            dv: T::cst(dv),
+            dpdu,
+            dpdv,
+            cs: Color::cst(self.color[0], self.color[1], self.color[2]),
+            os: Color::cst(self.opacity[0], self.opacity[1], self.opacity[2]),
+            l,
+            cl,
+            // N = (cos phi sin theta, sin phi, cos phi cos theta): unit.
+            unit_normal: true,
+        }
     }
 
     /// [`Surface::globals`] written into `g` (fresh from [`Globals::zero`]), with
@@ -346,8 +408,8 @@ impl Sphere {
         trig: impl FnOnce() -> Trig<S>,
         f: impl FnOnce(&ShadeInput<'a, S>) -> R,
     ) -> R {
-        if S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty() {
-            return f(&self.input(needs, u.clone(), v.clone(), du, dv, lights));
+        if rotated_derivs::<S>(needs) {
+            return f(&self.rotated_input(needs, (u, v), (du, dv), lights));
         }
         let mut input = ShadeInput {
             globals: Globals::zero(),
@@ -360,6 +422,53 @@ impl Sphere {
         complete_input(needs, self, &mut input, u, v, du, dv, lights);
         f(&input)
     }
+
+    /// The input of a shader whose derivatives are divided differences over a
+    /// range type ([`rotated_derivs`]): the shifted points by rotation
+    /// ([`Sphere::with_derivs`]), the lights' globals where read, as one value
+    /// built where it stays.
+    #[inline(always)]
+    fn rotated_input<'a, S: Real>(
+        &self,
+        needs: Needs,
+        (u, v): (&S, &S),
+        (du, dv): (f32, f32),
+        lights: &'a Lights,
+    ) -> ShadeInput<'a, S> {
+        use std::f32::consts::PI;
+        // The angle steps exactly as the surface computes them: du * f32(2 PI)
+        // and dv * f32(PI), products of two f32s, exact in f64.
+        let rot = [
+            cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
+            cos_sin::<S>(dv as f64 * PI as f64),
+        ];
+        let (plain, deriv) = self.rotated_frames(u, v, &rot);
+        let (ud, vd) = shifted_parameters(u, v, du, dv);
+        ShadeInput {
+            globals: self.globals_from((u, v), (du, dv), plain, needs.read, Some(lights)),
+            deriv: Some(self.globals_from((&ud, &vd), (du, dv), deriv, needs.deriv, Some(lights))),
+            grad: None,
+            lights,
+            spaces: spaces_of(needs, self),
+        }
+    }
+}
+
+/// `u` and `v` as divided-difference triples: `(u, u + du, u)` and `(v, v, v + dv)`.
+#[inline(always)]
+fn shifted_parameters<T: Real>(u: &T, v: &T, du: f32, dv: f32) -> (Deriv<T>, Deriv<T>) {
+    (
+        Deriv::new(u.clone(), u.add_f32(du), u.clone()),
+        Deriv::new(v.clone(), v.clone(), v.add_f32(dv)),
+    )
+}
+
+/// Whether a shader with `needs` on the carrier `S` takes its divided
+/// differences' shifted points by rotation ([`Sphere::with_derivs`]): range
+/// types with `Deriv` globals; points and `Grad` go through [`shade_input`].
+#[inline(always)]
+fn rotated_derivs<S: Real>(needs: Needs) -> bool {
+    S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty()
 }
 
 impl Surface for Sphere {
@@ -391,34 +500,10 @@ impl Surface for Sphere {
         dv: f32,
         lights: &'a Lights,
     ) -> ShadeInput<'a, S> {
-        use std::f32::consts::PI;
-        if !(S::RANGE && needs.kind == DerivKind::Deriv && !needs.deriv.is_empty()) {
+        if !rotated_derivs::<S>(needs) {
             return shade_input(needs, self, u, v, du, dv, lights);
         }
-        // The angle steps exactly as the surface computes them: du * f32(2 PI)
-        // and dv * f32(PI), products of two f32s, exact in f64.
-        let rot = [
-            cos_sin::<S>(du as f64 * (2.0 * PI) as f64),
-            cos_sin::<S>(dv as f64 * PI as f64),
-        ];
-        let (mut globals, mut deriv) = self.with_derivs(&u, &v, du, dv, needs, &rot);
-        if reads_lights(needs.read) {
-            add_lights(&mut globals, lights);
-        }
-        if reads_lights(needs.deriv) {
-            add_lights(&mut deriv, lights);
-        }
-        ShadeInput {
-            globals,
-            deriv: Some(deriv),
-            grad: None,
-            lights,
-            spaces: if needs.spaces {
-                self.spaces()
-            } else {
-                SharedSpaces::Identity
-            },
-        }
+        self.rotated_input(needs, (&u, &v), (du, dv), lights)
     }
 }
 
