@@ -90,7 +90,10 @@ fn the_cascade_keeps_the_tighter_stage_and_counts_its_later_stages() {
             changed <= second + interval && second <= missed && interval <= missed,
             "{name}: {changed} {second} {interval} {missed}"
         );
-        assert_eq!(cas.stats.evaluations, 40 * 40 + second + interval, "{name}");
+        // Besides, the pilot (`src/bake/pilot.rs`): one cell in 64 on at most
+        // its three stages.
+        let pilot = cas.stats.evaluations - (40 * 40 + second + interval);
+        assert!(pilot <= 3 * 40 * 40 / 32, "{name}: {pilot}");
         // The interval stage narrows some cells beyond the affine result.
         if name == "bluemarble" {
             assert!(by_interval > 0, "{name}");

@@ -79,7 +79,8 @@ fn bake_writes_five_whole_files() {
         assert!((0.0..=1.0).contains(&x), "{k} {x}");
     }
     // The cascade: one raa evaluation per texel, and intervals and the sparse
-    // affine form again on the texels that raa left at least 0.01 wide.
+    // affine form again on the texels that raa left at least 0.01 wide (a bake
+    // this small takes no pilot: src/bake/pilot.rs).
     let second = json["fallback_evaluations"].as_u64().unwrap();
     let interval = json["interval_evaluations"].as_u64().unwrap();
     assert!(second <= 256 && interval <= 256);

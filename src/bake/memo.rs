@@ -29,6 +29,7 @@ pub(crate) struct Key {
     seed: u64,
     cascade_threshold: u64,
     cascade_sparse_only: bool,
+    sparse_remainder: u64,
 }
 
 impl Key {
@@ -40,6 +41,7 @@ impl Key {
             seed: ctx.seed,
             cascade_threshold: ctx.cascade_threshold.to_bits(),
             cascade_sparse_only: ctx.cascade_sparse_only,
+            sparse_remainder: ctx.pilot.remainder.to_bits(),
         }
     }
 }

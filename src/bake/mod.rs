@@ -38,6 +38,7 @@ pub mod floor;
 mod hier;
 mod memo;
 pub mod mips;
+mod pilot;
 mod refine;
 pub mod rng;
 mod run;
@@ -445,6 +446,10 @@ pub(crate) struct Ctx<'a> {
     /// The cells' staged results already made by a bake of the same cells
     /// ([`memo`]): looked up, and filled, by [`Ctx::cell_counted`].
     pub memo: Option<&'a memo::CellMemo>,
+    /// The pilot sample of the cells ([`pilot`]): the fraction of a `raa`
+    /// error term the cascade's gate supposes its sparse stage leaves on a
+    /// whole cell (0, the whole term removable, where none was measured).
+    pub pilot: pilot::Pilot,
 }
 
 /// The parameter value of grid line `k` of `m`: `k / m`, the same f64 everywhere
@@ -460,7 +465,7 @@ impl<'a> Ctx<'a> {
         shader: &'a dyn DynShader,
         options: &BakeOptions,
     ) -> Ctx<'a> {
-        Ctx {
+        let mut ctx = Ctx {
             scene,
             shader,
             m: options.size * options.rate,
@@ -476,7 +481,12 @@ impl<'a> Ctx<'a> {
             refine_limit: options.threshold.unwrap_or(CASCADE_THRESHOLD),
             angles: Mutex::new(AngleMemo::new()),
             memo: None,
+            pilot: pilot::Pilot::default(),
+        };
+        if ctx.method == Method::Cascade && !ctx.cascade_sparse_only {
+            ctx.pilot = pilot::measure(&ctx);
         }
+        ctx
     }
 
     /// The same context taking and keeping its cells in `memo` (which fits it).
@@ -642,15 +652,18 @@ impl Ctx<'_> {
                 self.with_interval(self.affine_region(a, b), sparse, a, b)
             }
             Method::Cascade => {
-                let (ci, su, sv) = self.raa_at(a, b);
-                let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
-                let (fast, mut evals) = if (0..3).any(|c| interval_may_help(&ci[c], &fast, c)) {
-                    self.with_interval(fast, Evals::cell(self.method, false), a, b)
+                let (ci, fast, mut evals) = self.first_stages(a, b);
+                // Whole cells (those with a gate) take the pilot's estimate of
+                // what the sparse stage leaves of the error term; parts of a
+                // cell and hierarchical blocks suppose it could remove it all.
+                let left = if gate.is_some() {
+                    self.pilot.remainder
                 } else {
-                    (fast, Evals::cell(self.method, false))
+                    0.0
                 };
-                let mut worth = [thr, 5.0 * thr]
-                    .map(|limit| [0, 1, 2].map(|c| second_stage_may_pass(&ci[c], &fast, c, limit)));
+                let mut worth = [thr, 5.0 * thr].map(|limit| {
+                    [0, 1, 2].map(|c| second_stage_may_pass(&ci[c], &fast, c, limit, left))
+                });
                 // An unbounded channel always gets the sparse stage (a bound at
                 // all is worth it); a bounded one only where it may pass.
                 if let Some(g) = gate {
@@ -679,6 +692,43 @@ impl Ctx<'_> {
             ),
             Method::Point | Method::MonteCarlo(_) => unreachable!("not a guaranteed method"),
         }
+    }
+
+    /// The cascade's `raa` stage on the region `a x b`, and its interval stage
+    /// where that may help: the `raa` colour, the texel and the evaluations.
+    fn first_stages(&self, a: [f64; 2], b: [f64; 2]) -> ([Raa; 3], Texel, Evals) {
+        let (ci, su, sv) = self.raa_at(a, b);
+        let fast = raa_texel([&ci[0], &ci[1], &ci[2]], &su, &sv, a, b);
+        let (fast, evals) = if (0..3).any(|c| interval_may_help(&ci[c], &fast, c)) {
+            self.with_interval(fast, Evals::cell(self.method, false), a, b)
+        } else {
+            (fast, Evals::cell(self.method, false))
+        };
+        (ci, fast, evals)
+    }
+
+    /// For the [`pilot`]: the cascade's first stages on the region `a x b` and,
+    /// where the gate that supposes the whole error term removable sends a
+    /// channel on, the sparse stage (intersected with the first): the first
+    /// stages' texel, the `raa` error terms and the tighter texel.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn both_stages(
+        &self,
+        a: [f64; 2],
+        b: [f64; 2],
+    ) -> (Option<(Texel, [f64; 3], Texel)>, Evals) {
+        let (ci, fast, mut evals) = self.first_stages(a, b);
+        let thr = self.cascade_threshold;
+        let worth = [thr, 5.0 * thr]
+            .into_iter()
+            .any(|limit| (0..3).any(|c| second_stage_may_pass(&ci[c], &fast, c, limit, 0.0)));
+        if !worth {
+            return (None, evals);
+        }
+        evals.total += 1;
+        evals.fallback += 1;
+        let tight = Texel::tighter(&fast, &self.affine_region(a, b));
+        (Some((fast, ci.map(|x| x.err()), tight)), evals)
     }
 
     /// Cell `(i, j)` on the flat method, with the evaluations it took (and, when
@@ -745,15 +795,17 @@ impl Ctx<'_> {
 /// already at the limit cannot get under it. Measured at 128^2 on bump,
 /// bluemarble, wood and eroded: `within_1` and `within_5` as with the second
 /// stage on every failing cell, at 10 to 60 % of its second-stage evaluations.
-/// A margin of 10 % covers the difference of the coefficients.
-fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, limit: f64) -> bool {
+/// A margin of 10 % covers the difference of the coefficients. Where the sparse
+/// form is known to leave at least the fraction `left` of the error term (the
+/// [`pilot`]'s measure), the width it could reach is `width - 2 err (1 - left)`.
+fn second_stage_may_pass(x: &Raa, fast: &Texel, c: usize, limit: f64, left: f64) -> bool {
     let w = fast.hi[c] - fast.lo[c];
     if x.is_entire() || !w.is_finite() {
         // Unbounded here says nothing of the sparse form: try it.
         return true;
     }
-    let along_inputs = w - 2.0 * x.err();
-    (w >= limit || w.is_nan()) && (0.9 * along_inputs < limit || along_inputs.is_nan())
+    let reachable = w - 2.0 * x.err() * (1.0 - left);
+    (w >= limit || w.is_nan()) && (0.9 * reachable < limit || reachable.is_nan())
 }
 
 /// Whether the interval stage may narrow channel `c` of a `raa` texel: only
@@ -909,7 +961,8 @@ fn bake_here(scene: &Scene, shader: &dyn DynShader, options: &BakeOptions) -> Ba
 fn bake_in(ctx: Ctx<'_>, options: &BakeOptions) -> Bake {
     let shader = ctx.shader;
     let tiles = tiles(ctx.m);
-    let run = run::run_tiles(&ctx, options, &tiles);
+    let mut run = run::run_tiles(&ctx, options, &tiles);
+    run.add_pilot(&ctx.pilot);
     let finest_check = (run.checked, run.inside);
     let mut b = run::assemble(shader.name(), options, &tiles, run);
     if options.mips {

@@ -37,6 +37,14 @@ pub(crate) struct TileRun {
 }
 
 impl TileRun {
+    /// The cascade's pilot ([`super::pilot`]) counted in: its evaluations, in
+    /// the total only (the stages' own counts are the cells'), and its wall
+    /// time, which the bake spent before its tiles.
+    pub(crate) fn add_pilot(&mut self, pilot: &super::pilot::Pilot) {
+        self.evals.total += pilot.evals.total;
+        self.seconds += pilot.seconds;
+    }
+
     /// `next`, the run of the tiles after this run's, appended: the cells after
     /// these, the counts and the times added (the work of both), the threads the
     /// larger.

@@ -235,7 +235,12 @@ pub fn bake_shard(
     in_pool(options.threads, || {
         let ctx = Ctx::new(scene, shader, options);
         let all = tiles(ctx.m);
-        let run = run_tiles(&ctx, options, &all[spec.tiles(all.len())]);
+        let mut run = run_tiles(&ctx, options, &all[spec.tiles(all.len())]);
+        // Every shard measures the same pilot; the first counts it, so that the
+        // merged statistics are the whole bake's.
+        if spec.index == 0 {
+            run.add_pilot(&ctx.pilot);
+        }
         Shard::from_run(fingerprint, spec, run)
     })
 }

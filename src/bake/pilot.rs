@@ -1,0 +1,184 @@
+//! How much of the `raa` error term the cascade's sparse stage leaves, measured
+//! on a pilot sample of the bake's cells before the bake runs.
+//!
+//! The cascade sends a channel that the `raa` stage leaves at or above a limit
+//! to the sparse stage where the form's part along the inputs, `w - 2 err`,
+//! would pass (`second_stage_may_pass`): it supposes the sparse form could
+//! remove the whole error term `err`. How much of it the sparse form really
+//! removes depends on the shader. Measured at 128^2 on every cell that took the
+//! sparse stage, as the fraction it left,
+//!
+//! ```text
+//! rho = (w_sparse / 0.9 - (w - 2 err)) / (2 err)
+//! ```
+//!
+//! (the `0.9` is the gate's margin for the coefficients along the inputs; a
+//! gate assuming `rho` sends the channel exactly where `w_sparse` passes),
+//! the least `rho` of any channel was 0.47 on granite (10065 sparse evaluations
+//! for 366 channels brought under a limit), 1.00 on screen and 1.06 on brick,
+//! but 0 on checker and 0.03 to 0.06 on blue marble and wood, whose error
+//! terms the sparse form removes nearly whole on some cells.
+//!
+//! So the cascade evaluates a fixed pseudo-random sample of the cells (one in
+//! [`SHARE`]) on both stages first, and where the least `rho` of the sample is
+//! at least [`LEAST_TRUSTED`], its gate then supposes that the sparse stage
+//! leaves at least that least `rho` less [`MARGIN`] of the error term. The
+//! sample is the same for every thread count and shard, so the bake stays
+//! deterministic. Only the cost is steered: a channel
+//! whose sparse stage is skipped keeps the `raa` and interval stages' sound
+//! enclosure, and only a cell that would have left less of its error than any
+//! pilot cell can lose a limit it would have passed.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::rng::SplitMix;
+use super::{edge, Ctx, Evals, Texel};
+
+/// One cell in `SHARE` is a pilot cell, picked by a hash of its position (a
+/// regular lattice would alias with a periodic pattern: on `checker` one fell
+/// inside the checks only, where the sparse stage gains least).
+const SHARE: u64 = 64;
+
+/// The hash's seed: the same pilot for every bake of the same cells.
+const PILOT_SEED: u64 = 0x9110_7ce1;
+
+/// The fewest pilot cells worth evaluating: a smaller bake (under about 32^2
+/// cells) takes no pilot, and the gate supposes the whole error term removable.
+const MIN_CELLS: usize = 16;
+
+/// The fewest pilot channels the estimate is made from; with fewer, the gate
+/// keeps supposing the sparse form removes the whole error term (`0`).
+const MIN_SAMPLES: usize = 16;
+
+/// Below this least `rho` of the pilot the gate takes none: the sparse form
+/// removes nearly all of the error on some cells, and cells outside the
+/// pilot may have it removed whole (blue marble and wood, least `rho` 0.03
+/// and 0.06 over all their cells at 128^2).
+const LEAST_TRUSTED: f64 = 0.3;
+
+/// Taken off the pilot's least `rho`: cells outside the pilot may go lower.
+const MARGIN: f64 = 0.1;
+
+/// What the pilot measured, and what it cost.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Pilot {
+    /// The fraction of a channel's error term the gate supposes the sparse
+    /// stage leaves at least (`0` where the pilot has too few channels that
+    /// took the sparse stage, or found one left with less than
+    /// [`LEAST_TRUSTED`]).
+    pub remainder: f64,
+    /// The pilot cells' evaluations (counted in the bake's statistics).
+    pub evals: Evals,
+    /// Their wall time, seconds (counted in the bake's).
+    pub seconds: f64,
+}
+
+/// The pilot of `ctx`'s cells.
+pub(crate) fn measure(ctx: &Ctx<'_>) -> Pilot {
+    let start = Instant::now();
+    let m = ctx.m;
+    let cells: Vec<(u32, u32)> = (0..m)
+        .flat_map(|j| (0..m).map(move |i| (i, j)))
+        .filter(|&(i, j)| {
+            let index = (j as u64) << 32 | i as u64;
+            SplitMix::new(PILOT_SEED, index, 0).next_u64() % SHARE == 0
+        })
+        .collect();
+    if cells.len() < MIN_CELLS {
+        return Pilot::default();
+    }
+    let measured: Vec<(Vec<f64>, Evals)> = cells
+        .par_iter()
+        .map_init(
+            || ctx.for_worker(),
+            |ctx, &(i, j)| {
+                let a = [edge(i, ctx.m), edge(i + 1, ctx.m)];
+                let b = [edge(j, ctx.m), edge(j + 1, ctx.m)];
+                let (stages, evals) = ctx.both_stages(a, b);
+                let rhos = stages
+                    .map(|(fast, errs, sparse)| remainders(ctx, &fast, errs, &sparse))
+                    .unwrap_or_default();
+                (rhos, evals)
+            },
+        )
+        .collect();
+    let mut evals = Evals::default();
+    let mut rhos = Vec::new();
+    for (r, e) in measured {
+        rhos.extend(r);
+        evals.add(e);
+    }
+    let least = rhos.iter().copied().fold(f64::INFINITY, f64::min);
+    let remainder = if rhos.len() < MIN_SAMPLES || least < LEAST_TRUSTED {
+        0.0
+    } else {
+        least - MARGIN
+    };
+    Pilot {
+        remainder,
+        evals,
+        seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// Each bounded channel's `rho` of a cell that missed the smaller limit on the
+/// first stages (`fast`, with the `raa` error terms `errs`) and took the sparse
+/// stage (`sparse`, intersected with `fast`).
+fn remainders(ctx: &Ctx<'_>, fast: &Texel, errs: [f64; 3], sparse: &Texel) -> Vec<f64> {
+    (0..3)
+        .filter_map(|c| {
+            let (w, err) = (fast.hi[c] - fast.lo[c], errs[c]);
+            let ws = sparse.hi[c] - sparse.lo[c];
+            let bounded = w.is_finite() && ws.is_finite() && err > 0.0;
+            (bounded && w >= ctx.cascade_threshold)
+                .then(|| (ws / 0.9 - (w - 2.0 * err)) / (2.0 * err))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bake::{BakeOptions, Method};
+    use crate::Scene;
+
+    /// The pilot's remainder for `name` baked at `size`^2 on the cascade.
+    fn remainder(name: &str, size: u32) -> f64 {
+        let scene = Scene::default();
+        let shader = (shaders_stdlib::shaders::find(name).expect(name).make)();
+        let options = BakeOptions {
+            size,
+            method: Method::Cascade,
+            ..BakeOptions::default()
+        };
+        Ctx::new(&scene, shader.as_ref(), &options).pilot.remainder
+    }
+
+    #[test]
+    fn the_gate_takes_a_remainder_only_where_the_sparse_stage_leaves_much_error() {
+        // Granite's sparse stage leaves about half its error term or more on
+        // every cell: the gate takes that.
+        let granite = remainder("granite", 96);
+        assert!(
+            (LEAST_TRUSTED - MARGIN..1.0).contains(&granite),
+            "{granite}"
+        );
+        // Checker's removes the whole term at the checks' edges (a pilot on a
+        // regular lattice missed them), blue marble's nearly all on some cells:
+        // there the gate supposes it could remove it all, as without a pilot.
+        assert_eq!(remainder("checker", 96), 0.0);
+        assert_eq!(remainder("bluemarble", 96), 0.0);
+        // Shaders whose derivatives are divided differences take no pilot.
+        assert_eq!(remainder("bump", 96), 0.0);
+    }
+
+    #[test]
+    fn the_pilot_is_the_same_on_every_call() {
+        assert_eq!(
+            remainder("granite", 64).to_bits(),
+            remainder("granite", 64).to_bits()
+        );
+    }
+}
