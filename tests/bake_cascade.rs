@@ -179,3 +179,28 @@ fn a_smooth_shader_saves_most_evaluations_with_the_restricted_test() {
         assert!(h.max_error() < 0.05 || h == f, "{h:?} {f:?}");
     }
 }
+
+#[test]
+fn the_pilot_leaves_the_cascade_the_same_on_one_and_two_threads() {
+    // Granite and screen take a pilot at 48^2 (src/bake/pilot.rs).
+    for name in ["granite", "screen"] {
+        let mut o = BakeOptions {
+            threads: Some(1),
+            ..opts(48, Method::Cascade)
+        };
+        let one = run(name, &o);
+        o.threads = Some(2);
+        let two = run(name, &o);
+        for (a, b) in one.cells.iter().zip(&two.cells) {
+            for c in 0..3 {
+                let (x, y) = ((a.lo[c], a.hi[c], a.mean[c]), (b.lo[c], b.hi[c], b.mean[c]));
+                assert_eq!(x, y, "{name}");
+            }
+        }
+        assert_eq!(one.stats.evaluations, two.stats.evaluations, "{name}");
+        assert_eq!(
+            one.stats.fallback_evaluations, two.stats.fallback_evaluations,
+            "{name}"
+        );
+    }
+}

@@ -143,6 +143,13 @@ fn three_shards_merge_to_the_whole_flat_bake() {
 }
 
 #[test]
+fn three_shards_merge_to_the_whole_cascade_bake_with_its_pilot() {
+    // Granite's cascade takes a pilot (src/bake/pilot.rs): every shard measures
+    // the same one, and the first counts its evaluations.
+    whole_and_sharded("pilot", "granite", &["--size", "48"]);
+}
+
+#[test]
 fn three_shards_merge_to_the_whole_hierarchical_bake() {
     whole_and_sharded("hier", "wood", &["--size", "48", "--threshold", "0.01"]);
 }
