@@ -459,13 +459,21 @@ pub(crate) fn edge(k: u32, m: u32) -> f64 {
 }
 
 impl<'a> Ctx<'a> {
-    /// The context of a bake of `shader` in `scene` with `options`.
+    /// The context of a bake of `shader` in `scene` with `options`, with its
+    /// cascade's pilot measured.
     pub(crate) fn new(
         scene: &'a Scene,
         shader: &'a dyn DynShader,
         options: &BakeOptions,
     ) -> Ctx<'a> {
-        let mut ctx = Ctx {
+        let mut ctx = Ctx::unpiloted(scene, shader, options);
+        ctx.measure_pilot();
+        ctx
+    }
+
+    /// [`Ctx::new`] before its pilot.
+    fn unpiloted(scene: &'a Scene, shader: &'a dyn DynShader, options: &BakeOptions) -> Ctx<'a> {
+        Ctx {
             scene,
             shader,
             m: options.size * options.rate,
@@ -482,11 +490,17 @@ impl<'a> Ctx<'a> {
             angles: Mutex::new(AngleMemo::new()),
             memo: None,
             pilot: pilot::Pilot::default(),
-        };
-        if ctx.method == Method::Cascade && !ctx.cascade_sparse_only {
-            ctx.pilot = pilot::measure(&ctx);
         }
-        ctx
+    }
+
+    /// The cascade's pilot of these cells ([`pilot`]); none for other methods
+    /// and for divided-difference shaders (no `raa` stage).
+    fn measure_pilot(&mut self) {
+        self.pilot = if self.method == Method::Cascade && !self.cascade_sparse_only {
+            pilot::measure(self)
+        } else {
+            pilot::Pilot::default()
+        };
     }
 
     /// The same context taking and keeping its cells in `memo` (which fits it).
@@ -935,9 +949,24 @@ pub fn bake_sharing(
     }
     in_pool(first.threads, || {
         let first_ctx = Ctx::new(scene, shader, first);
-        let contexts: Vec<Ctx<'_>> = then.iter().map(|o| Ctx::new(scene, shader, o)).collect();
-        // Which later bakes stage their cells as the first does.
         let key = memo::Key::of(&first_ctx);
+        // A later bake of the same cells has the same pilot: it takes the
+        // first's (counted in its evaluations, not in its time).
+        let contexts: Vec<Ctx<'_>> = then
+            .iter()
+            .map(|o| {
+                let mut ctx = Ctx::unpiloted(scene, shader, o);
+                ctx.pilot = pilot::Pilot {
+                    seconds: 0.0,
+                    ..first_ctx.pilot
+                };
+                if memo::Key::of(&ctx) != key {
+                    ctx.measure_pilot();
+                }
+                ctx
+            })
+            .collect();
+        // Which later bakes stage their cells as the first does.
         let shares: Vec<bool> = contexts.iter().map(|c| memo::Key::of(c) == key).collect();
         let memo = shares
             .contains(&true)
