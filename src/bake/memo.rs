@@ -30,6 +30,7 @@ pub(crate) struct Key {
     cascade_threshold: u64,
     cascade_sparse_only: bool,
     sparse_remainder: u64,
+    skip_interval: bool,
 }
 
 impl Key {
@@ -42,6 +43,7 @@ impl Key {
             cascade_threshold: ctx.cascade_threshold.to_bits(),
             cascade_sparse_only: ctx.cascade_sparse_only,
             sparse_remainder: ctx.pilot.remainder.to_bits(),
+            skip_interval: ctx.pilot.skip_interval,
         }
     }
 }

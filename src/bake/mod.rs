@@ -493,10 +493,9 @@ impl<'a> Ctx<'a> {
         }
     }
 
-    /// The cascade's pilot of these cells ([`pilot`]); none for other methods
-    /// and for divided-difference shaders (no `raa` stage).
+    /// The cascade's pilot of these cells ([`pilot`]); none for other methods.
     fn measure_pilot(&mut self) {
-        self.pilot = if self.method == Method::Cascade && !self.cascade_sparse_only {
+        self.pilot = if self.method == Method::Cascade {
             pilot::measure(self)
         } else {
             pilot::Pilot::default()
@@ -663,6 +662,11 @@ impl Ctx<'_> {
                     fallback: 1,
                     ..Evals::default()
                 };
+                // Whole cells skip the interval stage where the pilot found it
+                // brings none under a limit.
+                if gate.is_some() && self.pilot.skip_interval {
+                    return (self.affine_region(a, b), sparse);
+                }
                 self.with_interval(self.affine_region(a, b), sparse, a, b)
             }
             Method::Cascade => {
@@ -743,6 +747,25 @@ impl Ctx<'_> {
         evals.fallback += 1;
         let tight = Texel::tighter(&fast, &self.affine_region(a, b));
         (Some((fast, ci.map(|x| x.err()), tight)), evals)
+    }
+
+    /// For the [`pilot`] of a divided-difference shader's cascade: the sparse
+    /// stage on the region `a x b` and, where it misses a limit, the interval
+    /// stage too (intersected with it), with the evaluations.
+    pub(crate) fn sparse_then_interval(
+        &self,
+        a: [f64; 2],
+        b: [f64; 2],
+    ) -> (Texel, Option<Texel>, Evals) {
+        let sparse = Evals {
+            total: 1,
+            fallback: 1,
+            ..Evals::default()
+        };
+        let t = self.affine_region(a, b);
+        let (tight, evals) = self.with_interval(t, sparse, a, b);
+        let ran = evals.interval > 0;
+        (t, ran.then_some(tight), evals)
     }
 
     /// Cell `(i, j)` on the flat method, with the evaluations it took (and, when

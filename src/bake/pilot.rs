@@ -1,5 +1,9 @@
-//! How much of the `raa` error term the cascade's sparse stage leaves, measured
-//! on a pilot sample of the bake's cells before the bake runs.
+//! What the cascade's later stages gain on this shader, measured on a pilot
+//! sample of the bake's cells before the bake runs: how much of the `raa` error
+//! term its sparse stage leaves, and, for the shaders that go to the sparse
+//! form directly, whether its interval stage brings any channel under a limit.
+//!
+//! # The sparse stage's remainder
 //!
 //! The cascade sends a channel that the `raa` stage leaves at or above a limit
 //! to the sparse stage where the form's part along the inputs, `w - 2 err`,
@@ -28,6 +32,17 @@
 //! whose sparse stage is skipped keeps the `raa` and interval stages' sound
 //! enclosure, and only a cell that would have left less of its error than any
 //! pilot cell can lose a limit it would have passed.
+//!
+//! # The interval stage of divided-difference shaders
+//!
+//! Shaders whose derivatives are divided differences take the sparse form on
+//! every cell, then intervals where it misses a limit. On `bump` and `stripes`
+//! the intervals matter (at 128^2 without them `within_5` 0.574 -> 0.569 and
+//! 0.638 -> 0.602), on `eroded` they change no `within_*` figure (at 256^2 none
+//! of 63344 interval evaluations brought a channel under a limit, 0.92x the
+//! time without them). The pilot evaluates its cells on both stages, and where
+//! at least [`MIN_SAMPLES`] of them took the interval stage and none of those
+//! came under a limit by it, the bake skips the stage on whole cells.
 
 use std::time::Instant;
 
@@ -69,6 +84,9 @@ pub(crate) struct Pilot {
     /// took the sparse stage, or found one left with less than
     /// [`LEAST_TRUSTED`]).
     pub remainder: f64,
+    /// Whether a divided-difference shader's cascade skips its interval stage
+    /// on whole cells (no pilot cell came under a limit by it).
+    pub skip_interval: bool,
     /// The pilot cells' evaluations (counted in the bake's statistics).
     pub evals: Evals,
     /// Their wall time, seconds (counted in the bake's).
@@ -78,32 +96,59 @@ pub(crate) struct Pilot {
 /// The pilot of `ctx`'s cells.
 pub(crate) fn measure(ctx: &Ctx<'_>) -> Pilot {
     let start = Instant::now();
-    let m = ctx.m;
-    let cells: Vec<(u32, u32)> = (0..m)
+    let cells = pilot_cells(ctx.m);
+    if cells.len() < MIN_CELLS {
+        return Pilot::default();
+    }
+    let mut pilot = if ctx.cascade_sparse_only {
+        measure_interval(ctx, &cells)
+    } else {
+        measure_remainder(ctx, &cells)
+    };
+    pilot.seconds = start.elapsed().as_secs_f64();
+    pilot
+}
+
+/// The pilot cells of a bake of `m x m` cells: one in [`SHARE`], by a hash of
+/// the position.
+fn pilot_cells(m: u32) -> Vec<(u32, u32)> {
+    (0..m)
         .flat_map(|j| (0..m).map(move |i| (i, j)))
         .filter(|&(i, j)| {
             let index = (j as u64) << 32 | i as u64;
             SplitMix::new(PILOT_SEED, index, 0).next_u64() % SHARE == 0
         })
-        .collect();
-    if cells.len() < MIN_CELLS {
-        return Pilot::default();
-    }
-    let measured: Vec<(Vec<f64>, Evals)> = cells
+        .collect()
+}
+
+/// `f` of every pilot cell's region, in parallel, with a context per worker.
+fn over_cells<T: Send>(
+    ctx: &Ctx<'_>,
+    cells: &[(u32, u32)],
+    f: impl Fn(&Ctx<'_>, [f64; 2], [f64; 2]) -> T + Sync,
+) -> Vec<T> {
+    cells
         .par_iter()
         .map_init(
             || ctx.for_worker(),
             |ctx, &(i, j)| {
                 let a = [edge(i, ctx.m), edge(i + 1, ctx.m)];
                 let b = [edge(j, ctx.m), edge(j + 1, ctx.m)];
-                let (stages, evals) = ctx.both_stages(a, b);
-                let rhos = stages
-                    .map(|(fast, errs, sparse)| remainders(ctx, &fast, errs, &sparse))
-                    .unwrap_or_default();
-                (rhos, evals)
+                f(ctx, a, b)
             },
         )
-        .collect();
+        .collect()
+}
+
+/// The sparse stage's remainder from the `raa` cascade's pilot cells.
+fn measure_remainder(ctx: &Ctx<'_>, cells: &[(u32, u32)]) -> Pilot {
+    let measured = over_cells(ctx, cells, |ctx, a, b| {
+        let (stages, evals) = ctx.both_stages(a, b);
+        let rhos = stages
+            .map(|(fast, errs, sparse)| remainders(ctx, &fast, errs, &sparse))
+            .unwrap_or_default();
+        (rhos, evals)
+    });
     let mut evals = Evals::default();
     let mut rhos = Vec::new();
     for (r, e) in measured {
@@ -119,7 +164,31 @@ pub(crate) fn measure(ctx: &Ctx<'_>) -> Pilot {
     Pilot {
         remainder,
         evals,
-        seconds: start.elapsed().as_secs_f64(),
+        ..Pilot::default()
+    }
+}
+
+/// Whether the interval stage of a divided-difference shader's cascade
+/// brought a pilot cell under a limit.
+fn measure_interval(ctx: &Ctx<'_>, cells: &[(u32, u32)]) -> Pilot {
+    let measured = over_cells(ctx, cells, |ctx, a, b| ctx.sparse_then_interval(a, b));
+    let (mut evals, mut runs, mut passes) = (Evals::default(), 0, 0);
+    let limits = [ctx.cascade_threshold, 5.0 * ctx.cascade_threshold];
+    for (sparse, tight, e) in measured {
+        evals.add(e);
+        if let Some(tight) = tight {
+            runs += 1;
+            let passed = |t: &Texel, c: usize, l: f64| t.hi[c] - t.lo[c] < l;
+            passes += limits
+                .iter()
+                .any(|&l| (0..3).any(|c| !passed(&sparse, c, l) && passed(&tight, c, l)))
+                as usize;
+        }
+    }
+    Pilot {
+        skip_interval: runs >= MIN_SAMPLES && passes == 0,
+        evals,
+        ..Pilot::default()
     }
 }
 
@@ -170,8 +239,34 @@ mod tests {
         // there the gate supposes it could remove it all, as without a pilot.
         assert_eq!(remainder("checker", 96), 0.0);
         assert_eq!(remainder("bluemarble", 96), 0.0);
-        // Shaders whose derivatives are divided differences take no pilot.
+        // Shaders whose derivatives are divided differences have no `raa`
+        // stage to gate.
         assert_eq!(remainder("bump", 96), 0.0);
+    }
+
+    /// Whether the pilot of `name` at `size`^2 skips the interval stage.
+    fn skips_interval(name: &str, size: u32) -> bool {
+        let scene = Scene::default();
+        let shader = (shaders_stdlib::shaders::find(name).expect(name).make)();
+        let options = BakeOptions {
+            size,
+            method: Method::Cascade,
+            ..BakeOptions::default()
+        };
+        Ctx::new(&scene, shader.as_ref(), &options)
+            .pilot
+            .skip_interval
+    }
+
+    #[test]
+    fn divided_difference_shaders_skip_the_interval_stage_only_where_it_never_passes() {
+        // Eroded's interval stage brings nothing under a limit; bump's and
+        // stripes' bring many channels there.
+        assert!(skips_interval("eroded", 96));
+        assert!(!skips_interval("bump", 96));
+        assert!(!skips_interval("stripes", 96));
+        // The other shaders have a `raa` stage, whose interval stage stays.
+        assert!(!skips_interval("granite", 96));
     }
 
     #[test]
