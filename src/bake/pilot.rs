@@ -213,8 +213,8 @@ mod tests {
     use crate::bake::{BakeOptions, Method};
     use crate::Scene;
 
-    /// The pilot's remainder for `name` baked at `size`^2 on the cascade.
-    fn remainder(name: &str, size: u32) -> f64 {
+    /// The pilot of `name` baked at `size`^2 on the cascade.
+    fn pilot_of(name: &str, size: u32) -> Pilot {
         let scene = Scene::default();
         let shader = (shaders_stdlib::shaders::find(name).expect(name).make)();
         let options = BakeOptions {
@@ -222,7 +222,12 @@ mod tests {
             method: Method::Cascade,
             ..BakeOptions::default()
         };
-        Ctx::new(&scene, shader.as_ref(), &options).pilot.remainder
+        Ctx::new(&scene, shader.as_ref(), &options).pilot
+    }
+
+    /// The pilot's remainder for `name` at `size`^2.
+    fn remainder(name: &str, size: u32) -> f64 {
+        pilot_of(name, size).remainder
     }
 
     #[test]
@@ -246,16 +251,7 @@ mod tests {
 
     /// Whether the pilot of `name` at `size`^2 skips the interval stage.
     fn skips_interval(name: &str, size: u32) -> bool {
-        let scene = Scene::default();
-        let shader = (shaders_stdlib::shaders::find(name).expect(name).make)();
-        let options = BakeOptions {
-            size,
-            method: Method::Cascade,
-            ..BakeOptions::default()
-        };
-        Ctx::new(&scene, shader.as_ref(), &options)
-            .pilot
-            .skip_interval
+        pilot_of(name, size).skip_interval
     }
 
     #[test]
