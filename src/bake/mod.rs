@@ -657,17 +657,13 @@ impl Ctx<'_> {
         let thr = self.cascade_threshold;
         match self.method {
             Method::Cascade if self.cascade_sparse_only => {
-                let sparse = Evals {
-                    total: 1,
-                    fallback: 1,
-                    ..Evals::default()
-                };
                 // Whole cells skip the interval stage where the pilot found it
                 // brings none under a limit.
                 if gate.is_some() && self.pilot.skip_interval {
-                    return (self.affine_region(a, b), sparse);
+                    return (self.affine_region(a, b), Evals::sparse_cell());
                 }
-                self.with_interval(self.affine_region(a, b), sparse, a, b)
+                let (sparse, tight, evals) = self.sparse_then_interval(a, b);
+                (tight.unwrap_or(sparse), evals)
             }
             Method::Cascade => {
                 let (ci, fast, mut evals) = self.first_stages(a, b);
@@ -749,21 +745,17 @@ impl Ctx<'_> {
         (Some((fast, ci.map(|x| x.err()), tight)), evals)
     }
 
-    /// For the [`pilot`] of a divided-difference shader's cascade: the sparse
-    /// stage on the region `a x b` and, where it misses a limit, the interval
-    /// stage too (intersected with it), with the evaluations.
+    /// A divided-difference shader's cascade on the region `a x b`: the sparse
+    /// stage and, where it misses a limit, the interval stage too (intersected
+    /// with it; `None` where it did not run), with the evaluations. The
+    /// [`pilot`] compares the two.
     pub(crate) fn sparse_then_interval(
         &self,
         a: [f64; 2],
         b: [f64; 2],
     ) -> (Texel, Option<Texel>, Evals) {
-        let sparse = Evals {
-            total: 1,
-            fallback: 1,
-            ..Evals::default()
-        };
         let t = self.affine_region(a, b);
-        let (tight, evals) = self.with_interval(t, sparse, a, b);
+        let (tight, evals) = self.with_interval(t, Evals::sparse_cell(), a, b);
         let ran = evals.interval > 0;
         (t, ran.then_some(tight), evals)
     }
@@ -1053,6 +1045,16 @@ impl Evals {
         self.fallback += o.fallback;
         self.interval += o.interval;
         self.refine += o.refine;
+    }
+
+    /// One cell's evaluation on the sparse form alone (a divided-difference
+    /// shader's cascade).
+    pub(crate) fn sparse_cell() -> Evals {
+        Evals {
+            total: 1,
+            fallback: 1,
+            ..Evals::default()
+        }
     }
 
     /// One cell's evaluations on `method` (with its second stage, if it ran).
