@@ -84,6 +84,7 @@ pub mod raa;
 pub mod range;
 pub mod rig;
 pub mod split_taylor;
+mod symmetric;
 pub mod taylor;
 
 pub use perlin::Lattice;

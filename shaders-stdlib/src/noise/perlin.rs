@@ -43,6 +43,8 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
+use super::symmetric::{Symmetric, MAX_PAIRS, MAX_TRIPLES};
+
 /// Perlin's reference permutation of `0..256` (the 2002 improved-noise table).
 pub const PERM: [u8; 256] = [
     151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53, 194, 233, 7, 225, 140, 36, 103, 30, 69,
@@ -428,47 +430,70 @@ pub fn raw_grad_in_cell<T: Num, const D: usize>(w: &[[usize; 2]; D], t: &[T; D])
 ///               + [l = k] u' (db/dt_j - da/dt_j) + [j = l = k] u'' (b - a)
 /// ```
 ///
-/// The corner terms are linear (zero Hessian).
+/// The corner terms are linear (zero Hessian). The Hessian is symmetric, so
+/// each distinct entry `j <= l` is computed once ([`Symmetric`]).
 #[inline(always)]
 pub fn raw_hess_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D]) {
     let zero = T::k(0.0);
-    let n = 1usize << D;
+    let none = [zero; MAX_PAIRS];
     let (mut v, mut gr) = corner_terms(w, t);
-    let mut hs = [[[zero; D]; D]; 16];
-    let mut m = n;
+    // After the first level at most 8 cells remain (`D <= 4`).
+    let mut hs = [[zero; MAX_PAIRS]; 8];
+    let mut m = 1usize << D;
     for k in 0..D {
-        let u = t[k].fade();
-        let du = t[k].dfade();
-        let ddu = t[k].ddfade();
+        let (u, du, ddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade());
         m /= 2;
         for j in 0..m {
-            let (a, bb) = (v[2 * j], v[2 * j + 1]);
-            let (ga, gb) = (gr[2 * j], gr[2 * j + 1]);
-            let (ha, hb) = (hs[2 * j], hs[2 * j + 1]);
-            let mut gj = [zero; D];
-            let mut hj = [[zero; D]; D];
+            let (lo, hi) = (2 * j, 2 * j + 1);
+            let (a, bb) = (v[lo], v[hi]);
+            let (ga, gb) = (gr[lo], gr[hi]);
+            let (ha, hb) = if k == 0 {
+                (&none, &none)
+            } else {
+                (&hs[lo], &hs[hi])
+            };
+            let mut hj = [zero; MAX_PAIRS];
+            let mut e = 0;
             for l in 0..D {
-                gj[l] = T::lerp(u, ga[l], gb[l]);
-                for q in 0..D {
-                    hj[l][q] = T::lerp(u, ha[l][q], hb[l][q]);
+                for q in l..D {
+                    let mut x = T::lerp(u, ha[e], hb[e]);
+                    if l == k {
+                        x = x + du * (gb[q] - ga[q]);
+                    }
+                    if q == k {
+                        x = x + du * (gb[l] - ga[l]);
+                    }
+                    if l == k && q == k {
+                        x = x + ddu * (bb - a);
+                    }
+                    hj[e] = x;
+                    e += 1;
                 }
             }
+            let mut gj: [T; D] = core::array::from_fn(|l| T::lerp(u, ga[l], gb[l]));
             gj[k] = gj[k] + du * (bb - a);
-            for l in 0..D {
-                let dl = du * (gb[l] - ga[l]);
-                hj[k][l] = hj[k][l] + dl;
-                hj[l][k] = hj[l][k] + dl;
-            }
-            hj[k][k] = hj[k][k] + ddu * (bb - a);
             v[j] = T::lerp(u, a, bb);
             gr[j] = gj;
             hs[j] = hj;
         }
     }
-    (v[0], gr[0], hs[0])
+    (v[0], gr[0], unpack_pairs(&hs[0]))
+}
+
+/// The full Hessian from its distinct entries.
+#[inline(always)]
+fn unpack_pairs<T: Num, const D: usize>(h: &[T; MAX_PAIRS]) -> [[T; D]; D] {
+    let sym = &Symmetric::<D>::TABLE;
+    let mut full = [[h[0]; D]; D];
+    for l in 0..D {
+        for q in 0..D {
+            full[l][q] = h[sym.pair_at[l][q]];
+        }
+    }
+    full
 }
 
 /// The raw noise's third derivatives with respect to `t` (with the value,
@@ -480,17 +505,22 @@ pub fn raw_hess_in_cell<T: Num, const D: usize>(
 /// T_jlq = lerp(u, Ta, Tb)_jlq + u' (sum over the indices equal to k of D's Hessian in the other two)
 ///       + u'' (sum over the pairs equal to k of D's gradient in the third) + [j = l = q = k] u''' D
 /// ```
+///
+/// Each distinct entry `j <= l <= q` is computed once ([`Symmetric`]), its
+/// terms added in the order of the formula.
 #[allow(clippy::type_complexity)]
 pub fn raw_third_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D], [[[T; D]; D]; D]) {
+    let sym = &Symmetric::<D>::TABLE;
     let zero = T::k(0.0);
-    let n = 1usize << D;
+    let (no_h, no_t) = ([zero; MAX_PAIRS], [zero; MAX_TRIPLES]);
     let (mut v, mut gr) = corner_terms(w, t);
-    let mut hs = [[[zero; D]; D]; 16];
-    let mut th = [[[[zero; D]; D]; D]; 16];
-    let mut m = n;
+    // After the first level at most 8 cells remain (`D <= 4`).
+    let mut hs = [[zero; MAX_PAIRS]; 8];
+    let mut th = [[zero; MAX_TRIPLES]; 8];
+    let mut m = 1usize << D;
     for k in 0..D {
         let (u, du, ddu, dddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade(), t[k].dddfade());
         m /= 2;
@@ -498,21 +528,32 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
             let (lo, hi) = (2 * j, 2 * j + 1);
             let dv = v[hi] - v[lo];
             let dg: [T; D] = core::array::from_fn(|l| gr[hi][l] - gr[lo][l]);
-            let dh: [[T; D]; D] =
-                core::array::from_fn(|l| core::array::from_fn(|q| hs[hi][l][q] - hs[lo][l][q]));
-            let mut tj = [[[zero; D]; D]; D];
+            // The corner terms are linear: before the first level the Hessian
+            // and the third derivatives are 0.
+            let (ha, hb, ta, tb) = if k == 0 {
+                (&no_h, &no_h, &no_t, &no_t)
+            } else {
+                (&hs[lo], &hs[hi], &th[lo], &th[hi])
+            };
+            let mut dh = [zero; MAX_PAIRS];
+            for e in 0..sym.n_pairs {
+                dh[e] = hb[e] - ha[e];
+            }
+            let dh_at = |l: usize, q: usize| dh[sym.pair_at[l][q]];
+            let mut tj = [zero; MAX_TRIPLES];
+            let mut e = 0;
             for a in 0..D {
-                for b in 0..D {
-                    for c in 0..D {
-                        let mut x = T::lerp(u, th[lo][a][b][c], th[hi][a][b][c]);
+                for b in a..D {
+                    for c in b..D {
+                        let mut x = T::lerp(u, ta[e], tb[e]);
                         if a == k {
-                            x = x + du * dh[b][c];
+                            x = x + du * dh_at(b, c);
                         }
                         if b == k {
-                            x = x + du * dh[a][c];
+                            x = x + du * dh_at(a, c);
                         }
                         if c == k {
-                            x = x + du * dh[a][b];
+                            x = x + du * dh_at(a, b);
                         }
                         if a == k && b == k {
                             x = x + ddu * dg[c];
@@ -526,32 +567,46 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
                         if a == k && b == k && c == k {
                             x = x + dddu * dv;
                         }
-                        tj[a][b][c] = x;
+                        tj[e] = x;
+                        e += 1;
                     }
                 }
             }
-            let mut gj = [zero; D];
-            let mut hj = [[zero; D]; D];
+            let mut hj = [zero; MAX_PAIRS];
+            let mut e = 0;
             for l in 0..D {
-                gj[l] = T::lerp(u, gr[lo][l], gr[hi][l]);
-                for q in 0..D {
-                    hj[l][q] = T::lerp(u, hs[lo][l][q], hs[hi][l][q]);
+                for q in l..D {
+                    let mut x = T::lerp(u, ha[e], hb[e]);
+                    if l == k {
+                        x = x + du * dg[q];
+                    }
+                    if q == k {
+                        x = x + du * dg[l];
+                    }
+                    if l == k && q == k {
+                        x = x + ddu * dv;
+                    }
+                    hj[e] = x;
+                    e += 1;
                 }
             }
+            let mut gj: [T; D] = core::array::from_fn(|l| T::lerp(u, gr[lo][l], gr[hi][l]));
             gj[k] = gj[k] + du * dv;
-            for l in 0..D {
-                let dl = du * dg[l];
-                hj[k][l] = hj[k][l] + dl;
-                hj[l][k] = hj[l][k] + dl;
-            }
-            hj[k][k] = hj[k][k] + ddu * dv;
             v[j] = T::lerp(u, v[lo], v[hi]);
             gr[j] = gj;
             hs[j] = hj;
             th[j] = tj;
         }
     }
-    (v[0], gr[0], hs[0], th[0])
+    let mut third = [[[zero; D]; D]; D];
+    for a in 0..D {
+        for b in 0..D {
+            for c in 0..D {
+                third[a][b][c] = th[0][sym.triple_at[a][b][c]];
+            }
+        }
+    }
+    (v[0], gr[0], unpack_pairs(&hs[0]), third)
 }
 
 /// A point type the fast path runs on (`f32` or `f64`).
