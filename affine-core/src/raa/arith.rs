@@ -57,11 +57,16 @@ impl Acc {
     fn bound(&mut self, b: f64) {
         self.s += b;
     }
-    /// The product `m * e` of non-negative quantities (rounded here).
+    /// The product `m * e` of non-negative quantities (rounded here). A zero
+    /// factor (an exact operand's error term) makes it exactly 0: nothing is
+    /// added, so exact operations keep a point a point (`1 / 2` stays the
+    /// point `0.5`, not `0.5 +- 1e-323`).
     #[inline(always)]
     fn product(&mut self, m: f64, e: f64) {
-        self.s += m * e;
-        self.n += 1;
+        if m != 0.0 && e != 0.0 {
+            self.s += m * e;
+            self.n += 1;
+        }
     }
     /// The accumulated bound: exactly 0 when nothing inexact was added.
     #[inline(always)]

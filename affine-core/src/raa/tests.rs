@@ -21,6 +21,26 @@ fn inputs_are_exact_and_cancel() {
     assert!(Raa::from_range_u(f64::NEG_INFINITY, 0.0).is_entire());
 }
 
+/// Exact operations on points give points, with no error term: a shader's
+/// halving loop variable (`scale = scale / 2`) stays a point, so dividing by it
+/// stays a scaling instead of a product with a reciprocal's enclosure. It fails
+/// with a zero error term's product counted as a rounding (`0.5 +- 1e-323`).
+#[test]
+fn exact_operations_on_points_give_points() {
+    let mut scale = Raa::constant(1.0);
+    for k in 1..=20 {
+        scale = scale.div_ref(&Raa::constant(2.0));
+        assert!(scale.is_point(), "{scale:?}");
+        assert_eq!(scale.bounds().lo(), 0.5f64.powi(k));
+    }
+    for (a, b) in [(3.0, 0.25), (0.75, 4.0), (-6.0, 0.5)] {
+        let p = Raa::constant(a) * Raa::constant(b);
+        assert!(p.is_point() && p.bounds().lo() == a * b, "{p:?}");
+        let q = Raa::constant(a).div_ref(&Raa::constant(b));
+        assert!(q.is_point() && q.bounds().lo() == a / b, "{q:?}");
+    }
+}
+
 #[test]
 fn products_keep_the_correlation() {
     // x (4 - x) over [1, 3] is [3, 4].
