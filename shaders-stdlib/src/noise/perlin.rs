@@ -515,7 +515,6 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
 ) -> (T, [T; D], [[T; D]; D], [[[T; D]; D]; D]) {
     let sym = &Symmetric::<D>::TABLE;
     let zero = T::k(0.0);
-    let (no_h, no_t) = ([zero; MAX_PAIRS], [zero; MAX_TRIPLES]);
     let (mut v, mut gr) = corner_terms(w, t);
     // After the first level at most 8 cells remain (`D <= 4`).
     let mut hs = [[zero; MAX_PAIRS]; 8];
@@ -529,23 +528,33 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
             let dv = v[hi] - v[lo];
             let dg: [T; D] = core::array::from_fn(|l| gr[hi][l] - gr[lo][l]);
             // The corner terms are linear: before the first level the Hessian
-            // and the third derivatives are 0.
-            let (ha, hb, ta, tb) = if k == 0 {
-                (&no_h, &no_h, &no_t, &no_t)
-            } else {
-                (&hs[lo], &hs[hi], &th[lo], &th[hi])
+            // and the third derivatives are 0. Each entry `e` of cell `j` is
+            // written in place: it reads only entry `e` of cells `2j` and
+            // `2j + 1`, which no earlier entry or cell overwrote.
+            let first = k == 0;
+            let pair = |h: &[[T; MAX_PAIRS]; 8], e: usize| {
+                if first {
+                    (zero, zero)
+                } else {
+                    (h[lo][e], h[hi][e])
+                }
             };
             let mut dh = [zero; MAX_PAIRS];
-            for e in 0..sym.n_pairs {
-                dh[e] = hb[e] - ha[e];
+            for (e, d) in dh.iter_mut().enumerate().take(sym.n_pairs) {
+                let (a, b) = pair(&hs, e);
+                *d = b - a;
             }
             let dh_at = |l: usize, q: usize| dh[sym.pair_at[l][q]];
-            let mut tj = [zero; MAX_TRIPLES];
             let mut e = 0;
             for a in 0..D {
                 for b in a..D {
                     for c in b..D {
-                        let mut x = T::lerp(u, ta[e], tb[e]);
+                        let (ta, tb) = if first {
+                            (zero, zero)
+                        } else {
+                            (th[lo][e], th[hi][e])
+                        };
+                        let mut x = T::lerp(u, ta, tb);
                         if a == k {
                             x = x + du * dh_at(b, c);
                         }
@@ -567,16 +576,16 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
                         if a == k && b == k && c == k {
                             x = x + dddu * dv;
                         }
-                        tj[e] = x;
+                        th[j][e] = x;
                         e += 1;
                     }
                 }
             }
-            let mut hj = [zero; MAX_PAIRS];
             let mut e = 0;
             for l in 0..D {
                 for q in l..D {
-                    let mut x = T::lerp(u, ha[e], hb[e]);
+                    let (ha, hb) = pair(&hs, e);
+                    let mut x = T::lerp(u, ha, hb);
                     if l == k {
                         x = x + du * dg[q];
                     }
@@ -586,7 +595,7 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
                     if l == k && q == k {
                         x = x + ddu * dv;
                     }
-                    hj[e] = x;
+                    hs[j][e] = x;
                     e += 1;
                 }
             }
@@ -594,8 +603,6 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
             gj[k] = gj[k] + du * dv;
             v[j] = T::lerp(u, v[lo], v[hi]);
             gr[j] = gj;
-            hs[j] = hj;
-            th[j] = tj;
         }
     }
     let mut third = [[[zero; D]; D]; D];
