@@ -243,6 +243,12 @@ impl Form for Raa {
         if x.entire || c == 1.0 {
             return *x;
         }
+        if x.is_point() {
+            // A point's product as an interval: a point again where it is
+            // exact (`0.5 * 3`), where the form's `u |x0 c|` would not be.
+            let (lo, hi) = mul_lh(c, x.x0);
+            return Raa::from_bounds_in(lo, hi, x.dec, None);
+        }
         let exact = is_pow2(c);
         let mut acc = Acc::default();
         let x0 = prod(c, x.x0, exact, &mut acc);

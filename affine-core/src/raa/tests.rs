@@ -24,7 +24,8 @@ fn inputs_are_exact_and_cancel() {
 /// Exact operations on points give points, with no error term: a shader's
 /// halving loop variable (`scale = scale / 2`) stays a point, so dividing by it
 /// stays a scaling instead of a product with a reciprocal's enclosure. It fails
-/// with a zero error term's product counted as a rounding (`0.5 +- 1e-323`).
+/// with a zero error term's product counted as a rounding (`0.5 +- 1e-323`), or
+/// with a point's exact scaling given the rounding error `u |x0 c|`.
 #[test]
 fn exact_operations_on_points_give_points() {
     let mut scale = Raa::constant(1.0);
@@ -39,6 +40,9 @@ fn exact_operations_on_points_give_points() {
         let q = Raa::constant(a).div_ref(&Raa::constant(b));
         assert!(q.is_point() && q.bounds().lo() == a / b, "{q:?}");
     }
+    // A point scaled by a constant that is no power of two, exactly.
+    let s = Raa::constant(0.5).mul_f32(3.0);
+    assert!(s.is_point() && s.bounds().lo() == 1.5, "{s:?}");
 }
 
 #[test]
