@@ -437,50 +437,8 @@ pub fn raw_hess_in_cell<T: Num, const D: usize>(
     w: &[[usize; 2]; D],
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D]) {
-    let zero = T::k(0.0);
-    let none = [zero; MAX_PAIRS];
-    let (mut v, mut gr) = corner_terms(w, t);
-    // After the first level at most 8 cells remain (`D <= 4`).
-    let mut hs = [[zero; MAX_PAIRS]; 8];
-    let mut m = 1usize << D;
-    for k in 0..D {
-        let (u, du, ddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade());
-        m /= 2;
-        for j in 0..m {
-            let (lo, hi) = (2 * j, 2 * j + 1);
-            let (a, bb) = (v[lo], v[hi]);
-            let (ga, gb) = (gr[lo], gr[hi]);
-            let (ha, hb) = if k == 0 {
-                (&none, &none)
-            } else {
-                (&hs[lo], &hs[hi])
-            };
-            let mut hj = [zero; MAX_PAIRS];
-            let mut e = 0;
-            for l in 0..D {
-                for q in l..D {
-                    let mut x = T::lerp(u, ha[e], hb[e]);
-                    if l == k {
-                        x = x + du * (gb[q] - ga[q]);
-                    }
-                    if q == k {
-                        x = x + du * (gb[l] - ga[l]);
-                    }
-                    if l == k && q == k {
-                        x = x + ddu * (bb - a);
-                    }
-                    hj[e] = x;
-                    e += 1;
-                }
-            }
-            let mut gj: [T; D] = core::array::from_fn(|l| T::lerp(u, ga[l], gb[l]));
-            gj[k] = gj[k] + du * (bb - a);
-            v[j] = T::lerp(u, a, bb);
-            gr[j] = gj;
-            hs[j] = hj;
-        }
-    }
-    (v[0], gr[0], unpack_pairs(&hs[0]))
+    let cells = Cells::<T, D, 0>::reduced(w, t);
+    (cells.v[0], cells.gr[0], unpack_pairs(&cells.hs[0]))
 }
 
 /// The full Hessian from its distinct entries.
@@ -514,25 +472,75 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
     t: &[T; D],
 ) -> (T, [T; D], [[T; D]; D], [[[T; D]; D]; D]) {
     let sym = &Symmetric::<D>::TABLE;
-    let zero = T::k(0.0);
-    let (mut v, mut gr) = corner_terms(w, t);
-    // After the first level at most 8 cells remain (`D <= 4`).
-    let mut hs = [[zero; MAX_PAIRS]; 8];
-    let mut th = [[zero; MAX_TRIPLES]; 8];
-    let mut m = 1usize << D;
-    for k in 0..D {
-        let (u, du, ddu, dddu) = (t[k].fade(), t[k].dfade(), t[k].ddfade(), t[k].dddfade());
-        m /= 2;
-        for j in 0..m {
+    let cells = Cells::<T, D, MAX_TRIPLES>::reduced(w, t);
+    let mut third = [[[T::k(0.0); D]; D]; D];
+    for a in 0..D {
+        for b in 0..D {
+            for c in 0..D {
+                third[a][b][c] = cells.th[0][sym.triple_at[a][b][c]];
+            }
+        }
+    }
+    (cells.v[0], cells.gr[0], unpack_pairs(&cells.hs[0]), third)
+}
+
+/// The cells of the derivative recurrences ([`raw_hess_in_cell`],
+/// [`raw_third_in_cell`]): values, gradients and the distinct Hessian entries
+/// ([`Symmetric`]), and the distinct third derivatives where `NT` (their
+/// capacity) is not 0.
+struct Cells<T, const D: usize, const NT: usize> {
+    v: [T; 16],
+    gr: [[T; D]; 16],
+    hs: [[T; MAX_PAIRS]; 8],
+    th: [[T; NT]; 8],
+}
+
+impl<T: Num, const D: usize, const NT: usize> Cells<T, D, NT> {
+    /// The corner terms reduced along every axis into cell 0: one level per
+    /// axis, the axis a constant of each (so that which indices of an entry
+    /// equal it is known where the level is compiled).
+    #[inline(always)]
+    fn reduced(w: &[[usize; 2]; D], t: &[T; D]) -> Self {
+        let zero = T::k(0.0);
+        let (v, gr) = corner_terms(w, t);
+        let mut cells = Cells {
+            v,
+            gr,
+            // After the first level at most 8 cells remain (`D <= 4`).
+            hs: [[zero; MAX_PAIRS]; 8],
+            th: [[zero; NT]; 8],
+        };
+        cells.level::<0>(t);
+        if D > 1 {
+            cells.level::<1>(t);
+        }
+        if D > 2 {
+            cells.level::<2>(t);
+        }
+        if D > 3 {
+            cells.level::<3>(t);
+        }
+        cells
+    }
+
+    /// The lerps along axis `K`: the `2^(D - K - 1)` cell pairs `(2j, 2j + 1)`
+    /// left after the axes below `K` merge into cell `j`. Each entry `e` of
+    /// cell `j` is written in place: it reads only entry `e` of cells `2j` and
+    /// `2j + 1`, which no earlier entry or cell overwrote. The corner terms
+    /// are linear, so before the first level (`K = 0`) the Hessian and the
+    /// third derivatives are 0.
+    #[inline(always)]
+    fn level<const K: usize>(&mut self, t: &[T; D]) {
+        let sym = &Symmetric::<D>::TABLE;
+        let zero = T::k(0.0);
+        let first = K == 0;
+        let tk = t[K];
+        let (u, du, ddu, dddu) = (tk.fade(), tk.dfade(), tk.ddfade(), tk.dddfade());
+        for j in 0..(1usize << (D - K - 1)) {
             let (lo, hi) = (2 * j, 2 * j + 1);
-            let dv = v[hi] - v[lo];
-            let dg: [T; D] = core::array::from_fn(|l| gr[hi][l] - gr[lo][l]);
-            // The corner terms are linear: before the first level the Hessian
-            // and the third derivatives are 0. Each entry `e` of cell `j` is
-            // written in place: it reads only entry `e` of cells `2j` and
-            // `2j + 1`, which no earlier entry or cell overwrote.
-            let first = k == 0;
-            let pair = |h: &[[T; MAX_PAIRS]; 8], e: usize| {
+            let dv = self.v[hi] - self.v[lo];
+            let dg: [T; D] = core::array::from_fn(|l| self.gr[hi][l] - self.gr[lo][l]);
+            let before = |h: &[[T; MAX_PAIRS]; 8], e: usize| {
                 if first {
                     (zero, zero)
                 } else {
@@ -541,79 +549,63 @@ pub fn raw_third_in_cell<T: Num, const D: usize>(
             };
             let mut dh = [zero; MAX_PAIRS];
             for (e, d) in dh.iter_mut().enumerate().take(sym.n_pairs) {
-                let (a, b) = pair(&hs, e);
+                let (a, b) = before(&self.hs, e);
                 *d = b - a;
             }
             let dh_at = |l: usize, q: usize| dh[sym.pair_at[l][q]];
-            let mut e = 0;
-            for a in 0..D {
-                for b in a..D {
-                    for c in b..D {
-                        let (ta, tb) = if first {
-                            (zero, zero)
-                        } else {
-                            (th[lo][e], th[hi][e])
-                        };
-                        let mut x = T::lerp(u, ta, tb);
-                        if a == k {
-                            x = x + du * dh_at(b, c);
-                        }
-                        if b == k {
-                            x = x + du * dh_at(a, c);
-                        }
-                        if c == k {
-                            x = x + du * dh_at(a, b);
-                        }
-                        if a == k && b == k {
-                            x = x + ddu * dg[c];
-                        }
-                        if a == k && c == k {
-                            x = x + ddu * dg[b];
-                        }
-                        if b == k && c == k {
-                            x = x + ddu * dg[a];
-                        }
-                        if a == k && b == k && c == k {
-                            x = x + dddu * dv;
-                        }
-                        th[j][e] = x;
-                        e += 1;
-                    }
+            for e in 0..if NT > 0 { sym.n_triples } else { 0 } {
+                let [a, b, c] = sym.triples[e];
+                let (ta, tb) = if first {
+                    (zero, zero)
+                } else {
+                    (self.th[lo][e], self.th[hi][e])
+                };
+                let mut x = T::lerp(u, ta, tb);
+                if a == K {
+                    x = x + du * dh_at(b, c);
                 }
-            }
-            let mut e = 0;
-            for l in 0..D {
-                for q in l..D {
-                    let (ha, hb) = pair(&hs, e);
-                    let mut x = T::lerp(u, ha, hb);
-                    if l == k {
-                        x = x + du * dg[q];
-                    }
-                    if q == k {
-                        x = x + du * dg[l];
-                    }
-                    if l == k && q == k {
-                        x = x + ddu * dv;
-                    }
-                    hs[j][e] = x;
-                    e += 1;
+                if b == K {
+                    x = x + du * dh_at(a, c);
                 }
+                if c == K {
+                    x = x + du * dh_at(a, b);
+                }
+                if a == K && b == K {
+                    x = x + ddu * dg[c];
+                }
+                if a == K && c == K {
+                    x = x + ddu * dg[b];
+                }
+                if b == K && c == K {
+                    x = x + ddu * dg[a];
+                }
+                if a == K && b == K && c == K {
+                    x = x + dddu * dv;
+                }
+                self.th[j][e] = x;
             }
-            let mut gj: [T; D] = core::array::from_fn(|l| T::lerp(u, gr[lo][l], gr[hi][l]));
-            gj[k] = gj[k] + du * dv;
-            v[j] = T::lerp(u, v[lo], v[hi]);
-            gr[j] = gj;
+            for e in 0..sym.n_pairs {
+                let [l, q] = sym.pairs[e];
+                let (ha, hb) = before(&self.hs, e);
+                let mut x = T::lerp(u, ha, hb);
+                if l == K {
+                    x = x + du * dg[q];
+                }
+                if q == K {
+                    x = x + du * dg[l];
+                }
+                if l == K && q == K {
+                    x = x + ddu * dv;
+                }
+                self.hs[j][e] = x;
+            }
+            let mut gj: [T; D] =
+                core::array::from_fn(|l| T::lerp(u, self.gr[lo][l], self.gr[hi][l]));
+            gj[K] = gj[K] + du * dv;
+            self.v[j] = T::lerp(u, self.v[lo], self.v[hi]);
+            self.gr[j] = gj;
         }
     }
-    let mut third = [[[zero; D]; D]; D];
-    for a in 0..D {
-        for b in 0..D {
-            for c in 0..D {
-                third[a][b][c] = th[0][sym.triple_at[a][b][c]];
-            }
-        }
-    }
-    (v[0], gr[0], unpack_pairs(&hs[0]), third)
 }
 
 /// A point type the fast path runs on (`f32` or `f64`).

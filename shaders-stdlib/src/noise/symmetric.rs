@@ -16,8 +16,12 @@ pub(crate) const MAX_TRIPLES: usize = 20;
 
 /// The packing of `D` axes' pairs and triples.
 pub(crate) struct Symmetric<const D: usize> {
+    /// The pairs `[l, q]` in that order (the first `n_pairs`).
+    pub pairs: [[usize; 2]; MAX_PAIRS],
     /// How many pairs `D` axes have.
     pub n_pairs: usize,
+    /// The triples `[a, b, c]` in that order (the first `n_triples`).
+    pub triples: [[usize; 3]; MAX_TRIPLES],
     /// How many triples `D` axes have.
     pub n_triples: usize,
     /// `pair_at[l][q]`: the position of the pair of `l` and `q` in either order.
@@ -33,7 +37,9 @@ impl<const D: usize> Symmetric<D> {
     const fn build() -> Symmetric<D> {
         assert!(D >= 1 && D <= 4, "noise has one to four dimensions");
         let mut s = Symmetric {
+            pairs: [[0; 2]; MAX_PAIRS],
             n_pairs: 0,
+            triples: [[0; 3]; MAX_TRIPLES],
             n_triples: 0,
             pair_at: [[0; 4]; 4],
             triple_at: [[[0; 4]; 4]; 4],
@@ -42,12 +48,14 @@ impl<const D: usize> Symmetric<D> {
         while l < D {
             let mut q = l;
             while q < D {
+                s.pairs[s.n_pairs] = [l, q];
                 s.pair_at[l][q] = s.n_pairs;
                 s.pair_at[q][l] = s.n_pairs;
                 s.n_pairs += 1;
                 let mut r = q;
                 while r < D {
                     let e = s.n_triples;
+                    s.triples[e] = [l, q, r];
                     // The six orders of (l, q, r).
                     s.triple_at[l][q][r] = e;
                     s.triple_at[l][r][q] = e;
@@ -81,6 +89,7 @@ mod tests {
         for a in 0..D {
             for b in a..D {
                 assert_eq!((s.pair_at[a][b], s.pair_at[b][a]), (p, p));
+                assert_eq!(s.pairs[p], [a, b]);
                 p += 1;
                 for c in b..D {
                     for [x, y, z] in [
@@ -93,6 +102,7 @@ mod tests {
                     ] {
                         assert_eq!(s.triple_at[x][y][z], t);
                     }
+                    assert_eq!(s.triples[t], [a, b, c]);
                     t += 1;
                 }
             }
