@@ -302,14 +302,25 @@ pub(crate) fn formula_in_cell_faded<F: AffineCarrier, const D: usize>(
     let mut v: Cells<F> = SmallVec::with_capacity(n);
     for b in 0..n {
         let g = gradient::<D>(Lattice::<D>::corner_hash(w, b));
-        let mut s = F::cst(0.0);
+        // `g . d` over the nonzero components; a unit component adds `d` or
+        // its negation as it is (both exact), and the first term starts the
+        // sum (no addition to 0, whose rounding bookkeeping is not free).
+        let mut s: Option<F> = None;
         for k in 0..D {
             if g[k] != 0.0 {
                 let d = if (b >> k) & 1 == 1 { &tm1[k] } else { &t[k] };
-                s = s + d.mul_f32(g[k]);
+                let term = match g[k] {
+                    1.0 => d.clone(),
+                    -1.0 => -d.clone(),
+                    gk => d.mul_f32(gk),
+                };
+                s = Some(match s {
+                    None => term,
+                    Some(s) => s + term,
+                });
             }
         }
-        v.push(s);
+        v.push(s.unwrap_or_else(|| F::cst(0.0)));
     }
     let mut m = n;
     for uk in u.iter() {
