@@ -27,6 +27,10 @@
 //! same Chebyshev, min-range and range choices, the same domains and
 //! decorations. The bounds `x0 -+ (|xu| + |xv| + err)` are rounded outward.
 //! A result that would not be finite is the entire form; nothing is ever NaN.
+//! An operation that is exact adds nothing: a point stays a point where its
+//! result is exact (`1 / 2`, `0.5 * 3`), so that later operations take its
+//! cheaper paths (a quotient by a point is a scaling, not a product with a
+//! reciprocal's enclosure).
 //!
 //! # Mixed mode
 //! As [`Affine`](crate::Affine) (`affine/range.rs`): beside the form, an
