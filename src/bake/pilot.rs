@@ -21,7 +21,9 @@
 //! the least `rho` of any channel was 0.47 on granite (10065 sparse evaluations
 //! for 366 channels brought under a limit), 1.00 on screen and 1.06 on brick,
 //! but 0 on checker and 0.03 to 0.06 on blue marble and wood, whose error
-//! terms the sparse form removes nearly whole on some cells.
+//! terms the sparse form removes nearly whole on some cells. (Checker's is
+//! 1.00 since `raa` scales a point by a constant exactly: its error terms at
+//! the checks' edges are gone from the `raa` stage itself.)
 //!
 //! So the cascade evaluates a fixed pseudo-random sample of the cells (one in
 //! [`SHARE`]) on both stages first, and where the least `rho` of the sample is
@@ -239,10 +241,17 @@ mod tests {
             (LEAST_TRUSTED - MARGIN..1.0).contains(&granite),
             "{granite}"
         );
-        // Checker's removes the whole term at the checks' edges (a pilot on a
-        // regular lattice missed them), blue marble's nearly all on some cells:
-        // there the gate supposes it could remove it all, as without a pilot.
-        assert_eq!(remainder("checker", 96), 0.0);
+        // Checker's leaves all of it since a point scaled by a constant stays
+        // exact on `raa` (over every cell at 96^2 the least `rho` is 1.002;
+        // before, the sparse stage removed the whole term at the checks' edges).
+        let checker = remainder("checker", 96);
+        assert!(
+            (LEAST_TRUSTED - MARGIN..1.0).contains(&checker),
+            "{checker}"
+        );
+        // Blue marble's removes nearly all of it on some cells (the least `rho`
+        // over every cell at 96^2 is 0.08): there the gate supposes it could
+        // remove it all, as without a pilot.
         assert_eq!(remainder("bluemarble", 96), 0.0);
         // Shaders whose derivatives are divided differences have no `raa`
         // stage to gate.
